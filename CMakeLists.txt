@@ -1,0 +1,104 @@
+cmake_minimum_required(VERSION 3.16)
+project(coach_trainee VERSION 0.1.0 LANGUAGES C CXX)
+
+# ---------------------------------------------------------------- options
+option(CT_WERROR   "Treat warnings as errors"                         OFF)
+option(CT_SANITIZE "Build with AddressSanitizer + UBSan (no recover)" OFF)
+option(CT_BENCH_KDL "Build the Orocos KDL comparison into the benchmark when KDL is found" ON)
+
+set(CMAKE_C_STANDARD 11)
+set(CMAKE_C_STANDARD_REQUIRED ON)
+set(CMAKE_C_EXTENSIONS OFF)
+set(CMAKE_CXX_STANDARD 14)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE RelWithDebInfo CACHE STRING "" FORCE)
+endif()
+
+# ---------------------------------------------------------------- dependencies (Debian 12 packages)
+find_package(mujoco REQUIRED)                # libmujoco-dev
+# Debian's MuJoCo 2.2.2 config lists /usr/include/libqhull_r/ although no public header needs
+# it (libqhull-dev is not a dependency): keep only the include directories that exist.
+get_target_property(CT_MJ_INC mujoco::mujoco INTERFACE_INCLUDE_DIRECTORIES)
+set(CT_MJ_INC_OK "")
+foreach(dir ${CT_MJ_INC})
+  if(EXISTS ${dir})
+    list(APPEND CT_MJ_INC_OK ${dir})
+  endif()
+endforeach()
+set_target_properties(mujoco::mujoco PROPERTIES INTERFACE_INCLUDE_DIRECTORIES "${CT_MJ_INC_OK}")
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(LAPACKE REQUIRED IMPORTED_TARGET lapacke)   # liblapacke-dev
+pkg_check_modules(CBLAS   REQUIRED IMPORTED_TARGET openblas)  # libopenblas-dev (also LAPACK)
+pkg_check_modules(CJSON   REQUIRED IMPORTED_TARGET libcjson)  # libcjson-dev
+
+# ---------------------------------------------------------------- flags
+set(CT_WARN -Wall -Wextra -Wpedantic -Wshadow -Wvla)
+set(CT_CWARN ${CT_WARN} -Wmissing-prototypes -Wstrict-prototypes)
+if(CT_WERROR)
+  list(APPEND CT_CWARN -Werror)
+  list(APPEND CT_WARN -Werror)
+endif()
+# results must not depend on the compiler's choice to fuse multiply-adds
+add_compile_options(-ffp-contract=off)
+if(CT_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined -fno-sanitize-recover=all)
+endif()
+
+configure_file(solver/include/ct/ct_version.h.in ${CMAKE_BINARY_DIR}/generated/ct/ct_version.h @ONLY)
+
+# ---------------------------------------------------------------- the library
+file(GLOB CT_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/solver/src/*.c)
+add_library(ct STATIC ${CT_SOURCES})
+target_include_directories(ct PUBLIC ${CMAKE_SOURCE_DIR}/solver/include ${CMAKE_BINARY_DIR}/generated)
+target_compile_options(ct PRIVATE $<$<COMPILE_LANGUAGE:C>:${CT_CWARN}>)
+target_compile_definitions(ct PRIVATE CT_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+target_link_libraries(ct PUBLIC mujoco::mujoco PkgConfig::LAPACKE PkgConfig::CBLAS PkgConfig::CJSON m)
+
+# ---------------------------------------------------------------- the command line
+file(GLOB CT_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/solver/cli/*.c)
+add_executable(ct_cli ${CT_CLI_SOURCES})
+set_target_properties(ct_cli PROPERTIES OUTPUT_NAME ct RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
+target_compile_options(ct_cli PRIVATE ${CT_CWARN})
+target_link_libraries(ct_cli PRIVATE ct)
+
+# ---------------------------------------------------------------- benchmarks (experiments/bench_*.c)
+file(GLOB CT_BENCH_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/experiments/bench_*.c)
+pkg_check_modules(KDL IMPORTED_TARGET orocos-kdl)
+foreach(src ${CT_BENCH_SOURCES})
+  get_filename_component(name ${src} NAME_WE)
+  set(extra "")
+  if(CT_BENCH_KDL AND KDL_FOUND AND EXISTS ${CMAKE_SOURCE_DIR}/experiments/${name}_kdl.cpp)
+    set(extra ${CMAKE_SOURCE_DIR}/experiments/${name}_kdl.cpp)
+  endif()
+  add_executable(${name} ${src} ${extra})
+  set_target_properties(${name} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
+  target_compile_options(${name} PRIVATE $<$<COMPILE_LANGUAGE:C>:${CT_CWARN}>)
+  target_link_libraries(${name} PRIVATE ct)
+  if(extra)
+    target_compile_definitions(${name} PRIVATE CT_HAVE_KDL=1)
+    target_link_libraries(${name} PRIVATE PkgConfig::KDL)
+  endif()
+endforeach()
+
+# ---------------------------------------------------------------- tests: one executable per tests/test_*.c
+enable_testing()
+file(GLOB CT_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/tests/test_*.c)
+foreach(src ${CT_TEST_SOURCES})
+  get_filename_component(name ${src} NAME_WE)
+  add_executable(${name} ${src})
+  set_target_properties(${name} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tests)
+  target_include_directories(${name} PRIVATE ${CMAKE_SOURCE_DIR}/tests)
+  target_compile_options(${name} PRIVATE ${CT_CWARN})
+  target_compile_definitions(${name} PRIVATE CT_SOURCE_DIR="${CMAKE_SOURCE_DIR}" CT_BINARY_DIR="${CMAKE_BINARY_DIR}")
+  target_link_libraries(${name} PRIVATE ct)
+  add_test(NAME ${name} COMMAND ${name} WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
+  set_tests_properties(${name} PROPERTIES TIMEOUT 300)
+endforeach()
+# shell-level tests of the command line: tests/cli_*.sh
+file(GLOB CT_CLI_TESTS CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/tests/cli_*.sh)
+foreach(src ${CT_CLI_TESTS})
+  get_filename_component(name ${src} NAME_WE)
+  add_test(NAME ${name} COMMAND bash ${src} ${CMAKE_BINARY_DIR} WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
+  set_tests_properties(${name} PROPERTIES TIMEOUT 600)
+endforeach()

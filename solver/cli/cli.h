@@ -1,0 +1,8 @@
+// cli.h: subcommands of the `ct` program, one file each (cli_<name>.c).
+#ifndef CT_CLI_H
+#define CT_CLI_H
+
+// Each returns the process exit status: 0 success, 1 runtime error, 2 usage error.
+int ct_cli_transition(int argc, char** argv);
+
+#endif

@@ -1,0 +1,46 @@
+// ct: the Coach-Trainee testbed's command-line front end.
+#include <stdio.h>
+#include <string.h>
+
+#include "cli.h"
+#include "ct/ct_version.h"
+
+typedef struct {
+  const char* name;
+  int (*fn)(int argc, char** argv);
+  const char* summary;
+} ct_subcommand;
+
+static const ct_subcommand subcommands[] = {
+  {"transition", ct_cli_transition, "write the transition surface f(d, Delta) as CSV"},
+};
+static const int nsubcommands = (int)(sizeof(subcommands) / sizeof(subcommands[0]));
+
+static void usage(FILE* out) {
+  fprintf(out,
+          "ct %s: Coach-Trainee motion correction testbed\n"
+          "usage: ct <command> [options]   (ct <command> --help for its options)\n\ncommands:\n",
+          CT_VERSION_STRING);
+  for (int i = 0; i < nsubcommands; i++)
+    fprintf(out, "  %-12s %s\n", subcommands[i].name, subcommands[i].summary);
+}
+
+int main(int argc, char** argv) {
+  if (argc < 2) {
+    usage(stderr);
+    return 2;
+  }
+  if (!strcmp(argv[1], "--help") || !strcmp(argv[1], "-h") || !strcmp(argv[1], "help")) {
+    usage(stdout);
+    return 0;
+  }
+  if (!strcmp(argv[1], "--version")) {
+    printf("%s\n", CT_VERSION_STRING);
+    return 0;
+  }
+  for (int i = 0; i < nsubcommands; i++)
+    if (!strcmp(argv[1], subcommands[i].name)) return subcommands[i].fn(argc - 1, argv + 1);
+  fprintf(stderr, "ct: unknown command '%s'\n", argv[1]);
+  usage(stderr);
+  return 2;
+}

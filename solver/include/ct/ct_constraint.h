@@ -1,0 +1,48 @@
+// ct_constraint.h: constraints as data. A constraint row is a scalar MEASURE of a state
+// (value and Jacobian row, e.g. the height of a site) with an inequality or equality
+// definition (ct_transition.h). New kinds of constraints (orientation of a held glass, joint
+// limits, terrain height under a point) plug in as new measures: the solver never changes.
+#ifndef CT_CONSTRAINT_H
+#define CT_CONSTRAINT_H
+
+#include <mujoco/mujoco.h>
+#include "ct/ct_kin.h"
+#include "ct/ct_transition.h"
+
+// ---------------------------------------------------------------- measures
+// A measure writes the scalar value of a state d (after ct_kin_forward) and, when jac_full is
+// not NULL, its Jacobian row over all nv dofs. scratch holds at least 3*nv values.
+typedef void (*ct_measure_fn)(const void* ctx, const mjModel* m, const mjData* d,
+                              double* value, mjtNum* jac_full, mjtNum* scratch);
+
+typedef struct ct_measure_ {
+  ct_measure_fn fn;   // evaluation
+  const void* ctx;    // its parameters (owned by the caller, outlives the measure)
+} ct_measure;
+
+// Parameters of the built-in site-coordinate measure.
+typedef struct ct_site_axis_ {
+  int site;   // site id
+  int axis;   // 0, 1, 2 = world x, y, z
+} ct_site_axis;
+
+// Measure of a world coordinate of a site (height of a foot point for axis 2).
+ct_measure ct_measure_site_axis(const ct_site_axis* sa);
+
+// ---------------------------------------------------------------- constraint rows
+typedef enum ct_con_kind_ { CT_CON_INEQ = 0, CT_CON_EQ = 1 } ct_con_kind;
+
+typedef struct ct_con_ {
+  ct_con_kind kind;     // inequality or equality
+  ct_ineq_def ineq;     // used when kind == CT_CON_INEQ
+  ct_eq_def eq;         // used when kind == CT_CON_EQ
+  ct_measure measure;   // the constrained scalar
+} ct_con;
+
+// Transition of a constraint for coach value xc and trainee value xt (either kind).
+void ct_con_eval(const ct_con* con, double xc, double xt, ct_transition* out);
+
+// 1 if the trainee value xt violates the constraint beyond its tolerance.
+int ct_con_violated(const ct_con* con, double xt);
+
+#endif

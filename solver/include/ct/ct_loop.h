@@ -1,0 +1,52 @@
+// ct_loop.h: the baseline of the paper's Fig. 1a, the "simple correction loop": the CURRENT
+// coach configuration is corrected by constant-time iterations until the constraints hold.
+// Each iteration moves the constrained values by at most max_step towards their limit
+// (little-movement hypothesis) while the secondary task is configuration tracking only,
+// proportional to the gap between the coach configuration and the current one:
+//   q <- q + J+ sat(dx, max_step) + (I - J+ J) gain (q_coach - q)
+// It forgets the coach's kinematics (Fig. 1b) and its cost grows with the deviation.
+#ifndef CT_LOOP_H
+#define CT_LOOP_H
+
+#include "ct/ct_constraint.h"
+#include "ct/ct_solve.h"
+
+typedef struct ct_loop_def_ {
+  int max_iter;         // iteration budget per frame; default 200
+  double max_step;      // largest change of a constrained value per iteration (its units, m); default 0.005
+  double gain;          // configuration-tracking gain per iteration, [0,1]; default 0.1
+  ctu_pinv_def pinv;    // damping
+} ct_loop_def;
+
+// Default definition.
+ct_loop_def ct_default_loop_def(void);
+
+typedef struct ct_loop_result_ {
+  int iterations;          // iterations run
+  int converged;           // 1 if every row holds (within its tolerance) at the end
+  double violation;        // largest remaining violation beyond TI (units of the rows), 0 if none
+  int kinematics_evals;    // number of ct_kin_forward calls
+} ct_loop_result;
+
+typedef struct ct_loop_ws_ {
+  int nv;
+  ct_solve_ws solve;
+  mjtNum *scratch, *jfull, *gap, *qvel;
+  double *J, *dx, *f, *dz, *dth;
+} ct_loop_ws;
+
+// Allocate a workspace for a model with nv dofs.
+ct_status ct_loop_ws_init(ct_loop_ws* ws, int nv);
+
+// Free a workspace.
+void ct_loop_ws_free(ct_loop_ws* ws);
+
+// Correct d, which on entry holds the current coach configuration (qpos), in place, on the
+// chain's dofs; qpos_coach (nq) is the configuration to track. Rows are evaluated strictly
+// (the goal is the limit TI, no transition zone). Returns CT_OK or CT_ERR_NOT_CONVERGED
+// (the result is filled in both cases).
+ct_status ct_loop_correct(ct_loop_ws* ws, const ct_loop_def* def, const mjModel* m, mjData* d,
+                          const mjtNum* qpos_coach, const ct_chain* chain, const ct_con* rows,
+                          int nrows, ct_loop_result* res);
+
+#endif

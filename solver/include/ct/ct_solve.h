@@ -1,0 +1,40 @@
+// ct_solve.h: the Coach-Trainee general solution (paper sections 3 and 4).
+//
+//   dtheta = J+ (F dx + (I - F) J dz) + (I - J+ J) dz
+//
+// J (m x n, row-major) the main-task Jacobian, dx (m) the nominal task, F = diag(f) (m) the
+// transition values in [0,1], dz (n) the secondary task. Since
+//   F dx + (I - F) J dz - J dz = F (dx - J dz),
+// it is computed as  dtheta = dz + J+ F (dx - J dz)  (one pseudo-inverse application).
+// Scalar form (m = 1):  dtheta = f J+ dx + (I - f J+ J) dz.
+#ifndef CT_SOLVE_H
+#define CT_SOLVE_H
+
+#include "ct/ct_pinv.h"
+
+// ---------------------------------------------------------------- workspace
+typedef struct ct_solve_ws_ {
+  int m_max, n_max;
+  ctu_pinv_ws pinv;   // SVD workspace
+  double* r;          // (m_max) scratch: F (dx - J dz)
+  double* y;          // (n_max) scratch
+} ct_solve_ws;
+
+// Allocate a workspace for up to m_max rows and n_max joints.
+ct_status ct_solve_ws_init(ct_solve_ws* ws, int m_max, int n_max);
+
+// Free a workspace (safe on a zeroed or already freed workspace).
+void ct_solve_ws_free(ct_solve_ws* ws);
+
+// ---------------------------------------------------------------- solutions
+// General solution for m rows. m = 1 is dispatched to the closed form. diag may be NULL.
+// f values are clamped to [0,1]; a non-finite input gives CT_ERR_NUMERIC and dtheta = dz.
+ct_status ct_solve(ct_solve_ws* ws, const ctu_pinv_def* def, double* dtheta,
+                   const double* J, const double* dx, const double* f, const double* dz,
+                   int m, int n, ctu_pinv_diag* diag);
+
+// Scalar solution (one row j of n entries), closed form, no workspace. diag may be NULL.
+ct_status ct_solve_scalar(const ctu_pinv_def* def, double* dtheta, const double* j,
+                          double dx, double f, const double* dz, int n, ctu_pinv_diag* diag);
+
+#endif
