@@ -4,5 +4,7 @@
 
 // Each returns the process exit status: 0 success, 1 runtime error, 2 usage error.
 int ct_cli_transition(int argc, char** argv);
+int ct_cli_run(int argc, char** argv);
+int ct_cli_sweep(int argc, char** argv);
 
 #endif

@@ -13,6 +13,8 @@ typedef struct {
 
 static const ct_subcommand subcommands[] = {
   {"transition", ct_cli_transition, "write the transition surface f(d, Delta) as CSV"},
+  {"run",        ct_cli_run,        "run one experiment from a JSON config into DIR/run.json"},
+  {"sweep",      ct_cli_sweep,      "run a parameter sweep (Cartesian product) on N workers"},
 };
 static const int nsubcommands = (int)(sizeof(subcommands) / sizeof(subcommands[0]));
 

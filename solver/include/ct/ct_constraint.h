@@ -42,7 +42,8 @@ typedef struct ct_con_ {
 // Transition of a constraint for coach value xc and trainee value xt (either kind).
 void ct_con_eval(const ct_con* con, double xc, double xt, ct_transition* out);
 
-// 1 if the trainee value xt violates the constraint beyond its tolerance.
+// 1 if the trainee value xt violates the constraint beyond its tolerance (an equality: either
+// side of its band); a non-finite xt counts as violated.
 int ct_con_violated(const ct_con* con, double xt);
 
 #endif

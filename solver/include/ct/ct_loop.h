@@ -11,6 +11,8 @@
 #include "ct/ct_constraint.h"
 #include "ct/ct_solve.h"
 
+#define CT_LOOP_MAX_ROWS 8
+
 typedef struct ct_loop_def_ {
   int max_iter;         // iteration budget per frame; default 200
   double max_step;      // largest change of a constrained value per iteration (its units, m); default 0.005
@@ -42,9 +44,20 @@ ct_status ct_loop_ws_init(ct_loop_ws* ws, int nv);
 void ct_loop_ws_free(ct_loop_ws* ws);
 
 // Correct d, which on entry holds the current coach configuration (qpos), in place, on the
-// chain's dofs; qpos_coach (nq) is the configuration to track. Rows are evaluated strictly
-// (the goal is the limit TI, no transition zone). Returns CT_OK or CT_ERR_NOT_CONVERGED
-// (the result is filled in both cases).
+// chain's dofs; qpos_coach (nq) is the configuration to track (it must not alias d->qpos).
+// Rows are evaluated strictly (the goal is the limit TI, no transition zone). Returns CT_OK
+// or CT_ERR_NOT_CONVERGED (the result is filled in both cases).
+// Details decided here:
+// - one iteration = ct_kin_forward, evaluate every row; stop if every row holds
+//   (!ct_con_violated) or max_iter iterations have run; else one update of the chain's dofs.
+//   So kinematics_evals = iterations + 1 and d is forward-consistent on return.
+// - strict row: a violated row has f = 1 and dx = TI - xt (an equality: the TI of the violated
+//   side of its band), clamped to [-max_step, max_step] row by row; a row that holds has
+//   f = 0 (it follows the secondary task).
+// - secondary task: dz = gain * ct_qpos_diff(q -> qpos_coach) on the chain's dofs; the dofs
+//   outside the chain do not move.
+// - errors: CT_ERR_ARG, CT_ERR_SIZE (nrows > CT_LOOP_MAX_ROWS, chain too long, nv mismatch),
+//   CT_ERR_NUMERIC (non-finite row value), or the status of ct_solve.
 ct_status ct_loop_correct(ct_loop_ws* ws, const ct_loop_def* def, const mjModel* m, mjData* d,
                           const mjtNum* qpos_coach, const ct_chain* chain, const ct_con* rows,
                           int nrows, ct_loop_result* res);

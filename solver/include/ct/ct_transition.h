@@ -14,7 +14,10 @@
 // Zero thickness (TD = TI) is a strict switch without transition:
 //   f = 1 if the trainee is beyond TI by more than tol, or within tol of TI while the coach
 //   is not strictly on the allowed side; f = 0 otherwise. goal = TI. Tg, d, D, Delta are set
-//   to 0, 0.5, 0, 0 (Trans = 0, signe = 0).
+//   to 0, 0.5, 0, 0 (Trans = 0, signe = 0). "Strictly on the allowed side" uses the same
+//   tolerance as "on the limit": side (xc - TI) > tol (a coach within tol of TI is on it).
+// A non-finite xc or xt gives NaN for Tg, d, D, Delta, f, goal, dx and violated = 0 (the
+// caller counts it as a numerical warning).
 #ifndef CT_TRANSITION_H
 #define CT_TRANSITION_H
 
@@ -36,7 +39,8 @@ typedef struct ct_ineq_def_ {
 // Default definition: floor at 0, x >= 0, 2 cm zone, 10 um tolerance.
 ct_ineq_def ct_default_ineq_def(void);
 
-// CT_OK, or CT_ERR_RANGE (negative or non-finite thickness, tol < 0, side not +-1).
+// CT_OK, or CT_ERR_RANGE (negative or non-finite thickness, non-finite ti, tol < 0 or
+// non-finite, side not +-1); CT_ERR_ARG for NULL.
 ct_status ct_ineq_check(const ct_ineq_def* def);
 
 // Direct threshold TD of a definition.
@@ -57,7 +61,7 @@ typedef struct ct_transition_ {
   int violated;      // 1 if the trainee is beyond TI by more than tol
 } ct_transition;
 
-// Evaluate the transition for coach value xc and trainee value xt.
+// Evaluate the transition for coach value xc and trainee value xt (def passes ct_ineq_check).
 void ct_ineq_eval(const ct_ineq_def* def, double xc, double xt, ct_transition* out);
 
 // ---------------------------------------------------------------- equality constraints
@@ -80,7 +84,8 @@ typedef struct ct_eq_def_ {
 // Default definition: strict equality x = 0.
 ct_eq_def ct_default_eq_def(void);
 
-// CT_OK, or CT_ERR_RANGE (negative band or thickness, thickness > band, non-finite).
+// CT_OK, or CT_ERR_RANGE (negative band, thickness or tol, thickness > band, non-finite);
+// CT_ERR_ARG for NULL.
 ct_status ct_eq_check(const ct_eq_def* def);
 
 // The two inequality constraints of an equality constraint.
@@ -93,7 +98,9 @@ typedef enum ct_eq_rule_ {
 } ct_eq_rule;
 
 // Evaluate: out holds the transition of the selected side; *side_out = -1 (lower) or +1
-// (upper) and *rule_out the rule that chose it (either pointer may be NULL).
+// (upper) and *rule_out the rule that chose it (either pointer may be NULL). Note that
+// side_out names the limit, not the orientation: the lower side is the ct_ineq_def with
+// side = +1 (x >= target - band). "Violates" in rule 1 means beyond TI by more than tol.
 void ct_eq_eval(const ct_eq_def* def, double xc, double xt, ct_transition* out,
                 int* side_out, ct_eq_rule* rule_out);
 

@@ -1,0 +1,223 @@
+// ct sweep: the Cartesian product of a sweep config, run on worker processes with resume.
+#define _POSIX_C_SOURCE 200809L
+#include <errno.h>
+#include <signal.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <unistd.h>
+
+#include "cli.h"
+#include "ct/ct_sweep.h"
+
+static void usage(FILE* out) {
+  fprintf(out,
+          "usage: ct sweep CONFIG -o DIR [-j N] [--quiet] [--dry-run]\n"
+          "\n"
+          "Run every combination of the sweep config CONFIG ({\"name\", \"base\": run config,\n"
+          "\"sweep\": {\"dotted.key\": [values...], ...}}; first key outermost) on N worker\n"
+          "processes. Every run config is checked before any run starts: on a problem nothing\n"
+          "is written. Each run writes DIR/runs/<id>/request.json then run.json; at the end\n"
+          "DIR/metrics.json (all runs, in order) and DIR/summary.csv. DIR/sweep.json is a\n"
+          "copy of CONFIG. Formats: docs/experiments.md.\n"
+          "\n"
+          "Resume: a run whose run.json exists and whose request.json equals the config this\n"
+          "sweep would run is skipped, so the same command restarted after an interruption\n"
+          "(SIGINT, SIGTERM: forwarded to the workers, no half-written file) only runs the rest.\n"
+          "\n"
+          "options:\n"
+          "  -o, --out DIR   output directory (required)\n"
+          "  -j, --jobs N    worker processes (default: online cores, %ld here)\n"
+          "  -q, --quiet     no progress on stderr (failures and the summary are still printed)\n"
+          "  -n, --dry-run   check the config and list the run ids, run nothing\n"
+          "  -h, --help      this help\n"
+          "\n"
+          "Progress goes to stderr: one updated line on a terminal, plain lines otherwise. The\n"
+          "summary line (runs done, skipped, failed, wall time) goes to stdout.\n"
+          "\n"
+          "exit status: 0 every run succeeded, 1 a config error, a failed run or an I/O error,\n"
+          "2 usage error; interrupted: the process ends by the signal it received (130, 143)\n",
+          sysconf(_SC_NPROCESSORS_ONLN));
+}
+
+// ---------------------------------------------------------------- progress
+typedef struct {
+  int tty;        // stderr is a terminal: one line redrawn with \r
+  int quiet;      // no progress (failures still shown)
+  int line_open;  // the progress line is on screen
+  int jobs;
+} progress_state;
+
+static void format_eta(char* out, size_t sz, double s) {
+  long t;
+  if (s < 0) {
+    snprintf(out, sz, "?");
+    return;
+  }
+  t = (long)(s + 0.5);
+  if (t < 60)
+    snprintf(out, sz, "%lds", t);
+  else if (t < 3600)
+    snprintf(out, sz, "%ldm%02lds", t / 60, t % 60);
+  else
+    snprintf(out, sz, "%ldh%02ldm", t / 3600, (t % 3600) / 60);
+}
+
+static void clear_line(progress_state* p) {
+  if (p->line_open) fputs("\r\033[K", stderr);
+  p->line_open = 0;
+}
+
+static void on_progress(const ct_sweep_event* ev, void* user) {
+  progress_state* p = (progress_state*)user;
+  char eta[32];
+  if (ev->kind == CT_SWEEP_EV_FAIL) {
+    clear_line(p);
+    fprintf(stderr, "ct sweep: run %s failed: %s\n", ev->id, ev->error);
+  }
+  if (p->quiet) return;
+  format_eta(eta, sizeof(eta), ev->eta_s);
+  if (p->tty) {
+    if (ev->kind == CT_SWEEP_EV_STOP) {
+      clear_line(p);
+      fprintf(stderr, "ct sweep: stopping %d running run(s)...\n", ev->nrunning);
+    }
+    fprintf(stderr, "\r\033[K[%d/%d] done, eta %s", ev->nfinished, ev->nruns, eta);
+    if (ev->nskipped) fprintf(stderr, ", %d skipped", ev->nskipped);
+    if (ev->nfailed) fprintf(stderr, ", %d failed", ev->nfailed);
+    fflush(stderr);
+    p->line_open = 1;
+    return;
+  }
+  switch (ev->kind) {
+    case CT_SWEEP_EV_BEGIN:
+      fprintf(stderr, "ct sweep: %d runs, %d already done, %d to run on %d worker(s)\n",
+              ev->nruns, ev->nskipped, ev->nruns - ev->nskipped, p->jobs);
+      break;
+    case CT_SWEEP_EV_DONE:
+      fprintf(stderr, "[%d/%d] done %s, eta %s\n", ev->nfinished, ev->nruns, ev->id, eta);
+      break;
+    case CT_SWEEP_EV_STOP:
+      fprintf(stderr, "ct sweep: stopping %d running run(s)...\n", ev->nrunning);
+      break;
+    default:
+      break;
+  }
+}
+
+// ---------------------------------------------------------------- the command
+// a whole positive integer
+static int parse_jobs(const char* s, int* out) {
+  char* end;
+  long v;
+  errno = 0;
+  v = strtol(s, &end, 10);
+  if (errno || end == s || *end || v < 1 || v > 4096) return 0;
+  *out = (int)v;
+  return 1;
+}
+
+int ct_cli_sweep(int argc, char** argv) {
+  const char* config_path = NULL;
+  const char* outdir = NULL;
+  int quiet = 0, dry = 0;
+  char err[2048];
+  ct_sweep sw;
+  ct_sweep_stats stats;
+  ct_sweep_exec_opts opts = ct_default_sweep_exec_opts();
+  progress_state prog;
+  ct_status st;
+
+  // arguments
+  for (int i = 1; i < argc; i++) {
+    const char* a = argv[i];
+    if (!strcmp(a, "-h") || !strcmp(a, "--help")) {
+      usage(stdout);
+      return 0;
+    } else if (!strcmp(a, "-o") || !strcmp(a, "--out") || !strcmp(a, "-j") ||
+               !strcmp(a, "--jobs")) {
+      if (i + 1 >= argc) {
+        fprintf(stderr, "ct sweep: %s needs a value\n", a);
+        usage(stderr);
+        return 2;
+      }
+      if (a[1] == 'o' || a[2] == 'o') {
+        outdir = argv[++i];
+      } else if (!parse_jobs(argv[++i], &opts.jobs)) {
+        fprintf(stderr, "ct sweep: %s: '%s' is not a number of workers (1 to 4096)\n", a, argv[i]);
+        return 2;
+      }
+    } else if (!strcmp(a, "-q") || !strcmp(a, "--quiet")) {
+      quiet = 1;
+    } else if (!strcmp(a, "-n") || !strcmp(a, "--dry-run")) {
+      dry = 1;
+    } else if (a[0] == '-' && a[1]) {
+      fprintf(stderr, "ct sweep: unknown option '%s'\n", a);
+      usage(stderr);
+      return 2;
+    } else if (config_path) {
+      fprintf(stderr, "ct sweep: more than one config ('%s', '%s')\n", config_path, a);
+      usage(stderr);
+      return 2;
+    } else {
+      config_path = a;
+    }
+  }
+  if (!config_path || (!dry && (!outdir || !outdir[0]))) {
+    fprintf(stderr, "ct sweep: %s\n",
+            !config_path ? "no CONFIG given" : "no output directory (-o DIR)");
+    usage(stderr);
+    return 2;
+  }
+
+  // read and check every run before anything is written
+  if (ct_sweep_load(&sw, config_path, err, (int)sizeof(err)) != CT_OK ||
+      ct_sweep_validate(&sw, err, (int)sizeof(err)) != CT_OK) {
+    fprintf(stderr, "ct sweep: %s\n", err);
+    ct_sweep_free(&sw);
+    return 1;
+  }
+  if (dry) {
+    char id[CT_SWEEP_ID_SZ];
+    for (int i = 0; i < sw.nruns; i++) {
+      ct_sweep_run_id(&sw, i, id, (int)sizeof(id));
+      printf("%s\n", id);
+    }
+    ct_sweep_free(&sw);
+    return 0;
+  }
+
+  // run
+  prog.tty = isatty(STDERR_FILENO);
+  prog.quiet = quiet;
+  prog.line_open = 0;
+  prog.jobs = opts.jobs;
+  opts.progress = on_progress;
+  opts.user = &prog;
+  st = ct_sweep_execute(&sw, &opts, outdir, &stats, err, (int)sizeof(err));
+  clear_line(&prog);
+  if (st != CT_OK) {
+    fprintf(stderr, "ct sweep: %s\n", err);
+    ct_sweep_free(&sw);
+    return 1;
+  }
+  if (stats.interrupted) {
+    int sig = stats.interrupted;
+    printf("sweep %s: interrupted by %s: %d done, %d skipped, %d failed, %d not run, wall %.2f s\n",
+           sw.name, sig == SIGINT ? "SIGINT" : "SIGTERM", stats.ndone, stats.nskipped,
+           stats.nfailed, stats.nruns - stats.ndone - stats.nskipped - stats.nfailed,
+           stats.wall_s);
+    fprintf(stderr, "ct sweep: interrupted; the same command resumes the sweep\n");
+    fflush(NULL);
+    ct_sweep_free(&sw);
+    // end by the same signal, so that the caller sees what happened
+    signal(sig, SIG_DFL);
+    raise(sig);
+    return 128 + sig;
+  }
+  printf("sweep %s: %d runs: %d done, %d skipped, %d failed, wall %.2f s (-j %d) -> %s\n",
+         sw.name, stats.nruns, stats.ndone, stats.nskipped, stats.nfailed, stats.wall_s,
+         opts.jobs, outdir);
+  ct_sweep_free(&sw);
+  return stats.nfailed ? 1 : 0;
+}

@@ -1,0 +1,118 @@
+// ct_walk.h: the walking case study of paper section 5: floor support for both legs of a
+// walker whose COACH is a walking model, with four points per foot, the per-leg dissymmetric
+// switching automaton, an adaptive time step with verification (step 5), and output frames
+// that fall exactly on the requested frame rate.
+//
+// Per internal step of length h, from the accepted trainee state at time t:
+//   1. sample the coach at t + h; dz = sat(coach(t) - trainee) + (coach(t+h) - coach(t));
+//   2. per leg, the lowest of the trainee's four points drives the correction; it chooses the
+//      chain (hip to ankle for heel and foot_base, hip to toe joint for the toe points);
+//   3. the floor constraint height >= floor_z with the zone thickness of the mode and of the
+//      leg's automaton state; f, Tg, d, D, Delta; the general solution on the chain;
+//   4. every other dof follows dz; the step is integrated once for the whole body;
+//   5. verification: if a leg's lowest point is still below floor_z - tol (re-evaluated f = 1),
+//      h is shortened and the step redone for BOTH legs; else it is accepted, the automata
+//      advance, and the next step is lengthened.
+//
+// Dissymmetric automaton, per leg (mode CT_WALK_DISSYMMETRIC):
+//   DIRECT  --(f = 1 at this step: the strict, zero-thickness test hits the floor)--> INVERSE
+//   INVERSE --(f = 0 at this step: the trainee left the transition zone)-----------> DIRECT
+// DIRECT evaluates the constraint with a zero-thickness zone (strict switch at heel strike:
+// no mattress), INVERSE with the zone of thickness `thickness` (smooth toe-off: no magnetic
+// shoes).
+#ifndef CT_WALK_H
+#define CT_WALK_H
+
+#include "ct/ct_coach.h"
+#include "ct/ct_correct.h"
+#include "ct/ct_loop.h"
+#include "ct/ct_secondary.h"
+#include "ct/ct_walker.h"
+
+typedef enum ct_walk_mode_ {
+  CT_WALK_COACH = 0,         // no correction: the trainee is the coach
+  CT_WALK_LOOP = 1,          // the Fig. 1a baseline: each frame's coach pose corrected by iterations
+  CT_WALK_NONE = 2,          // zero-thickness zone: strict switch (magnetic shoes)
+  CT_WALK_SYMMETRIC = 3,     // the zone at heel strike and at toe-off (mattress)
+  CT_WALK_DISSYMMETRIC = 4   // the paper's automaton
+} ct_walk_mode;
+
+// Name of a mode ("coach", "loop", "none", "symmetric", "dissymmetric"); NULL-terminated list.
+extern const char* const ct_walk_mode_names[];
+
+enum { CT_LEG_DIRECT = 0, CT_LEG_INVERSE = 1 };
+
+// ---------------------------------------------------------------- definition
+typedef struct ct_walk_def_ {
+  ct_walk_mode mode;            // default CT_WALK_DISSYMMETRIC
+  double thickness;             // transition-zone thickness, m (>= 0); default 0.02
+  double floor_z;               // TI: floor height, m; default 0
+  double tol;                   // constraint tolerance, m; default 1e-4
+  double dt_max;                // largest internal step, s; default 0.01
+  double dt_min;                // smallest internal step, s; default 1e-4
+  double shorten;               // factor applied to a rejected step, (0,1); default 0.5
+  double lengthen;              // factor applied after an accepted step, >= 1; default 1.5
+  ct_secondary_def secondary;   // gap saturation (rad/s)
+  ct_correct_def correct;       // pseudo-inverse damping
+  ct_loop_def loop;             // the baseline loop (mode CT_WALK_LOOP)
+} ct_walk_def;
+
+// Default definition.
+ct_walk_def ct_default_walk_def(void);
+
+// ---------------------------------------------------------------- diagnostics (data)
+typedef struct ct_walk_diag_ {
+  long steps;                 // accepted internal steps
+  long shortenings;           // rejected (shortened and redone) steps
+  long unresolved;            // steps accepted at dt_min although still violating
+  long kin_evals;             // forward-kinematics evaluations (coach and trainee)
+  long loop_iterations;       // baseline iterations (mode loop)
+  long loop_nonconverged;     // baseline frames that did not converge
+  long transitions[2][2];     // [leg][0: DIRECT->INVERSE, 1: INVERSE->DIRECT]
+  long singular_steps;        // steps whose chain Jacobian was damped or rank-deficient
+  long numeric_errors;        // steps where the solver reported a non-finite value
+} ct_walk_diag;
+
+// ---------------------------------------------------------------- per-leg state
+typedef struct ct_walk_leg_ {
+  ct_chain chain_ankle;       // hip (3) + knee + ankle (2)
+  ct_chain chain_toe;         // chain_ankle + toe
+  ct_site_axis point[4];      // the four points' heights (site z)
+  int state;                  // CT_LEG_DIRECT or CT_LEG_INVERSE
+  int active;                 // CT_POINT_* driving the last accepted step
+  double f;                   // transition value of the last accepted step
+  ct_transition tr;           // every transition variable of the last accepted step
+} ct_walk_leg;
+
+// ---------------------------------------------------------------- the run state
+typedef struct ct_walk_ {
+  ct_walk_def def;
+  const mjModel* m;
+  ct_walker_map map;
+  const ct_coach* coach;
+  mjData* coach_d;            // coach at the current time
+  mjData* trainee_d;          // accepted trainee state
+  mjData* cand_d;             // candidate state of a step
+  mjtNum *q_coach, *q_next, *gap, *inc, *dz, *qvel;   // (nq or nv)
+  ct_correct_ws cws;
+  ct_loop_ws lws;
+  double t;                   // time of the accepted state, s
+  double dt;                  // next step length, s
+  ct_walk_leg leg[2];
+  ct_walk_diag diag;
+} ct_walk;
+
+// Build the run state for model m (with the walker's names) driven by coach, and place the
+// trainee on the coach at t = 0 (corrected in the loop mode). err names what is wrong.
+ct_status ct_walk_init(ct_walk* w, const ct_walk_def* def, const mjModel* m,
+                       const ct_coach* coach, char* err, int err_sz);
+
+// Free the run state.
+void ct_walk_free(ct_walk* w);
+
+// Advance the trainee to time t_frame (> current time) with as many internal steps as the
+// verification needs; on return w->t == t_frame exactly and w->coach_d, w->trainee_d hold the
+// forward kinematics of the coach and the trainee at t_frame.
+ct_status ct_walk_advance(ct_walk* w, double t_frame);
+
+#endif

@@ -1,0 +1,45 @@
+// ct_constraint.c: scalar measures of a state and constraint rows built on them.
+#include "ct/ct_constraint.h"
+
+#include <math.h>
+
+// ---------------------------------------------------------------- measures
+
+// world coordinate `axis` of a site and its Jacobian row over every dof
+static void site_axis_fn(const void* ctx, const mjModel* m, const mjData* d, double* value,
+                         mjtNum* jac_full, mjtNum* scratch) {
+  const ct_site_axis* sa = (const ct_site_axis*)ctx;
+  *value = d->site_xpos[3 * sa->site + sa->axis];
+  if (jac_full) ct_site_jac_axis(m, d, sa->site, sa->axis, NULL, NULL, jac_full, scratch);
+}
+
+ct_measure ct_measure_site_axis(const ct_site_axis* sa) {
+  ct_measure me;
+  me.fn = site_axis_fn;
+  me.ctx = sa;
+  return me;
+}
+
+// ---------------------------------------------------------------- constraint rows
+
+void ct_con_eval(const ct_con* con, double xc, double xt, ct_transition* out) {
+  if (con->kind == CT_CON_EQ)
+    ct_eq_eval(&con->eq, xc, xt, out, NULL, NULL);
+  else
+    ct_ineq_eval(&con->ineq, xc, xt, out);
+}
+
+// trainee beyond the limit of one inequality by more than its tolerance
+static int ineq_violated(const ct_ineq_def* def, double xt) {
+  int side = def->side < 0 ? -1 : 1;
+  return side * (xt - def->ti) < -def->tol;
+}
+
+int ct_con_violated(const ct_con* con, double xt) {
+  ct_ineq_def lo, hi;
+  // a non-finite value never satisfies a constraint
+  if (!isfinite(xt)) return 1;
+  if (con->kind != CT_CON_EQ) return ineq_violated(&con->ineq, xt);
+  ct_eq_sides(&con->eq, &lo, &hi);
+  return ineq_violated(&lo, xt) || ineq_violated(&hi, xt);
+}

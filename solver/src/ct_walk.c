@@ -1,0 +1,336 @@
+#include "ct/ct_walk.h"
+
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+const char* const ct_walk_mode_names[] = {"coach", "loop", "none", "symmetric", "dissymmetric",
+                                          NULL};
+
+ct_walk_def ct_default_walk_def(void) {
+  ct_walk_def d;
+  d.mode = CT_WALK_DISSYMMETRIC;
+  d.thickness = 0.02;
+  d.floor_z = 0.0;
+  d.tol = 1e-4;
+  d.dt_max = 0.01;
+  d.dt_min = 1e-4;
+  d.shorten = 0.5;
+  d.lengthen = 1.5;
+  d.secondary = ct_default_secondary_def();
+  d.correct = ct_default_correct_def();
+  d.loop = ct_default_loop_def();
+  return d;
+}
+
+// ---------------------------------------------------------------- set-up
+
+static const char* const leg_joints[2][7] = {
+    {"r_hip_flex", "r_hip_abd", "r_hip_rot", "r_knee", "r_ankle_flex", "r_ankle_inv", "r_toe"},
+    {"l_hip_flex", "l_hip_abd", "l_hip_rot", "l_knee", "l_ankle_flex", "l_ankle_inv", "l_toe"}};
+
+void ct_walk_free(ct_walk* w) {
+  if (!w) return;
+  if (w->coach_d) mj_deleteData(w->coach_d);
+  if (w->trainee_d) mj_deleteData(w->trainee_d);
+  if (w->cand_d) mj_deleteData(w->cand_d);
+  free(w->q_coach);
+  free(w->q_next);
+  free(w->gap);
+  free(w->inc);
+  free(w->dz);
+  free(w->qvel);
+  ct_correct_ws_free(&w->cws);
+  ct_loop_ws_free(&w->lws);
+  memset(w, 0, sizeof(*w));
+}
+
+static ct_status check_def(const ct_walk_def* d, char* err, int err_sz) {
+  if ((int)d->mode < 0 || d->mode > CT_WALK_DISSYMMETRIC) {
+    snprintf(err, (size_t)err_sz, "walk: invalid mode %d", (int)d->mode);
+    return CT_ERR_RANGE;
+  }
+  if (!(d->thickness >= 0) || !isfinite(d->thickness) || !(d->tol >= 0) ||
+      !(d->dt_min > 0) || !(d->dt_max >= d->dt_min) || !(d->shorten > 0 && d->shorten < 1) ||
+      !(d->lengthen >= 1) || !isfinite(d->floor_z)) {
+    snprintf(err, (size_t)err_sz,
+             "walk: invalid definition (thickness >= 0, tol >= 0, 0 < dt_min <= dt_max, "
+             "0 < shorten < 1, lengthen >= 1)");
+    return CT_ERR_RANGE;
+  }
+  return CT_OK;
+}
+
+// the loop baseline on the current coach pose, written into the trainee
+static ct_status loop_frame(ct_walk* w);
+
+ct_status ct_walk_init(ct_walk* w, const ct_walk_def* def, const mjModel* m,
+                       const ct_coach* coach, char* err, int err_sz) {
+  ct_status s;
+  int nq, nv;
+  memset(w, 0, sizeof(*w));
+  if (!def || !m || !coach) return CT_ERR_ARG;
+  if ((s = check_def(def, err, err_sz)) != CT_OK) return s;
+  if ((s = ct_walker_map_init(&w->map, m, err, err_sz)) != CT_OK) return s;
+  w->def = *def;
+  w->m = m;
+  w->coach = coach;
+  nq = m->nq;
+  nv = m->nv;
+
+  // the two structures are two states of one model, plus a candidate for each step
+  w->coach_d = mj_makeData(m);
+  w->trainee_d = mj_makeData(m);
+  w->cand_d = mj_makeData(m);
+  w->q_coach = (mjtNum*)calloc((size_t)nq, sizeof(mjtNum));
+  w->q_next = (mjtNum*)calloc((size_t)nq, sizeof(mjtNum));
+  w->gap = (mjtNum*)calloc((size_t)nv, sizeof(mjtNum));
+  w->inc = (mjtNum*)calloc((size_t)nv, sizeof(mjtNum));
+  w->dz = (mjtNum*)calloc((size_t)nv, sizeof(mjtNum));
+  w->qvel = (mjtNum*)calloc((size_t)nv, sizeof(mjtNum));
+  if (!w->coach_d || !w->trainee_d || !w->cand_d || !w->q_coach || !w->q_next || !w->gap ||
+      !w->inc || !w->dz || !w->qvel || ct_correct_ws_init(&w->cws, nv) != CT_OK ||
+      ct_loop_ws_init(&w->lws, nv) != CT_OK) {
+    ct_walk_free(w);
+    snprintf(err, (size_t)err_sz, "walk: out of memory");
+    return CT_ERR_NOMEM;
+  }
+
+  // per leg: the two chains and the four points
+  for (int side = 0; side < 2; side++) {
+    ct_walk_leg* leg = &w->leg[side];
+    if ((s = ct_chain_from_joints(&leg->chain_ankle, m, leg_joints[side], 6, err, err_sz)) !=
+            CT_OK ||
+        (s = ct_chain_from_joints(&leg->chain_toe, m, leg_joints[side], 7, err, err_sz)) != CT_OK) {
+      ct_walk_free(w);
+      return s;
+    }
+    for (int k = 0; k < 4; k++) {
+      leg->point[k].site = w->map.site[side][k];
+      leg->point[k].axis = 2;
+    }
+    leg->state = CT_LEG_INVERSE;
+    leg->active = CT_POINT_HEEL;
+    leg->f = 0;
+  }
+
+  // the trainee starts on the coach
+  if ((s = ct_coach_sample(coach, 0.0, w->q_coach)) != CT_OK) {
+    snprintf(err, (size_t)err_sz, "walk: the coach failed at t = 0 (%s)", ct_strerror(s));
+    ct_walk_free(w);
+    return s;
+  }
+  mju_copy(w->coach_d->qpos, w->q_coach, nq);
+  mju_copy(w->trainee_d->qpos, w->q_coach, nq);
+  ct_kin_forward(m, w->coach_d);
+  ct_kin_forward(m, w->trainee_d);
+  w->diag.kin_evals += 2;
+  w->t = 0;
+  w->dt = def->dt_max;
+  if (def->mode == CT_WALK_LOOP) return loop_frame(w);
+  return CT_OK;
+}
+
+// ---------------------------------------------------------------- per-step pieces
+
+// height of a point of a leg in state d (after forward kinematics)
+static double point_z(const ct_walk* w, const mjData* d, int side, int k) {
+  return d->site_xpos[3 * w->map.site[side][k] + 2];
+}
+
+// the lowest of the four points of a leg
+static int lowest_point(const ct_walk* w, const mjData* d, int side) {
+  int best = 0;
+  for (int k = 1; k < 4; k++)
+    if (point_z(w, d, side, k) < point_z(w, d, side, best)) best = k;
+  return best;
+}
+
+// zone thickness a leg uses in its current state and the run's mode
+static double leg_thickness(const ct_walk* w, const ct_walk_leg* leg) {
+  switch (w->def.mode) {
+    case CT_WALK_NONE: return 0.0;
+    case CT_WALK_SYMMETRIC: return w->def.thickness;
+    case CT_WALK_DISSYMMETRIC: return leg->state == CT_LEG_INVERSE ? w->def.thickness : 0.0;
+    default: return 0.0;
+  }
+}
+
+// the floor constraint on one point of a leg
+static void floor_row(const ct_walk* w, const ct_walk_leg* leg, int point, double thickness,
+                      ct_con* row) {
+  row->kind = CT_CON_INEQ;
+  row->ineq = ct_default_ineq_def();
+  row->ineq.ti = w->def.floor_z;
+  row->ineq.thickness = thickness;
+  row->ineq.side = 1;
+  row->ineq.tol = w->def.tol;
+  row->eq = ct_default_eq_def();
+  row->measure = ct_measure_site_axis(&leg->point[point]);
+}
+
+// one attempt of a step of length h from the accepted state; fills cand_d and per-leg results
+static ct_status attempt(ct_walk* w, double h, int active[2], ct_transition tr[2],
+                         int* violated) {
+  const mjModel* m = w->m;
+  ct_status s;
+  ct_correct_diag cd;
+
+  // 1. the coach at t + h, and the secondary task
+  if ((s = ct_coach_sample(w->coach, w->t + h, w->q_next)) != CT_OK) return s;
+  mju_copy(w->coach_d->qpos, w->q_next, m->nq);
+  ct_kin_forward(m, w->coach_d);
+  w->diag.kin_evals++;
+  ct_qpos_diff(m, w->gap, w->trainee_d->qpos, w->q_coach);
+  ct_qpos_diff(m, w->inc, w->q_coach, w->q_next);
+  ct_secondary_task(&w->def.secondary, w->dz, w->gap, w->inc, m->nv, h);
+  mju_copy(w->qvel, w->dz, m->nv);
+
+  // 2-4. per leg: the lowest point drives the correction of its chain
+  for (int side = 0; side < 2; side++) {
+    ct_walk_leg* leg = &w->leg[side];
+    ct_con row;
+    int k = lowest_point(w, w->trainee_d, side);
+    const ct_chain* chain = (k == CT_POINT_HEEL || k == CT_POINT_FOOT_BASE) ? &leg->chain_ankle
+                                                                             : &leg->chain_toe;
+    floor_row(w, leg, k, leg_thickness(w, leg), &row);
+    s = ct_correct_chain(&w->cws, &w->def.correct, m, w->coach_d, w->trainee_d, chain, &row, 1,
+                         NULL, w->qvel, &cd);
+    if (s == CT_ERR_NUMERIC) {
+      w->diag.numeric_errors++;
+    } else if (s != CT_OK) {
+      return s;
+    }
+    if (cd.pinv.damped > 0 || cd.pinv.rank < 1) w->diag.singular_steps++;
+    active[side] = k;
+    tr[side] = cd.tr[0];
+  }
+
+  // the whole body integrated once
+  mju_copy(w->cand_d->qpos, w->trainee_d->qpos, m->nq);
+  ct_qpos_integrate(m, w->cand_d->qpos, w->qvel);
+  ct_kin_forward(m, w->cand_d);
+  w->diag.kin_evals++;
+
+  // 5. verification: a leg whose lowest point is still below the floor means f = 1 again
+  *violated = 0;
+  for (int side = 0; side < 2; side++) {
+    int k = lowest_point(w, w->cand_d, side);
+    if (point_z(w, w->cand_d, side, k) < w->def.floor_z - w->def.tol) *violated = 1;
+  }
+  return CT_OK;
+}
+
+// accept the candidate: swap states, advance the automata
+static void accept(ct_walk* w, double h, const int active[2], const ct_transition tr[2]) {
+  mjData* tmp = w->trainee_d;
+  w->trainee_d = w->cand_d;
+  w->cand_d = tmp;
+  mju_copy(w->q_coach, w->q_next, w->m->nq);
+  w->t += h;
+  w->diag.steps++;
+  for (int side = 0; side < 2; side++) {
+    ct_walk_leg* leg = &w->leg[side];
+    leg->active = active[side];
+    leg->tr = tr[side];
+    leg->f = tr[side].f;
+    if (w->def.mode != CT_WALK_DISSYMMETRIC) {
+      // without the automaton the state only reports whether the leg is under IK
+      leg->state = leg->f > 0 ? CT_LEG_INVERSE : CT_LEG_DIRECT;
+    } else if (leg->state == CT_LEG_DIRECT && leg->f >= 1.0) {
+      leg->state = CT_LEG_INVERSE;  // heel strike: strict switch
+      w->diag.transitions[side][0]++;
+    } else if (leg->state == CT_LEG_INVERSE && leg->f <= 0.0) {
+      leg->state = CT_LEG_DIRECT;   // toe-off completed through the zone
+      w->diag.transitions[side][1]++;
+    }
+  }
+}
+
+// the baseline: the coach pose at w->t corrected by the loop, per leg
+static ct_status loop_frame(ct_walk* w) {
+  const mjModel* m = w->m;
+  ct_loop_result res;
+  ct_status s = CT_OK;
+  mju_copy(w->trainee_d->qpos, w->q_coach, m->nq);
+  for (int side = 0; side < 2; side++) {
+    ct_walk_leg* leg = &w->leg[side];
+    ct_con rows[4];
+    ct_status ls;
+    for (int k = 0; k < 4; k++) floor_row(w, leg, k, 0.0, &rows[k]);
+    ls = ct_loop_correct(&w->lws, &w->def.loop, m, w->trainee_d, w->q_coach, &leg->chain_toe,
+                         rows, 4, &res);
+    w->diag.loop_iterations += res.iterations;
+    w->diag.kin_evals += res.kinematics_evals;
+    if (ls == CT_ERR_NOT_CONVERGED) {
+      w->diag.loop_nonconverged++;
+    } else if (ls != CT_OK) {
+      s = ls;
+    }
+    leg->active = lowest_point(w, w->trainee_d, side);
+    leg->f = res.iterations > 0 ? 1.0 : 0.0;
+    leg->state = res.iterations > 0 ? CT_LEG_INVERSE : CT_LEG_DIRECT;
+    memset(&leg->tr, 0, sizeof(leg->tr));
+    leg->tr.f = leg->f;
+  }
+  ct_kin_forward(m, w->trainee_d);
+  w->diag.kin_evals++;
+  return s;
+}
+
+// ---------------------------------------------------------------- advancing to a frame
+
+ct_status ct_walk_advance(ct_walk* w, double t_frame) {
+  const mjModel* m = w->m;
+  ct_status s;
+  if (!(t_frame > w->t)) return CT_ERR_ARG;
+
+  // coach and loop modes evaluate the coach at the frame time only
+  if (w->def.mode == CT_WALK_COACH || w->def.mode == CT_WALK_LOOP) {
+    if ((s = ct_coach_sample(w->coach, t_frame, w->q_coach)) != CT_OK) return s;
+    mju_copy(w->coach_d->qpos, w->q_coach, m->nq);
+    ct_kin_forward(m, w->coach_d);
+    w->diag.kin_evals++;
+    w->t = t_frame;
+    w->diag.steps++;
+    if (w->def.mode == CT_WALK_LOOP) return loop_frame(w);
+    mju_copy(w->trainee_d->qpos, w->q_coach, m->nq);
+    ct_kin_forward(m, w->trainee_d);
+    w->diag.kin_evals++;
+    for (int side = 0; side < 2; side++) {
+      w->leg[side].active = lowest_point(w, w->trainee_d, side);
+      w->leg[side].f = 0;
+      w->leg[side].state = CT_LEG_DIRECT;
+    }
+    return CT_OK;
+  }
+
+  // internal steps until the frame time, the last one cut to land on it exactly
+  while (w->t < t_frame) {
+    double h = w->dt;
+    int shortened = 0;
+    int active[2];
+    ct_transition tr[2];
+    int violated;
+    if (w->t + h >= t_frame - 1e-9) h = t_frame - w->t;
+    for (;;) {
+      if ((s = attempt(w, h, active, tr, &violated)) != CT_OK) return s;
+      if (!violated) break;
+      if (h <= w->def.dt_min) {
+        w->diag.unresolved++;
+        break;
+      }
+      // redo both legs with a shorter step
+      h = fmax(h * w->def.shorten, w->def.dt_min);
+      w->diag.shortenings++;
+      shortened = 1;
+    }
+    accept(w, h, active, tr);
+    if (t_frame - w->t < 1e-9) w->t = t_frame;  // frame time synchronisation
+    w->dt = fmin((shortened ? h : w->dt) * w->def.lengthen, w->def.dt_max);
+  }
+
+  // coach_d holds the coach at the last step's time, which is t_frame
+  return CT_OK;
+}
