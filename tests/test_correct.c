@@ -268,6 +268,51 @@ static void test_equality(fixture* fx) {
   CT_CHECK_NEAR(height_after(fx, qvel, fx->heel), 0.1, C2 * 0.01 * 0.01);
 }
 
+// the free root joins the chain (body path from the world): the correction is shared by the
+// root and the leg, and the constraint still holds to first order
+static void test_root_in_chain(fixture* fx) {
+  ct_chain whole;
+  char err[200];
+  mjtNum qvel[16];
+  ct_correct_diag diag;
+  int foot = mj_name2id(fx->m, mjOBJ_BODY, "foot");
+  CT_CHECK(ct_chain_from_bodies(&whole, fx->m, 0, foot, err, sizeof(err)) == CT_OK);
+  CT_CHECK(whole.ndof == 9);
+  pose(fx, fx->coach, CP_HIP, CP_KNEE, CP_ANKLE, fx->heel, -0.03);
+  pose(fx, fx->trainee, TP_HIP, TP_KNEE, TP_ANKLE, fx->heel, -0.01);
+  memset(qvel, 0, sizeof(qvel));
+  CT_CHECK(ct_correct_chain(&fx->ws, &fx->def, fx->m, fx->coach, fx->trainee, &whole,
+                            &fx->floor_heel, 1, NULL, qvel, &diag) == CT_OK);
+  CT_CHECK(diag.f[0] == 1.0 && diag.dx_eff[0] == diag.tr[0].dx);
+  CT_CHECK(qvel[2] > 0.0);   // the root's vertical translation takes part (J = 1)
+  CT_CHECK(fabs(height_after(fx, qvel, fx->heel)) < C2 * 0.01 * 0.01);
+}
+
+// a measure plugged in by the caller, here one that fails (non-finite value)
+static void nan_fn(const void* ctx, const mjModel* m, const mjData* d, double* value,
+                   mjtNum* jac_full, mjtNum* scratch) {
+  int k;
+  (void)ctx;
+  (void)d;
+  (void)scratch;
+  *value = NAN;
+  if (jac_full)
+    for (k = 0; k < m->nv; k++) jac_full[k] = 0.0;
+}
+
+// a non-finite row is CT_ERR_NUMERIC and the chain keeps dz
+static void test_numeric(fixture* fx) {
+  ct_con row = fx->floor_heel;
+  mjtNum qvel[16];
+  int k;
+  row.measure.fn = nan_fn;
+  row.measure.ctx = NULL;
+  for (k = 0; k < fx->m->nv; k++) qvel[k] = 0.01 * k;
+  CT_CHECK(ct_correct_chain(&fx->ws, &fx->def, fx->m, fx->coach, fx->trainee, &fx->leg, &row, 1,
+                            NULL, qvel, NULL) == CT_ERR_NUMERIC);
+  for (k = 0; k < fx->m->nv; k++) CT_CHECK(qvel[k] == 0.01 * k);
+}
+
 // argument and size errors leave qvel alone
 static void test_errors(fixture* fx) {
   ct_con rows[CT_CORRECT_MAX_ROWS + 1];
@@ -307,6 +352,8 @@ int main(void) {
   test_root_motion(&fx);
   test_override(&fx);
   test_equality(&fx);
+  test_root_in_chain(&fx);
+  test_numeric(&fx);
   test_errors(&fx);
   fixture_free(&fx);
   return ct_test_finish("test_correct");

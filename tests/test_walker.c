@@ -245,6 +245,13 @@ static void test_standing(void) {
   // 3 cm up: still reported (within the 5 cm margin) at dist +0.03
   pose_fk(&w, &zero, w.dims.standing_pelvis_z + 0.03);
   CT_CHECK(check_contacts(&w, 0.03, 1e-9) == 4);
+  // ... but in the gap: excluded from the constraints (includemargin = margin - gap = 0)
+  mj_fwdPosition(w.m, w.d);
+  CT_CHECK(w.d->ncon == 16 && w.d->nefc == 0);
+  for (int i = 0; i < w.d->ncon; i++) {
+    CT_CHECK(w.d->contact[i].exclude == 1);
+    CT_CHECK_NEAR(w.d->contact[i].includemargin, 0.0, 1e-12);
+  }
   // 6 cm up: beyond the margin, none
   pose_fk(&w, &zero, w.dims.standing_pelvis_z + 0.06);
   CT_CHECK(check_contacts(&w, 0.06, 1e-9) == 0);

@@ -1,6 +1,5 @@
 // ct run: one experiment run from a JSON run config into an output directory.
 #include <stdio.h>
-#include <stdlib.h>
 #include <string.h>
 
 #include "cli.h"
@@ -26,6 +25,13 @@ static void usage(FILE* out) {
           "and the JSON path), 2 usage error\n");
 }
 
+// print a usage error (msg may be NULL when already printed); returns 2
+static int usage_error(const char* msg) {
+  if (msg) fprintf(stderr, "ct run: %s\n", msg);
+  fprintf(stderr, "(ct run --help for the options)\n");
+  return 2;
+}
+
 int ct_cli_run(int argc, char** argv) {
   const char* config_path = NULL;
   const char* outdir = NULL;
@@ -42,31 +48,26 @@ int ct_cli_run(int argc, char** argv) {
       usage(stdout);
       return 0;
     } else if (!strcmp(a, "-o") || !strcmp(a, "--out")) {
-      if (i + 1 >= argc) {
-        fprintf(stderr, "ct run: %s needs a directory\n", a);
-        usage(stderr);
-        return 2;
-      }
+      if (i + 1 >= argc) return usage_error("-o needs a directory");
       outdir = argv[++i];
+    } else if (!strncmp(a, "--out=", 6)) {
+      outdir = a + 6;
+    } else if (!strncmp(a, "-o", 2) && a[2]) {
+      outdir = a + 2;
     } else if (!strcmp(a, "-q") || !strcmp(a, "--quiet")) {
       quiet = 1;
     } else if (a[0] == '-' && a[1]) {
       fprintf(stderr, "ct run: unknown option '%s'\n", a);
-      usage(stderr);
-      return 2;
+      return usage_error(NULL);
     } else if (config_path) {
       fprintf(stderr, "ct run: more than one config ('%s', '%s')\n", config_path, a);
-      usage(stderr);
-      return 2;
+      return usage_error(NULL);
     } else {
       config_path = a;
     }
   }
-  if (!config_path || !outdir || !outdir[0]) {
-    fprintf(stderr, "ct run: %s\n", !config_path ? "no CONFIG given" : "no output directory (-o DIR)");
-    usage(stderr);
-    return 2;
-  }
+  if (!config_path) return usage_error("no CONFIG given");
+  if (!outdir || !outdir[0]) return usage_error("no output directory (-o DIR)");
 
   // read, check everything, then run
   config = ct_json_load(config_path, NULL, err, (int)sizeof(err));

@@ -106,6 +106,35 @@ static void on_progress(const ct_sweep_event* ev, void* user) {
 }
 
 // ---------------------------------------------------------------- the command
+// print a usage error (msg may be NULL when already printed); returns 2
+static int usage_error(const char* msg) {
+  if (msg) fprintf(stderr, "ct sweep: %s\n", msg);
+  fprintf(stderr, "(ct sweep --help for the options)\n");
+  return 2;
+}
+
+// argv[*i] is the option short/long: "-o DIR", "-oDIR", "--out DIR", "--out=DIR". Returns 1
+// when it is (*value: the value, NULL when missing; *i moved past it), 0 when not.
+static int option_value(int argc, char** argv, int* i, const char* shrt, const char* lng,
+                        const char** value) {
+  const char* a = argv[*i];
+  size_t ns = strlen(shrt), nl = strlen(lng);
+  *value = NULL;
+  if (!strcmp(a, shrt) || !strcmp(a, lng)) {
+    if (*i + 1 < argc) *value = argv[++*i];
+    return 1;
+  }
+  if (!strncmp(a, shrt, ns) && a[ns]) {
+    *value = a + ns;
+    return 1;
+  }
+  if (!strncmp(a, lng, nl) && a[nl] == '=') {
+    *value = a + nl + 1;
+    return 1;
+  }
+  return 0;
+}
+
 // a whole positive integer
 static int parse_jobs(const char* s, int* out) {
   char* end;
@@ -131,44 +160,32 @@ int ct_cli_sweep(int argc, char** argv) {
   // arguments
   for (int i = 1; i < argc; i++) {
     const char* a = argv[i];
+    const char* v = NULL;
     if (!strcmp(a, "-h") || !strcmp(a, "--help")) {
       usage(stdout);
       return 0;
-    } else if (!strcmp(a, "-o") || !strcmp(a, "--out") || !strcmp(a, "-j") ||
-               !strcmp(a, "--jobs")) {
-      if (i + 1 >= argc) {
-        fprintf(stderr, "ct sweep: %s needs a value\n", a);
-        usage(stderr);
-        return 2;
-      }
-      if (a[1] == 'o' || a[2] == 'o') {
-        outdir = argv[++i];
-      } else if (!parse_jobs(argv[++i], &opts.jobs)) {
-        fprintf(stderr, "ct sweep: %s: '%s' is not a number of workers (1 to 4096)\n", a, argv[i]);
-        return 2;
-      }
+    } else if (option_value(argc, argv, &i, "-o", "--out", &v)) {
+      if (!v) return usage_error("-o needs a directory");
+      outdir = v;
+    } else if (option_value(argc, argv, &i, "-j", "--jobs", &v)) {
+      if (!v || !parse_jobs(v, &opts.jobs))
+        return usage_error("-j needs a number of workers from 1 to 4096");
     } else if (!strcmp(a, "-q") || !strcmp(a, "--quiet")) {
       quiet = 1;
     } else if (!strcmp(a, "-n") || !strcmp(a, "--dry-run")) {
       dry = 1;
     } else if (a[0] == '-' && a[1]) {
       fprintf(stderr, "ct sweep: unknown option '%s'\n", a);
-      usage(stderr);
-      return 2;
+      return usage_error(NULL);
     } else if (config_path) {
       fprintf(stderr, "ct sweep: more than one config ('%s', '%s')\n", config_path, a);
-      usage(stderr);
-      return 2;
+      return usage_error(NULL);
     } else {
       config_path = a;
     }
   }
-  if (!config_path || (!dry && (!outdir || !outdir[0]))) {
-    fprintf(stderr, "ct sweep: %s\n",
-            !config_path ? "no CONFIG given" : "no output directory (-o DIR)");
-    usage(stderr);
-    return 2;
-  }
+  if (!config_path) return usage_error("no CONFIG given");
+  if (!dry && (!outdir || !outdir[0])) return usage_error("no output directory (-o DIR)");
 
   // read and check every run before anything is written
   if (ct_sweep_load(&sw, config_path, err, (int)sizeof(err)) != CT_OK ||

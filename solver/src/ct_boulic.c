@@ -99,7 +99,7 @@ ct_status ct_boulic_check(const ct_boulic_def* def, char* err, int err_sz) {
 // ---------------------------------------------------------------- curves
 
 // periodic curve of n control points (phase, degrees), stored in radians
-static ct_status boulic_curve(ctu_pchip* p, const double pts[][2], int n, const char* name,
+static ct_status boulic_curve(ctu_pchip* p, double pts[][2], int n, const char* name,
                               char* err, int err_sz) {
   double x[8], y[8];
   ct_status st;
@@ -276,10 +276,13 @@ ct_status ct_boulic_init(ct_boulic* s, const ct_boulic_def* def, char* err, int 
   // control-point curves and the blend weight of the hip
   if ((st = boulic_curves(s, err, err_sz)) != CT_OK) return st;
   s->hip_w = 1.0;
-  if (s->gclass == CT_BOULIC_CLASS_C && def->hip_blend > 0.0) s->hip_w = fmin(1.0, s->u / def->hip_blend);
+  if (s->gclass == CT_BOULIC_CLASS_C && def->hip_blend > 0.0) {
+    s->hip_w = fmin(1.0, s->u / def->hip_blend);
+  }
 
   // centres of the personification gains
-  s->hip_ref = s->hip_w * boulic_curve_mean(&s->hip) + (1.0 - s->hip_w) * boulic_curve_mean(&s->hip_b);
+  s->hip_ref =
+      s->hip_w * boulic_curve_mean(&s->hip) + (1.0 - s->hip_w) * boulic_curve_mean(&s->hip_b);
   s->knee_ref = boulic_curve_min(&s->knee);
   s->ankle_ref = boulic_curve_mean(&s->ankle);
   return CT_OK;
@@ -336,7 +339,8 @@ static void boulic_eval(const ct_boulic* s, double cycles, double x, ct_gait_pos
     double hip = s->hip_w * ctu_pchip_eval(&s->hip, p);
     if (s->hip_w < 1.0) hip += (1.0 - s->hip_w) * ctu_pchip_eval(&s->hip_b, p);
     out->hip_flex[k] = s->hip_ref + s->def.hip_gain * (hip - s->hip_ref);
-    out->knee_flex[k] = s->knee_ref + s->def.knee_gain * (ctu_pchip_eval(&s->knee, p) - s->knee_ref);
+    out->knee_flex[k] =
+        s->knee_ref + s->def.knee_gain * (ctu_pchip_eval(&s->knee, p) - s->knee_ref);
     out->ankle_flex[k] =
         s->ankle_ref + s->def.ankle_gain * (ctu_pchip_eval(&s->ankle, p) - s->ankle_ref);
     out->hip_rot[k] = s->foot_opening;   // external rotation opens the foot

@@ -64,7 +64,9 @@ ct_status ctu_pchip_init(ctu_pchip* p, const double* x, const double* y, int n) 
   }
 
   // interior knots, then the two ends
-  for (int i = 1; i < n - 1; i++) p->s[i] = pchip_interior_slope(h[i - 1], h[i], del[i - 1], del[i]);
+  for (int i = 1; i < n - 1; i++) {
+    p->s[i] = pchip_interior_slope(h[i - 1], h[i], del[i - 1], del[i]);
+  }
   p->s[0] = pchip_end_slope(h[0], h[1], del[0], del[1]);
   p->s[n - 1] = pchip_end_slope(h[n - 2], h[n - 3], del[n - 2], del[n - 3]);
   return CT_OK;

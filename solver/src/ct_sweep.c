@@ -46,18 +46,24 @@ cJSON* ct_json_load(const char* path, char** text, char* err, int err_sz) {
   }
   json = cJSON_ParseWithOpts(buf, &end, 1);
   if (!json) {
-    int line, col;
-    char near[24];
-    int n = 0;
+    int line, col, n = 0;
+    char near[40];
+    const char* from;
     if (!end || end < buf || end > buf + len) end = buf + len;
     line_col(buf, end, &line, &col);
-    // a short printable excerpt at the error position
-    for (const char* p = end; *p && n < (int)sizeof(near) - 1 && *p != '\n' && *p != '\r'; p++)
+    // a short printable excerpt around the error position, within its line
+    from = end;
+    while (from > buf && end - from < 16 && from[-1] != '\n' && from[-1] != '\r') from--;
+    for (const char* p = from; *p && n < (int)sizeof(near) - 1 && *p != '\n' && *p != '\r'; p++)
       near[n++] = (*p >= 32 && *p < 127) ? *p : '?';
     near[n] = 0;
-    if (n == 0 && (size_t)(end - buf) >= len)
+    if ((size_t)(end - buf) >= len && n == 0)
       snprintf(err, (size_t)err_sz, "%s: line %d, column %d: invalid JSON (unexpected end of file)",
                path, line, col);
+    else if ((size_t)(end - buf) >= len)
+      snprintf(err, (size_t)err_sz,
+               "%s: line %d, column %d: invalid JSON (unexpected end of file after '%s')", path,
+               line, col, near);
     else
       snprintf(err, (size_t)err_sz, "%s: line %d, column %d: invalid JSON near '%s'", path, line,
                col, near);
@@ -395,26 +401,53 @@ static void sweep_error(const ct_sweep* sw, int i, const char* msg, char* err, i
   // rel: the path without "$" and its first dot ("coach.speed", "" for the root)
   snprintf(rel, sizeof(rel), "%.*s", (int)(sep - path) - 1, path + 1);
   if (rel[0] == '.') memmove(rel, rel + 1, strlen(rel));
-  for (int k = 0; k < sw->nkeys && rel[0]; k++) {
+  // inside the value of a sweep key: that value is at fault
+  for (int k = 0; k < sw->nkeys; k++) {
     const char* key = sw->key[k];
-    size_t kl = strlen(key), rl = strlen(rel);
-    int j = ct_sweep_value_index(sw, i, k);
-    if (!strncmp(rel, key, kl) && (rel[kl] == 0 || rel[kl] == '.' || rel[kl] == '[')) {
-      // the value of the list, or something inside it; an unknown key is the key's fault
+    size_t kl = strlen(key);
+    if (rel[0] && !strncmp(rel, key, kl) && (rel[kl] == 0 || rel[kl] == '.' || rel[kl] == '[')) {
+      // an unknown key is the key's fault, not the value's
       if (rel[kl] == 0 && !strcmp(text, "unknown key"))
         snprintf(err, (size_t)err_sz, "%s: $.sweep.%s: unknown key", sw->source, key);
       else
-        snprintf(err, (size_t)err_sz, "%s: $.sweep.%s[%d]%s: %s (run %s)", sw->source, key, j,
-                 rel + kl, text, id);
-      return;
-    }
-    if (rl < kl && !strncmp(rel, key, rl) && key[rl] == '.' && !base_has(sw, rel)) {
-      // an object the sweep key created
-      snprintf(err, (size_t)err_sz, "%s: $.sweep.%s: %s (at $.%s)", sw->source, key, text, rel);
+        snprintf(err, (size_t)err_sz, "%s: $.sweep.%s[%d]%s: %s (run %s)", sw->source, key,
+                 ct_sweep_value_index(sw, i, k), rel + kl, text, id);
       return;
     }
   }
-  snprintf(err, (size_t)err_sz, "%s: $.base%s%s: %s", sw->source, rel[0] ? "." : "", rel, text);
+  // an object holding swept values (the root included): name them all
+  {
+    char with[768] = "";
+    int nunder = 0, first = -1, inbase = rel[0] == 0 || base_has(sw, rel);
+    size_t rl = strlen(rel);
+    for (int k = 0; k < sw->nkeys; k++) {
+      const char* key = sw->key[k];
+      size_t n = strlen(with);
+      if (rl && (strncmp(rel, key, rl) || key[rl] != '.')) continue;
+      if (first < 0) first = k;
+      nunder++;
+      snprintf(with + n, sizeof(with) - n, "%s$.sweep.%s[%d]", n ? ", " : "", key,
+               ct_sweep_value_index(sw, i, k));
+    }
+    if (nunder > 0 && !inbase && !strcmp(text, "unknown key")) {
+      // an object only the sweep creates, unknown to the experiment
+      snprintf(err, (size_t)err_sz, "%s: $.sweep.%s: unknown key (at $.%s)", sw->source,
+               sw->key[first], rel);
+    } else if (nunder == 1 && !inbase) {
+      snprintf(err, (size_t)err_sz, "%s: $.sweep.%s[%d]: %s (at $.%s, run %s)", sw->source,
+               sw->key[first], ct_sweep_value_index(sw, i, first), text, rel, id);
+    } else if (nunder > 1 && !inbase) {
+      snprintf(err, (size_t)err_sz, "%s: $.sweep.%s[%d]: %s (at $.%s with %s, run %s)",
+               sw->source, sw->key[first], ct_sweep_value_index(sw, i, first), text, rel, with,
+               id);
+    } else if (nunder > 0) {
+      snprintf(err, (size_t)err_sz, "%s: $.base%s%s: %s (with %s in run %s)", sw->source,
+               rel[0] ? "." : "", rel, text, with, id);
+    } else {
+      snprintf(err, (size_t)err_sz, "%s: $.base%s%s: %s", sw->source, rel[0] ? "." : "", rel,
+               text);
+    }
+  }
 }
 
 ct_status ct_sweep_validate(const ct_sweep* sw, char* err, int err_sz) {

@@ -64,6 +64,8 @@ static ct_status check_def(const ct_walk_def* d, char* err, int err_sz) {
 
 // the loop baseline on the current coach pose, written into the trainee
 static ct_status loop_frame(ct_walk* w);
+static double point_z(const ct_walk* w, const mjData* d, int side, int k);
+static int lowest_point(const ct_walk* w, const mjData* d, int side);
 
 ct_status ct_walk_init(ct_walk* w, const ct_walk_def* def, const mjModel* m,
                        const ct_coach* coach, char* err, int err_sz) {
@@ -128,7 +130,18 @@ ct_status ct_walk_init(ct_walk* w, const ct_walk_def* def, const mjModel* m,
   w->diag.kin_evals += 2;
   w->t = 0;
   w->dt = def->dt_max;
-  if (def->mode == CT_WALK_LOOP) return loop_frame(w);
+  if (def->mode == CT_WALK_COACH) return CT_OK;
+  // every corrected mode starts from the coach's first pose made valid by the strict loop,
+  // with each leg's automaton in contact (INVERSE) when a point lies on the floor
+  if ((s = loop_frame(w)) != CT_OK) return s;
+  if (def->mode != CT_WALK_LOOP)
+    for (int side = 0; side < 2; side++) {
+      ct_walk_leg* leg = &w->leg[side];
+      double z = point_z(w, w->trainee_d, side, lowest_point(w, w->trainee_d, side));
+      leg->state = z <= def->floor_z + 10 * def->tol ? CT_LEG_INVERSE : CT_LEG_DIRECT;
+      leg->f = leg->state == CT_LEG_INVERSE ? 1.0 : 0.0;
+      leg->tr.f = leg->f;
+    }
   return CT_OK;
 }
 

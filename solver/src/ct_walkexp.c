@@ -418,8 +418,14 @@ ct_status ct_walkexp_run(const ct_walkexp_def* def, const char* outdir, int quie
     goto end;
   }
   if (def->trajectory) {
-    snprintf(traj_path, sizeof(traj_path), "%s/trajectory.csv", outdir);
-    snprintf(traj_tmp, sizeof(traj_tmp), "%s.tmp.%ld", traj_path, (long)getpid());
+    if (snprintf(traj_path, sizeof(traj_path), "%s/trajectory.csv", outdir) >=
+            (int)sizeof(traj_path) - 32 ||
+        snprintf(traj_tmp, sizeof(traj_tmp), "%s.tmp.%ld", traj_path, (long)getpid()) >=
+            (int)sizeof(traj_tmp)) {
+      snprintf(err, (size_t)err_sz, "%s: output directory name too long", outdir);
+      s = CT_ERR_IO;
+      goto end;
+    }
     if ((s = ct_mkdir_p(outdir, err, err_sz)) != CT_OK) goto end;
     if (!(traj = fopen(traj_tmp, "w"))) {
       snprintf(err, (size_t)err_sz, "%s: cannot write", traj_path);

@@ -57,7 +57,8 @@ void ct_loop_ws_free(ct_loop_ws* ws);
 // - secondary task: dz = gain * ct_qpos_diff(q -> qpos_coach) on the chain's dofs; the dofs
 //   outside the chain do not move.
 // - errors: CT_ERR_ARG, CT_ERR_SIZE (nrows > CT_LOOP_MAX_ROWS, chain too long, nv mismatch),
-//   CT_ERR_NUMERIC (non-finite row value), or the status of ct_solve.
+//   CT_ERR_NUMERIC (non-finite row value), or the status of ct_solve when it fails (an SVD
+//   that does not converge is also CT_ERR_NOT_CONVERGED: res.iterations < max_iter then).
 ct_status ct_loop_correct(ct_loop_ws* ws, const ct_loop_def* def, const mjModel* m, mjData* d,
                           const mjtNum* qpos_coach, const ct_chain* chain, const ct_con* rows,
                           int nrows, ct_loop_result* res);
