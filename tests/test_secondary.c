@@ -49,12 +49,14 @@ static void test_saturated(void) {
   CT_CHECK_NEAR(s, 2.0 / 3.0, 1e-15);
   CT_CHECK_NEAR(dz[1], -0.1, 1e-15);
   CT_CHECK_NEAR(dz[0], 0.1 / 3.0, 1e-15);
-  // the bound holds for awkward values too
+  // the bound holds exactly even where (limit / amax) * amax rounds above limit
   {
-    double g2[3] = {0.7, -0.7 * (1.0 + 1e-15), 0.3};
+    double g2[2] = {0.60719904960468363, -0.1};
     d = ct_default_secondary_def();
-    s = ct_secondary_task(&d, dz, g2, NULL, 3, 1.0 / 3.0);
-    CT_CHECK(fabs(dz[0]) <= 1.0 / 3.0 && fabs(dz[1]) <= 1.0 / 3.0);
+    d.gap_rate = 0.087821083328603333;
+    CT_CHECK((d.gap_rate / g2[0]) * g2[0] > d.gap_rate);  // the awkward case
+    s = ct_secondary_task(&d, dz, g2, NULL, 2, 1.0);
+    CT_CHECK(fabs(dz[0]) <= d.gap_rate);
     CT_CHECK(s < 1.0);
   }
 }

@@ -95,7 +95,7 @@ ct_status ct_loop_correct(ct_loop_ws* ws, const ct_loop_def* def, const mjModel*
                           int nrows, ct_loop_result* res) {
   ct_status st;
   double xt, beyond;
-  int i, k, nv, n, holds;
+  int i, k, nv, n, holds, active;
 
   if (!ws || !def || !m || !d || !qpos_coach || !chain || !res || nrows < 0 ||
       (nrows > 0 && !rows) || def->max_iter < 0 || !(def->max_step > 0.0))
@@ -127,11 +127,15 @@ ct_status ct_loop_correct(ct_loop_ws* ws, const ct_loop_def* def, const mjModel*
     }
     if (res->iterations >= def->max_iter || n == 0) return CT_ERR_NOT_CONVERGED;
 
-    // main task: the limit, approached by at most max_step per iteration
+    // main task: the violated rows only (the active set; a row that holds is left free),
+    // each approached by at most max_step per iteration
+    active = 0;
     for (i = 0; i < nrows; i++) {
-      if (ws->dx[i] > def->max_step) ws->dx[i] = def->max_step;
-      if (ws->dx[i] < -def->max_step) ws->dx[i] = -def->max_step;
-      for (k = 0; k < n; k++) ws->J[i * n + k] = ws->jfull[i * nv + chain->dof[k]];
+      if (ws->f[i] <= 0.0) continue;
+      ws->dx[active] = fmax(-def->max_step, fmin(def->max_step, ws->dx[i]));
+      ws->f[active] = 1.0;
+      for (k = 0; k < n; k++) ws->J[active * n + k] = ws->jfull[i * nv + chain->dof[k]];
+      active++;
     }
 
     // secondary task: configuration tracking of the coach only (no coach kinematics)
@@ -139,7 +143,7 @@ ct_status ct_loop_correct(ct_loop_ws* ws, const ct_loop_def* def, const mjModel*
     for (k = 0; k < n; k++) ws->dz[k] = def->gain * ws->gap[chain->dof[k]];
 
     // solve and move the chain's dofs
-    st = ct_solve(&ws->solve, &def->pinv, ws->dth, ws->J, ws->dx, ws->f, ws->dz, nrows, n,
+    st = ct_solve(&ws->solve, &def->pinv, ws->dth, ws->J, ws->dx, ws->f, ws->dz, active, n,
                   NULL);
     if (st != CT_OK) return st;
     memset(ws->qvel, 0, sizeof(mjtNum) * (size_t)nv);

@@ -52,8 +52,9 @@ void ct_loop_ws_free(ct_loop_ws* ws);
 //   (!ct_con_violated) or max_iter iterations have run; else one update of the chain's dofs.
 //   So kinematics_evals = iterations + 1 and d is forward-consistent on return.
 // - strict row: a violated row has f = 1 and dx = TI - xt (an equality: the TI of the violated
-//   side of its band), clamped to [-max_step, max_step] row by row; a row that holds has
-//   f = 0 (it follows the secondary task).
+//   side of its band), clamped to [-max_step, max_step] row by row; a row that holds is
+//   left out of the main task (active set: only the violated rows are solved), so that a
+//   satisfied point is not pinned to the secondary task.
 // - secondary task: dz = gain * ct_qpos_diff(q -> qpos_coach) on the chain's dofs; the dofs
 //   outside the chain do not move.
 // - errors: CT_ERR_ARG, CT_ERR_SIZE (nrows > CT_LOOP_MAX_ROWS, chain too long, nv mismatch),
