@@ -92,12 +92,23 @@ int ct_walkexp_read(ct_cfg* c, ct_cfg_obj* root, ct_walkexp_def* def) {
   def->boulic.ankle_gain = def->gaitdata.ankle_gain = ankle;
   def->boulic.height = def->walker.height;
   def->gaitdata.leg_length = 0.491 * def->walker.height;
-  if (!c->failed && def->source == CT_COACH_BOULIC &&
-      ct_boulic_check(&def->boulic, err, (int)sizeof(err)) != CT_OK)
-    ct_cfg_error(c, "$.coach", "%s", err);
-  if (!c->failed && def->source == CT_COACH_GAITDATA &&
-      ct_gaitdata_check(&def->gaitdata, err, (int)sizeof(err)) != CT_OK)
-    ct_cfg_error(c, "$.coach", "%s", err);
+  if (!c->failed && ((def->source == CT_COACH_BOULIC &&
+                       ct_boulic_check(&def->boulic, err, (int)sizeof(err)) != CT_OK) ||
+                      (def->source == CT_COACH_GAITDATA &&
+                       ct_gaitdata_check(&def->gaitdata, err, (int)sizeof(err)) != CT_OK))) {
+    // the coach's own check names its field: report it at that key
+    static const char* const keys[] = {"speed", "step_gain", "hip_gain", "knee_gain",
+                                       "ankle_gain", NULL};
+    const char* path = "$.coach";
+    char buf[64];
+    for (int i = 0; keys[i]; i++)
+      if (strstr(err, keys[i])) {
+        snprintf(buf, sizeof(buf), "$.coach.%s", keys[i]);
+        path = buf;
+        break;
+      }
+    ct_cfg_error(c, path, "%s", err);
+  }
 
   // the correction
   ct_cfg_object(c, root, "correction", &corr);
