@@ -254,6 +254,11 @@ static void run_kdl_jac(bench* b, long iters, int arg) {
   b->bad |= ctb_kdl_jacobian_loop(b->kdl6, iters) < 0;
 }
 
+static void run_kdl_fk(bench* b, long iters, int arg) {
+  (void)arg;
+  b->bad |= ctb_kdl_fk_loop(b->kdl6, iters) < 0;
+}
+
 static void run_kdl_six(bench* b, long iters, int arg) {
   (void)arg;
   b->bad |= ctb_kdl_solve_loop(b->kdl6, iters) < 0;
@@ -283,7 +288,7 @@ enum {
   C_SIX_STEP_J, C_SIX_STEP_L, C_SIX_FULL_J, C_SIX_FULL_L,
   C_DGESVD, C_DGESVD_N,
 #ifdef CT_HAVE_KDL
-  C_KDL_JAC, C_KDL_SIX, C_KDL_SCALAR,
+  C_KDL_JAC, C_KDL_FK, C_KDL_SIX, C_KDL_SCALAR,
 #endif
   C_COUNT
 };
@@ -315,6 +320,8 @@ static bench_case g_cases[C_COUNT] = {
 #ifdef CT_HAVE_KDL
     {"kdl_jac", "KDL ChainJntToJacSolver::JntToJac alone", run_kdl_jac, 0, 0, {0}, {0}, 0, 0, 0,
      0},
+    {"kdl_fk", "KDL ChainFkSolverPos_recursive::JntToCart alone (the tip position)", run_kdl_fk,
+     0, 0, {0}, {0}, 0, 0, 0, 0},
     {"kdl_six", "KDL pinv_nso CartToJnt, 6-D twist (its own Jacobian inside)", run_kdl_six, 0, 0,
      {0}, {0}, 0, 0, 0, 0},
     {"kdl_scalar", "KDL pinv_nso CartToJnt, twist with only vz != 0 (no 1-row API)",
@@ -520,6 +527,16 @@ static int check_kdl(bench* b, char* err, int err_sz) {
   printf("check: KDL Jacobian vs MuJoCo site Jacobian (6 x 7): max |diff| = %.3g (tol %g): %s\n",
          e, JAC_TOL, ok ? "ok" : "FAIL");
   fails += !ok;
+  {
+    double pk[3], pm[3];
+    ct_site_pos(b->m, b->d, b->site, pm);
+    ok = ctb_kdl_tip_position(b->kdl6, LEG_POSE, pk) == 0;
+    e = ok ? max_abs_diff(pk, pm, 3) : HUGE_VAL;
+    ok = ok && e <= JAC_TOL;
+    printf("check: KDL tip vs MuJoCo site position (%.4f %.4f %.4f m): max |diff| = %.3g m: %s\n",
+           pm[0], pm[1], pm[2], e, ok ? "ok" : "FAIL");
+    fails += !ok;
+  }
 
   // the null-space task: with unit weights, pinv_nso's secondary velocity is
   // alpha (opt_pos - q), so opt_pos = q + dz / alpha makes it our dz
@@ -702,6 +719,12 @@ int main(int argc, char** argv) {
            "%.2f x six_step_jacobi, %.2f x six_step_lapack\n",
            solve, solve / g_cases[C_SCALAR_STEP].med, solve / g_cases[C_SIX_STEP_J].med,
            solve / g_cases[C_SIX_STEP_L].med);
+    // a correction cycle needs the tip position (for dx) too: ours has it from mj_kinematics
+    printf("info  with KDL's forward kinematics for dx: (kdl_fk + kdl_scalar) / scalar_full = "
+           "%.2f, (kdl_fk + kdl_six) / six_full_jacobi = %.2f, / six_full_lapack = %.2f\n",
+           (g_cases[C_KDL_FK].med + g_cases[C_KDL_SCALAR].med) / g_cases[C_SCALAR_FULL].med,
+           (g_cases[C_KDL_FK].med + g_cases[C_KDL_SIX].med) / g_cases[C_SIX_FULL_J].med,
+           (g_cases[C_KDL_FK].med + g_cases[C_KDL_SIX].med) / g_cases[C_SIX_FULL_L].med);
   }
 #endif
   printf("info  dgesvd share of six_step_lapack = %.0f%%\n",

@@ -7,6 +7,7 @@
 #include <memory>
 
 #include <kdl/chain.hpp>
+#include <kdl/chainfksolverpos_recursive.hpp>
 #include <kdl/chainiksolvervel_pinv_nso.hpp>
 #include <kdl/chainjnttojacsolver.hpp>
 #include <kdl/config.h>
@@ -21,10 +22,13 @@ struct ctb_kdl_ {
   KDL::Chain chain;
   std::unique_ptr<KDL::ChainJntToJacSolver> jnt2jac;
   std::unique_ptr<KDL::ChainIkSolverVel_pinv_nso> ik;
+  std::unique_ptr<KDL::ChainFkSolverPos_recursive> fk;
   unsigned int n = 0;
   KDL::JntArray q, qdot;   // the task's joint positions and the last solution
+  KDL::JntArray qs;        // joint positions of the one-off queries (the task's q is kept)
   KDL::Twist twist;        // the task's twist
   KDL::Jacobian jac;       // scratch of ctb_kdl_jacobian and of the Jacobian loop
+  KDL::Frame tip;          // scratch of the forward kinematics
 };
 
 static void set_err(char* err, int err_sz, const char* msg) {
@@ -64,7 +68,9 @@ extern "C" ctb_kdl* ctb_kdl_create(const double base[3], const ctb_kdl_joint* jo
     k->n = k->chain.getNrOfJoints();
     k->jnt2jac.reset(new KDL::ChainJntToJacSolver(k->chain));
     k->ik.reset(new KDL::ChainIkSolverVel_pinv_nso(k->chain));
+    k->fk.reset(new KDL::ChainFkSolverPos_recursive(k->chain));
     k->q.resize(k->n);
+    k->qs.resize(k->n);
     k->qdot.resize(k->n);
     k->jac.resize(k->n);
     return k.release();
@@ -80,13 +86,21 @@ extern "C" const char* ctb_kdl_version(void) { return KDL_VERSION_STRING; }
 
 extern "C" int ctb_kdl_jacobian(ctb_kdl* k, const double* q, double* J) {
   if (!k || !q || !J) return KDL::SolverI::E_UNDEFINED;
-  for (unsigned int i = 0; i < k->n; i++) k->q(i) = q[i];
-  int rc = k->jnt2jac->JntToJac(k->q, k->jac);
+  for (unsigned int i = 0; i < k->n; i++) k->qs(i) = q[i];
+  int rc = k->jnt2jac->JntToJac(k->qs, k->jac);
   if (rc < 0) return rc;
   // the Jacobian's reference point is the chain's tip, its axes the base (world) axes
   for (unsigned int r = 0; r < 6; r++)
     for (unsigned int c = 0; c < k->n; c++) J[r * k->n + c] = k->jac(r, c);
   return 0;
+}
+
+extern "C" int ctb_kdl_tip_position(ctb_kdl* k, const double* q, double pos[3]) {
+  if (!k || !q || !pos) return KDL::SolverI::E_UNDEFINED;
+  for (unsigned int i = 0; i < k->n; i++) k->qs(i) = q[i];
+  int rc = k->fk->JntToCart(k->qs, k->tip);
+  for (int i = 0; i < 3; i++) pos[i] = k->tip.p(i);
+  return rc < 0 ? rc : 0;
 }
 
 extern "C" int ctb_kdl_set_task(ctb_kdl* k, const double* q, const double twist[6],
@@ -125,5 +139,12 @@ extern "C" int ctb_kdl_jacobian_loop(ctb_kdl* k, long iters) {
   int rc = 0;
   if (!k) return KDL::SolverI::E_UNDEFINED;
   for (long it = 0; it < iters; it++) rc = k->jnt2jac->JntToJac(k->q, k->jac);
+  return rc;
+}
+
+extern "C" int ctb_kdl_fk_loop(ctb_kdl* k, long iters) {
+  int rc = 0;
+  if (!k) return KDL::SolverI::E_UNDEFINED;
+  for (long it = 0; it < iters; it++) rc = k->fk->JntToCart(k->q, k->tip);
   return rc;
 }

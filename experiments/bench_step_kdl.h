@@ -44,6 +44,10 @@ const char* ctb_kdl_version(void);
 // Returns 0, or a negative KDL error code.
 int ctb_kdl_jacobian(ctb_kdl* k, const double* q, double* J);
 
+// pos (3, m) = the tip position at q (n) through ChainFkSolverPos_recursive::JntToCart.
+// Returns 0, or a negative KDL error code.
+int ctb_kdl_tip_position(ctb_kdl* k, const double* q, double pos[3]);
+
 // The task of ctb_kdl_solve and of the timed loops: joint positions q (n, rad), the twist
 // (vx vy vz m, wx wy wz rad, KDL's order), and the null-space criterion of
 // ChainIkSolverVel_pinv_nso: setOptPos(opt_pos) (n, rad), setWeights(weights) (n), and
@@ -61,6 +65,10 @@ int ctb_kdl_solve_loop(ctb_kdl* k, long iters);
 // iters calls of ChainJntToJacSolver::JntToJac at the task's q (KDL's share of CartToJnt
 // spent on the Jacobian). Returns the last call's code.
 int ctb_kdl_jacobian_loop(ctb_kdl* k, long iters);
+
+// iters calls of ChainFkSolverPos_recursive::JntToCart at the task's q (the tip position a
+// KDL user needs besides CartToJnt to know the task error dx). Returns the last call's code.
+int ctb_kdl_fk_loop(ctb_kdl* k, long iters);
 
 #ifdef __cplusplus
 }
