@@ -498,6 +498,23 @@ static int check_solver(bench* b) {
            "%s\n", e, SOL_TOL, ok ? "ok" : "FAIL");
     fails += !ok;
   }
+  // F = 1 and no damping: the step meets the main task, J dtheta = dx
+  for (k = 0; k < BK_COUNT; k++) {
+    ctu_pinv_def und = b->def[k];
+    double jd[6], e;
+    int r, c, ok;
+    und.lambda_max = 0.0;
+    ok = ct_solve(&b->ws, &und, dt[k], b->J6, TASK_DX6, TASK_ONES6, TASK_DZ, 6, NJ, NULL) == CT_OK;
+    for (r = 0; r < 6; r++) {
+      jd[r] = 0.0;
+      for (c = 0; c < NJ; c++) jd[r] += b->J6[r * NJ + c] * dt[k][c];
+    }
+    e = max_abs_diff(jd, TASK_DX6, 6);
+    ok = ok && e <= SOL_TOL;
+    printf("check: 6-row step (%s, F = 1, undamped) meets the task: max |J dtheta - dx| = %.3g: "
+           "%s\n", BK_NAME[k], e, ok ? "ok" : "FAIL");
+    fails += !ok;
+  }
   return fails;
 }
 
@@ -665,6 +682,9 @@ int main(int argc, char** argv) {
 #else
   printf(", Orocos KDL not built in (pkg-config orocos-kdl not found or CT_BENCH_KDL=OFF)\n");
 #endif
+#if !defined(NDEBUG) || defined(__SANITIZE_ADDRESS__)
+  printf("warning: not an optimised build (no NDEBUG, or sanitizers): the times mean nothing\n");
+#endif
   fails += check_solver(&b);
 #ifdef CT_HAVE_KDL
   fails += check_kdl(&b, err, (int)sizeof(err));
@@ -719,6 +739,11 @@ int main(int argc, char** argv) {
            "%.2f x six_step_jacobi, %.2f x six_step_lapack\n",
            solve, solve / g_cases[C_SCALAR_STEP].med, solve / g_cases[C_SIX_STEP_J].med,
            solve / g_cases[C_SIX_STEP_L].med);
+    // the literal reading: our step given J against KDL's whole call (which includes its J)
+    printf("info  step given J vs KDL's whole CartToJnt (not like for like): kdl_scalar / "
+           "scalar_step = %.1f, kdl_six / six_step_jacobi = %.2f, / six_step_lapack = %.2f\n",
+           ratio(C_KDL_SCALAR, C_SCALAR_STEP), ratio(C_KDL_SIX, C_SIX_STEP_J),
+           ratio(C_KDL_SIX, C_SIX_STEP_L));
     // a correction cycle needs the tip position (for dx) too: ours has it from mj_kinematics
     printf("info  with KDL's forward kinematics for dx: (kdl_fk + kdl_scalar) / scalar_full = "
            "%.2f, (kdl_fk + kdl_six) / six_full_jacobi = %.2f, / six_full_lapack = %.2f\n",

@@ -94,7 +94,7 @@ grep -qx "goal=-0.01" "$tmp/pt_m" || fail "side -1 mirror goal is $(grep '^goal=
 "$ct" transition --target 0 --band 0.1 --thickness 0.04 --xc 0 --xt 0.09 >"$tmp/eq" ||
   fail "equality exit status $?"
 grep -qx "selected=upper" "$tmp/eq" || fail "equality: trainee in the upper zone must select upper"
-grep -qx "rule=3" "$tmp/eq" || fail "equality: rule 3 expected"
+grep -qx "rule=2" "$tmp/eq" || fail "equality: rule 2 (trainee inside a zone) expected"
 
 # bad definitions and options are usage errors
 "$ct" transition --thickness -1 --xc 0 --xt 0 >/dev/null 2>&1

@@ -281,16 +281,20 @@ static void test_eq_rules(void) {
   ct_eq_eval(&def, 0.0, 0.1 + 0.5 * def.tol, &tr, &side, &rule);   // within tol: not violated
   CT_CHECK(rule != CT_EQ_RULE_TRAINEE_VIOLATES && tr.violated == 0);
 
-  // rule 2: coach below TD_lo -> lower, above TD_hi -> upper, wherever the trainee is inside
+  // rule 2: a trainee inside a zone selects that zone's side, wherever the coach is;
+  // rule 3: else coach below TD_lo -> lower, above TD_hi -> upper
   const double xts[] = {-0.09, -0.03, 0.0, 0.03, 0.09};
   for (int k = 0; k < 5; k++) {
+    int zone = xts[k] < ct_ineq_td(&lo) ? -1 : xts[k] > ct_ineq_td(&hi) ? 1 : 0;
     ct_eq_eval(&def, -0.08, xts[k], &tr, &side, &rule);
-    CT_CHECK(side == -1 && rule == CT_EQ_RULE_COACH_SIDE);
-    ct_ineq_eval(&lo, -0.08, xts[k], &ref);
+    CT_CHECK(zone ? (side == zone && rule == CT_EQ_RULE_TRAINEE_IN_ZONE)
+                  : (side == -1 && rule == CT_EQ_RULE_COACH_SIDE));
+    ct_ineq_eval(side < 0 ? &lo : &hi, -0.08, xts[k], &ref);
     check_same(&tr, &ref);
     ct_eq_eval(&def, 0.08, xts[k], &tr, &side, &rule);
-    CT_CHECK(side == 1 && rule == CT_EQ_RULE_COACH_SIDE);
-    ct_ineq_eval(&hi, 0.08, xts[k], &ref);
+    CT_CHECK(zone ? (side == zone && rule == CT_EQ_RULE_TRAINEE_IN_ZONE)
+                  : (side == 1 && rule == CT_EQ_RULE_COACH_SIDE));
+    ct_ineq_eval(side < 0 ? &lo : &hi, 0.08, xts[k], &ref);
     check_same(&tr, &ref);
   }
   // the coach's goal inside each zone, and the upper side is the lower one mirrored
@@ -302,15 +306,16 @@ static void test_eq_rules(void) {
   CT_CHECK_NEAR(tr.goal, 0.08, 1e-15);
   CT_CHECK_NEAR(tr.f, f_lo, 1e-12);
 
-  // rule 3: coach in the ambiguous band, resolved by the trainee's situation
+  // rule 4: coach in the ambiguous band, resolved by the trainee's situation (inside a zone
+  // the trainee already decided by rule 2, with the same side)
   const double xcs[] = {ct_ineq_td(&lo), -0.02, 0.0, 0.05, ct_ineq_td(&hi)};   // [TD_lo, TD_hi]
   for (int k = 0; k < 5; k++) {
     ct_eq_eval(&def, xcs[k], -0.09, &tr, &side, &rule);   // trainee in the lower zone
-    CT_CHECK(side == -1 && rule == CT_EQ_RULE_AMBIGUOUS);
+    CT_CHECK(side == -1 && rule == CT_EQ_RULE_TRAINEE_IN_ZONE);
     CT_CHECK_NEAR(tr.goal, -0.06, 1e-15);
     CT_CHECK_NEAR(tr.f, smoothstep(1.0 - 0.01 / 0.04), 1e-12);   // the lower zone holds it
     ct_eq_eval(&def, xcs[k], 0.09, &tr, &side, &rule);    // trainee in the upper zone
-    CT_CHECK(side == 1 && rule == CT_EQ_RULE_AMBIGUOUS);
+    CT_CHECK(side == 1 && rule == CT_EQ_RULE_TRAINEE_IN_ZONE);
     CT_CHECK_NEAR(tr.goal, 0.06, 1e-15);
     CT_CHECK_NEAR(tr.f, smoothstep(1.0 - 0.01 / 0.04), 1e-12);
     ct_eq_eval(&def, xcs[k], -0.01, &tr, &side, &rule);   // middle, lower half
@@ -320,15 +325,27 @@ static void test_eq_rules(void) {
     ct_eq_eval(&def, xcs[k], 0.0, &tr, &side, &rule);     // tie -> lower
     CT_CHECK(side == -1 && rule == CT_EQ_RULE_AMBIGUOUS);
   }
-  // just outside the band the coach decides again
+  // a trainee inside the other side's zone is held by that side whatever the coach does:
+  // f does not jump as the coach enters the band (it did when the coach's side came first)
   ct_eq_eval(&def, -0.0601, 0.09, &tr, &side, &rule);
-  CT_CHECK(side == -1 && rule == CT_EQ_RULE_COACH_SIDE);
-  // pins the known step of rule 2 (docs/transition.md): coach outside the band on one side,
-  // trainee in the other zone -> f = 0 here, 0.84375 just inside the band. Change with the rule.
-  CT_CHECK(tr.f == 0.0);
-  ct_eq_eval(&def, -0.0599, 0.09, &tr, &side, &rule);
-  CT_CHECK(side == 1 && rule == CT_EQ_RULE_AMBIGUOUS);
+  CT_CHECK(side == 1 && rule == CT_EQ_RULE_TRAINEE_IN_ZONE);
   CT_CHECK_NEAR(tr.f, 0.84375, 1e-12);
+  ct_eq_eval(&def, -0.0599, 0.09, &tr, &side, &rule);
+  CT_CHECK(side == 1);
+  CT_CHECK_NEAR(tr.f, 0.84375, 1e-12);
+  {
+    // f continuous in xc everywhere: sweep the coach across the whole range at fixed trainees
+    double worst = 0.0;
+    for (int j = 0; j <= 40; j++) {
+      double xt = -0.1 + 0.005 * j, prev = -1.0;
+      for (int i = 0; i <= 2000; i++) {
+        ct_eq_eval(&def, -0.3 + 0.0003 * i, xt, &tr, NULL, NULL);
+        if (prev >= 0.0 && fabs(tr.f - prev) > worst) worst = fabs(tr.f - prev);
+        prev = tr.f;
+      }
+    }
+    CT_CHECK(worst < 1e-12);  // inside the band f depends on the trainee only (to rounding)
+  }
 
   // the output pointers are optional
   ct_eq_eval(&def, 0.0, 0.09, &tr, NULL, NULL);
@@ -380,14 +397,18 @@ static void test_eq_strict(void) {
   def.thickness = 0.25;
   CT_CHECK(ct_eq_check(&def) == CT_OK);
   ct_eq_eval(&def, 0.5, 0.375, &tr, &side, &rule);
-  CT_CHECK(side == -1 && rule == CT_EQ_RULE_AMBIGUOUS);
+  CT_CHECK(side == -1 && rule == CT_EQ_RULE_TRAINEE_IN_ZONE);
   CT_CHECK_NEAR(tr.f, smoothstep(0.5), 1e-15);
   ct_eq_eval(&def, 0.5, 0.625, &tr, &side, &rule);
-  CT_CHECK(side == 1 && rule == CT_EQ_RULE_AMBIGUOUS);
+  CT_CHECK(side == 1 && rule == CT_EQ_RULE_TRAINEE_IN_ZONE);
+  // the trainee's zone decides even with the coach beyond the other side's threshold
   ct_eq_eval(&def, 0.5001, 0.375, &tr, &side, &rule);
-  CT_CHECK(side == 1 && rule == CT_EQ_RULE_COACH_SIDE);
+  CT_CHECK(side == -1 && rule == CT_EQ_RULE_TRAINEE_IN_ZONE);
   ct_eq_eval(&def, 0.4999, 0.625, &tr, &side, &rule);
-  CT_CHECK(side == -1 && rule == CT_EQ_RULE_COACH_SIDE);
+  CT_CHECK(side == 1 && rule == CT_EQ_RULE_TRAINEE_IN_ZONE);
+  // the trainee exactly on the target: the ambiguous point, resolved as before
+  ct_eq_eval(&def, 0.5001, 0.5, &tr, &side, &rule);
+  CT_CHECK(side == 1 && rule == CT_EQ_RULE_COACH_SIDE);
 }
 
 // ---------------------------------------------------------------- definitions

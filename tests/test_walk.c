@@ -193,8 +193,8 @@ static void test_deterministic(void) {
   char err[1024];
   def.duration = 1.2;
   def.walker.leg_scale = 1.05;
-  CT_CHECK(ct_walkexp_run(&def, "/tmp", 1, &m1, &d1, err, sizeof(err)) == CT_OK);
-  CT_CHECK(ct_walkexp_run(&def, "/tmp", 1, &m2, &d2, err, sizeof(err)) == CT_OK);
+  CT_CHECK(ct_walkexp_run(&def, NULL, 1, NULL, NULL, &m1, &d1, err, sizeof(err)) == CT_OK);
+  CT_CHECK(ct_walkexp_run(&def, NULL, 1, NULL, NULL, &m2, &d2, err, sizeof(err)) == CT_OK);
   if (m1 && m2) {
     char *s1, *s2;
     cJSON_DeleteItemFromObject(m1, "us_per_frame");

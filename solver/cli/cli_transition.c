@@ -39,7 +39,7 @@ static void usage(FILE* out) {
           "equality constraint x = T within +-B (two inequality sides, docs/transition.md):\n"
           "--target T   value to hold (selects the equality mode)\n"
           "--band B     half-width of the band (default 0), 0 <= W <= B (W default 0)\n"
-          "also prints the selected side (lower/upper) and the rule (1, 2, 3) that chose it.\n"
+          "also prints the selected side (lower/upper) and the rule (1-4, docs/transition.md) that chose it.\n"
           "\n"
           "exit status: 0 success, 1 runtime error, 2 usage error\n",
           GRID_MAX);

@@ -26,7 +26,7 @@ ctu_pinv_def ctu_default_pinv_def(void) {
 // ---------------------------------------------------------------- workspace layout
 // offsets (in doubles) of the parts of the workspace block
 typedef struct layout_ {
-  size_t B;       // (k_max x (m_max + n_max)) Jacobi rows and the rows rotated along
+  size_t B;       // (k_max x (pad4(m_max) + pad4(n_max))) Jacobi rows and the rows rotated along
   size_t sig;     // (k_max) singular values
   size_t gain;    // (k_max) damped inverse gains
   size_t nrm;     // (k_max) squared row norms during the Jacobi sweeps
@@ -38,11 +38,18 @@ typedef struct layout_ {
   size_t total;
 } layout;
 
+// x rounded up to a multiple of 4: the Jacobi rows are padded with zeros to that length, so
+// that the loops over them come in groups of four the compiler turns into vector operations
+// (zeros rotate to zeros and add nothing to inner products: the padding changes no result)
+static int pad4(int x) {
+  return (x + 3) & ~3;
+}
+
 static layout ws_layout(int m_max, int n_max, int lwork) {
   layout L;
   size_t m = (size_t)m_max, n = (size_t)n_max, k = m < n ? m : n;
   L.B = 0;
-  L.sig = L.B + k * (m + n);
+  L.sig = L.B + k * (size_t)(pad4(m_max) + pad4(n_max));
   L.gain = L.sig + k;
   L.nrm = L.gain + k;
   L.a = L.nrm + k;
@@ -155,6 +162,36 @@ static double dot(const double* a, const double* b, int n) {
   return s;
 }
 
+// the same for n a multiple of 4, four partial sums
+static double dot4(const double* a, const double* b, int n) {
+  double s0 = 0.0, s1 = 0.0, s2 = 0.0, s3 = 0.0;
+  int i;
+  for (i = 0; i < n; i += 4) {
+    s0 += a[i] * b[i];
+    s1 += a[i + 1] * b[i + 1];
+    s2 += a[i + 2] * b[i + 2];
+    s3 += a[i + 3] * b[i + 3];
+  }
+  return (s0 + s2) + (s1 + s3);
+}
+
+// [a; b] <- [cs -sn; sn cs] [a; b] for n a multiple of 4
+static void rot4(double* a, double* b, int n, double cs, double sn) {
+  int i;
+  for (i = 0; i < n; i += 4) {
+    double x0 = a[i], x1 = a[i + 1], x2 = a[i + 2], x3 = a[i + 3];
+    double y0 = b[i], y1 = b[i + 1], y2 = b[i + 2], y3 = b[i + 3];
+    a[i] = cs * x0 - sn * y0;
+    a[i + 1] = cs * x1 - sn * y1;
+    a[i + 2] = cs * x2 - sn * y2;
+    a[i + 3] = cs * x3 - sn * y3;
+    b[i] = sn * x0 + cs * y0;
+    b[i + 1] = sn * x1 + cs * y1;
+    b[i + 2] = sn * x2 + cs * y2;
+    b[i + 3] = sn * x3 + cs * y3;
+  }
+}
+
 static int all_finite(const double* x, int n) {
   int i;
   for (i = 0; i < n; i++)
@@ -164,17 +201,16 @@ static int all_finite(const double* x, int n) {
 
 // ---------------------------------------------------------------- one-sided Jacobi
 // Rotate rows p and q of B so that their first c entries become orthogonal; the other
-// ld - c entries are rotated along. nrm holds the squared norms (first c entries).
-// Returns 1 if a rotation was applied, 0 if the pair was already orthogonal.
+// ld - c entries are rotated along (c and ld multiples of 4). nrm holds the squared norms
+// (first c entries). Returns 1 if a rotation was applied, 0 if the pair was already orthogonal.
 static int jacobi_pair(double* B, double* nrm, int p, int q, int c, int ld, double tol2) {
   double* a = B + (size_t)p * (size_t)ld;
   double* b = B + (size_t)q * (size_t)ld;
   double al = nrm[p], be = nrm[q], ga, ze, t, cs, sn;
-  int i;
 
   // a zero (or underflowing) row is orthogonal to anything
   if (!(al > DBL_MIN && be > DBL_MIN)) return 0;
-  ga = dot(a, b, c);
+  ga = dot4(a, b, c);
   if (ga * ga <= tol2 * al * be) return 0;
 
   // the rotation angle that zeroes the inner product (smaller root of t^2 + 2 ze t - 1)
@@ -183,22 +219,18 @@ static int jacobi_pair(double* B, double* nrm, int p, int q, int c, int ld, doub
   else t = (ze >= 0.0 ? 1.0 : -1.0) / (fabs(ze) + sqrt(1.0 + ze * ze));
   cs = 1.0 / sqrt(1.0 + t * t);
   sn = cs * t;
-  for (i = 0; i < ld; i++) {
-    double x = a[i], y = b[i];
-    a[i] = cs * x - sn * y;
-    b[i] = sn * x + cs * y;
-  }
+  rot4(a, b, ld, cs, sn);
 
   // updated norms; recomputed when the update cancelled (nearly dependent rows)
   nrm[p] = al - t * ga;
   nrm[q] = be + t * ga;
-  if (nrm[p] < 0.5 * al) nrm[p] = dot(a, a, c);
-  if (nrm[q] < 0.5 * be) nrm[q] = dot(b, b, c);
+  if (nrm[p] < 0.5 * al) nrm[p] = dot4(a, a, c);
+  if (nrm[q] < 0.5 * be) nrm[q] = dot4(b, b, c);
   return 1;
 }
 
-// Orthogonalise the first c entries of the r rows of B (row stride ld >= c) by plane
-// rotations; the rest of each row is rotated along. Sweeps visit the pairs in round-robin
+// Orthogonalise the first c entries of the r rows of B (row stride ld >= c, both multiples
+// of 4, zero padded) by plane rotations; the rest of each row is rotated along. Sweeps visit the pairs in round-robin
 // order: each round holds r/2 disjoint pairs, whose rotations are independent (the processor
 // overlaps their divisions and square roots). On return nrm (r) holds the squared norms.
 // Returns the number of sweeps, or -1 if the rows did not converge.
@@ -208,7 +240,7 @@ static int jacobi_rows(double* B, double* nrm, int r, int c, int ld) {
   const int R = r + (r & 1);  // an even number of slots; slot r is a dummy when r is odd
   int i, sweep, t, h, rotated, ok = 0;
 
-  for (i = 0; i < r; i++) nrm[i] = dot(B + (size_t)i * (size_t)ld, B + (size_t)i * (size_t)ld, c);
+  for (i = 0; i < r; i++) nrm[i] = dot4(B + (size_t)i * (size_t)ld, B + (size_t)i * (size_t)ld, c);
   for (sweep = 0; sweep < CT_JACOBI_MAX_SWEEPS && !ok; sweep++) {
     rotated = 0;
     for (t = 0; t < R - 1; t++) {
@@ -223,7 +255,7 @@ static int jacobi_rows(double* B, double* nrm, int r, int c, int ld) {
     ok = rotated == 0;
   }
   // exact norms for the singular values
-  for (i = 0; i < r; i++) nrm[i] = dot(B + (size_t)i * (size_t)ld, B + (size_t)i * (size_t)ld, c);
+  for (i = 0; i < r; i++) nrm[i] = dot4(B + (size_t)i * (size_t)ld, B + (size_t)i * (size_t)ld, c);
   return ok ? sweep : -1;
 }
 
@@ -256,32 +288,36 @@ static ct_status svd_jacobi(double* mem, const layout* L, const double* J, int m
   double* B = mem + L->B;
   int i, j, sweeps;
   if (m <= n) {
-    int ex = need_u ? m : 0, ld = n + ex;
+    // rows [ J_i 0.. | e_i 0.. ], the identity part only when U is wanted
+    int c4 = pad4(n), ex = need_u ? pad4(m) : 0, ld = c4 + ex;
+    memset(B, 0, (size_t)m * (size_t)ld * sizeof(double));
     for (i = 0; i < m; i++) {
       double* b = B + (size_t)i * (size_t)ld;
       memcpy(b, J + (size_t)i * (size_t)n, (size_t)n * sizeof(double));
-      for (j = 0; j < ex; j++) b[n + j] = i == j ? 1.0 : 0.0;
+      if (need_u) b[c4 + i] = 1.0;
     }
-    sweeps = jacobi_rows(B, mem + L->nrm, m, n, ld);
+    sweeps = jacobi_rows(B, mem + L->nrm, m, c4, ld);
     for (i = 0; i < m; i++) s->sig[i] = sqrt(mem[L->nrm + (size_t)i]);
     normalise_rows(B, s->sig, m, n, ld);
     s->V = B;
     s->ldv = ld;
-    s->U = need_u ? B + n : NULL;
+    s->U = need_u ? B + c4 : NULL;
     s->ldu = ld;
   } else {
-    int ld = m + n;
+    // rows [ column i of J, 0.. | e_i 0.. ]
+    int c4 = pad4(m), ld = c4 + pad4(n);
+    memset(B, 0, (size_t)n * (size_t)ld * sizeof(double));
     for (i = 0; i < n; i++) {
       double* b = B + (size_t)i * (size_t)ld;
       for (j = 0; j < m; j++) b[j] = J[(size_t)j * (size_t)n + (size_t)i];
-      for (j = 0; j < n; j++) b[m + j] = i == j ? 1.0 : 0.0;
+      b[c4 + i] = 1.0;
     }
-    sweeps = jacobi_rows(B, mem + L->nrm, n, m, ld);
+    sweeps = jacobi_rows(B, mem + L->nrm, n, c4, ld);
     for (i = 0; i < n; i++) s->sig[i] = sqrt(mem[L->nrm + (size_t)i]);
     normalise_rows(B, s->sig, n, m, ld);
     s->U = B;
     s->ldu = ld;
-    s->V = B + m;
+    s->V = B + c4;
     s->ldv = ld;
   }
   return sweeps < 0 ? CT_ERR_NOT_CONVERGED : CT_OK;
@@ -377,13 +413,15 @@ static ct_status apply_jacobi_vec(ctu_pinv_ws* ws, const ctu_pinv_def* d, double
   double* B = ws->mem + L.B;
   double* sig = ws->mem + L.sig;
   double* gain = ws->mem + L.gain;
-  int ld = n + 1, i, j, sweeps;
+  int c4 = pad4(n), ld = c4 + 4, i, j, sweeps;
+  // rows [ J_i 0.. | v_i 0 0 0 ]
+  memset(B, 0, (size_t)m * (size_t)ld * sizeof(double));
   for (i = 0; i < m; i++) {
     double* b = B + (size_t)i * (size_t)ld;
     memcpy(b, J + (size_t)i * (size_t)n, (size_t)n * sizeof(double));
-    b[n] = v[i];
+    b[c4] = v[i];
   }
-  sweeps = jacobi_rows(B, ws->mem + L.nrm, m, n, ld);
+  sweeps = jacobi_rows(B, ws->mem + L.nrm, m, c4, ld);
   if (sweeps < 0) return CT_ERR_NOT_CONVERGED;
   for (i = 0; i < m; i++) sig[i] = sqrt(ws->mem[L.nrm + (size_t)i]);
   if (!all_finite(sig, m)) return CT_ERR_NUMERIC;
@@ -393,7 +431,7 @@ static ct_status apply_jacobi_vec(ctu_pinv_ws* ws, const ctu_pinv_def* d, double
     const double* b = B + (size_t)i * (size_t)ld;
     double w;
     if (gain[i] == 0.0) continue;
-    w = gain[i] / sig[i] * b[n];
+    w = gain[i] / sig[i] * b[c4];
     for (j = 0; j < n; j++) y[j] += w * b[j];
   }
   return CT_OK;

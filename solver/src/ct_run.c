@@ -125,6 +125,6 @@ ct_status ct_run_experiment(const cJSON* config, const ct_run_opts* opts, const 
     cJSON_AddNumberToObject(st_metrics, "value", st.a * st.b + st.c);
     return write_result(outdir, "selftest", selftest_config(&st), st_metrics, NULL, err, err_sz);
   }
-  if ((s = ct_walkexp_run(&wd, outdir, o.quiet, &metrics, &diag, err, err_sz)) != CT_OK) return s;
+  if ((s = ct_walkexp_run(&wd, outdir, o.quiet, NULL, NULL, &metrics, &diag, err, err_sz)) != CT_OK) return s;
   return write_result(outdir, "walk", ct_walkexp_config_json(&wd), metrics, diag, err, err_sz);
 }

@@ -164,15 +164,23 @@ void ct_eq_eval(const ct_eq_def* def, double xc, double xt, ct_transition* out,
   } else if (is_beyond(&hi, xt)) {
     side = 1;
     rule = CT_EQ_RULE_TRAINEE_VIOLATES;
+  } else if (lo.thickness > 0 && xt < ct_ineq_td(&lo)) {
+    // rule 2: the trainee is inside a side's zone: that side holds it (f = max(f_lo, f_hi),
+    // continuous in the coach's value)
+    side = -1;
+    rule = CT_EQ_RULE_TRAINEE_IN_ZONE;
+  } else if (hi.thickness > 0 && xt > ct_ineq_td(&hi)) {
+    side = 1;
+    rule = CT_EQ_RULE_TRAINEE_IN_ZONE;
   } else if (xc < ct_ineq_td(&lo)) {
-    // rule 2: the coach is outside the ambiguous band [TD_lo, TD_hi]
+    // rule 3: the coach is outside the ambiguous band [TD_lo, TD_hi]
     side = -1;
     rule = CT_EQ_RULE_COACH_SIDE;
   } else if (xc > ct_ineq_td(&hi)) {
     side = 1;
     rule = CT_EQ_RULE_COACH_SIDE;
   } else {
-    // rule 3: the coach is in the ambiguous band: the limit nearer the trainee (lower on a tie)
+    // rule 4: the coach is in the ambiguous band: the limit nearer the trainee (lower on a tie)
     side = (xt - lo.ti <= hi.ti - xt) ? -1 : 1;
     rule = CT_EQ_RULE_AMBIGUOUS;
   }

@@ -335,7 +335,8 @@ static double time_kinematics(const mjModel* m, mjData* d) {
 }
 
 ct_status ct_walkexp_run(const ct_walkexp_def* def, const char* outdir, int quiet,
-                         cJSON** metrics_out, cJSON** diag_out, char* err, int err_sz) {
+                         ct_walkexp_frame_fn on_frame, void* user, cJSON** metrics_out,
+                         cJSON** diag_out, char* err, int err_sz) {
   ct_status s = CT_OK;
   mjModel *m = NULL, *nominal = NULL;
   ct_boulic boulic, boulic_nominal;
@@ -429,6 +430,11 @@ ct_status ct_walkexp_run(const ct_walkexp_def* def, const char* outdir, int quie
     goto end;
   }
   if (def->trajectory) {
+    if (!outdir) {
+      snprintf(err, (size_t)err_sz, "walk: a trajectory needs an output directory");
+      s = CT_ERR_ARG;
+      goto end;
+    }
     if (snprintf(traj_path, sizeof(traj_path), "%s/trajectory.csv", outdir) >=
             (int)sizeof(traj_path) - 32 ||
         snprintf(traj_tmp, sizeof(traj_tmp), "%s.tmp.%ld", traj_path, (long)getpid()) >=
@@ -468,6 +474,7 @@ ct_status ct_walkexp_run(const ct_walkexp_def* def, const char* outdir, int quie
       fr->active[side] = w.leg[side].active;
     }
     if (traj) traj_row(traj, &w, fr);
+    if (on_frame) on_frame(user, m, w.coach_d, w.trainee_d, fr);
     if (!quiet && isatty(2) && (k % 100 == 0 || k == nframes - 1))
       fprintf(stderr, "\rwalk: frame %d/%d", k + 1, nframes);
   }

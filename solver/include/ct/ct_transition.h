@@ -71,9 +71,12 @@ void ct_ineq_eval(const ct_ineq_def* def, double xc, double xt, ct_transition* o
 // valid when 0 <= thickness <= band (band = thickness = 0 is a strict equality).
 // One of the two drives the row (see docs/transition.md):
 //   1. the trainee violates one side            -> that side;
-//   2. else the coach is below TD_lo (above TD_hi) -> lower (upper);
-//   3. else (coach in the ambiguous band [TD_lo, TD_hi]) -> the side whose TI is nearer
+//   2. else the trainee is inside a side's zone (xt < TD_lo, xt > TD_hi) -> that side;
+//   3. else the coach is below TD_lo (above TD_hi) -> lower (upper);
+//   4. else (coach in the ambiguous band [TD_lo, TD_hi]) -> the side whose TI is nearer
 //      the trainee (lower on a tie).
+// Since each side's f depends only on xt inside the band, rules 1-2 give f = max(f_lo, f_hi)
+// and the selection never makes f jump when the coach moves.
 typedef struct ct_eq_def_ {
   double target;     // x value to hold (units of x); default 0
   double band;       // half-width of the allowed band >= 0 (units of x); default 0
@@ -93,8 +96,9 @@ void ct_eq_sides(const ct_eq_def* def, ct_ineq_def* lower, ct_ineq_def* upper);
 
 typedef enum ct_eq_rule_ {
   CT_EQ_RULE_TRAINEE_VIOLATES = 1,  // rule 1
-  CT_EQ_RULE_COACH_SIDE = 2,        // rule 2
-  CT_EQ_RULE_AMBIGUOUS = 3          // rule 3: resolved by the trainee's situation
+  CT_EQ_RULE_TRAINEE_IN_ZONE = 2,   // rule 2
+  CT_EQ_RULE_COACH_SIDE = 3,        // rule 3
+  CT_EQ_RULE_AMBIGUOUS = 4          // rule 4: resolved by the trainee's situation
 } ct_eq_rule;
 
 // Evaluate: out holds the transition of the selected side; *side_out = -1 (lower) or +1

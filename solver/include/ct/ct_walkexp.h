@@ -38,9 +38,17 @@ int ct_walkexp_read(ct_cfg* c, ct_cfg_obj* root, ct_walkexp_def* def);
 // The effective config, every parameter included (caller deletes).
 cJSON* ct_walkexp_config_json(const ct_walkexp_def* def);
 
+// Called on every output frame after its validation: the model, the coach and the trainee at
+// the frame time (forward kinematics done), and the validated frame. Runs are deterministic,
+// so a consumer (renders, figures) can replay a run from its recorded config.
+typedef void (*ct_walkexp_frame_fn)(void* user, const mjModel* m, const mjData* coach,
+                                    const mjData* trainee, const ct_walk_frame* frame);
+
 // Run and return the metrics and diagnostics objects (caller deletes); writes
-// outdir/trajectory.csv atomically when def->trajectory. Progress on stderr unless quiet.
+// outdir/trajectory.csv atomically when def->trajectory (outdir may be NULL otherwise).
+// on_frame (may be NULL) is called on every frame. Progress on stderr unless quiet.
 ct_status ct_walkexp_run(const ct_walkexp_def* def, const char* outdir, int quiet,
-                         cJSON** metrics, cJSON** diagnostics, char* err, int err_sz);
+                         ct_walkexp_frame_fn on_frame, void* user, cJSON** metrics,
+                         cJSON** diagnostics, char* err, int err_sz);
 
 #endif
