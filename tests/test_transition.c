@@ -470,7 +470,35 @@ static void test_checks(void) {
   CT_CHECK(ct_eq_check(&e) == CT_ERR_RANGE);
 }
 
+// the coach-held strict switch: f = 1 while the coach is on or beyond TI, even for a trainee
+// well inside the allowed side; otherwise the same as the default strict switch
+static void test_coach_hold(void) {
+  ct_ineq_def def = ct_default_ineq_def(), plain;
+  ct_transition a, b;
+  def.thickness = 0.0;
+  plain = def;
+  def.coach_hold = 1;
+  ct_ineq_eval(&def, -0.01, 0.05, &a);   // coach under the floor, trainee 5 cm above it
+  ct_ineq_eval(&plain, -0.01, 0.05, &b);
+  CT_CHECK(a.f == 1.0 && a.goal == 0.0 && b.f == 0.0);
+  CT_CHECK_NEAR(a.dx, -0.05, 1e-15);
+  ct_ineq_eval(&def, 0.01, 0.05, &a);    // coach above: released like the plain switch
+  CT_CHECK(a.f == 0.0);
+  ct_ineq_eval(&def, 0.01, -0.01, &a);   // trainee beyond: held like the plain switch
+  CT_CHECK(a.f == 1.0);
+  def.side = -1;                         // mirrored orientation
+  ct_ineq_eval(&def, 0.01, -0.05, &a);
+  CT_CHECK(a.f == 1.0);
+  def.side = 1;
+  def.thickness = 0.02;                  // no effect with a zone
+  ct_ineq_eval(&def, -0.01, 0.05, &a);
+  plain.thickness = 0.02;
+  ct_ineq_eval(&plain, -0.01, 0.05, &b);
+  CT_CHECK(a.f == b.f && a.f == 0.0);
+}
+
 int main(void) {
+  test_coach_hold();
   test_surface_ends();
   test_surface_cubic();
   test_surface_grid();

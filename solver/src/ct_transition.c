@@ -26,6 +26,7 @@ ct_ineq_def ct_default_ineq_def(void) {
   def.thickness = 0.02;
   def.side = 1;
   def.tol = 1e-5;
+  def.coach_hold = 0;
   return def;
 }
 
@@ -72,7 +73,9 @@ static void eval_strict(const ct_ineq_def* def, int side, double xc, double xt,
   out->delta = 0.0;
   out->goal = def->ti;
   out->dx = def->ti - xt;
-  if (st < -def->tol)
+  if (def->coach_hold && sc <= def->tol)
+    out->f = 1.0;                           // held while the coach is on or beyond TI
+  else if (st < -def->tol)
     out->f = 1.0;                           // trainee beyond TI
   else if (st <= def->tol)
     out->f = (sc > def->tol) ? 0.0 : 1.0;   // trainee on the limit: released by the coach only
@@ -144,10 +147,12 @@ void ct_eq_sides(const ct_eq_def* def, ct_ineq_def* lower, ct_ineq_def* upper) {
   lower->thickness = def->thickness;
   lower->side = 1;
   lower->tol = def->tol;
+  lower->coach_hold = 0;
   upper->ti = def->target + def->band;
   upper->thickness = def->thickness;
   upper->side = -1;
   upper->tol = def->tol;
+  upper->coach_hold = 0;
 }
 
 void ct_eq_eval(const ct_eq_def* def, double xc, double xt, ct_transition* out,

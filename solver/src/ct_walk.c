@@ -14,6 +14,7 @@ ct_walk_def ct_default_walk_def(void) {
   d.thickness = 0.02;
   d.floor_z = 0.0;
   d.tol = 1e-4;
+  d.coach_hold = 0;
   d.dt_max = 0.01;
   d.dt_min = 1e-4;
   d.shorten = 0.5;
@@ -179,6 +180,7 @@ static void floor_row(const ct_walk* w, const ct_walk_leg* leg, int point, doubl
   row->ineq.thickness = thickness;
   row->ineq.side = 1;
   row->ineq.tol = w->def.tol;
+  row->ineq.coach_hold = w->def.coach_hold;
   row->eq = ct_default_eq_def();
   row->measure = ct_measure_site_axis(&leg->point[point]);
 }

@@ -4,7 +4,7 @@
 // The general path goes through a thin SVD  J = sum_i sigma_i u_i v_i^T  (i < k = min(m, n)),
 // computed by one of two backends (ctu_pinv_def.svd):
 //   CTU_SVD_JACOBI (default): one-sided Jacobi (Hestenes) rotations on the rows of J, in
-//     round-robin order, written for the small matrices of this project; about 3x faster than
+//     round-robin order, written for the small matrices of this project; 2-3x faster than
 //     LAPACK on a 6 x 7 Jacobian and accurate to working precision (see docs/solver.md);
 //   CTU_SVD_LAPACK: LAPACKE_dgesvd_work, column-major on the row-major buffer of J read as
 //     J^T (n x m), so that LAPACKE never transposes nor allocates; the workspace query is

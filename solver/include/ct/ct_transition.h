@@ -34,6 +34,11 @@ typedef struct ct_ineq_def_ {
   double thickness;  // |TD - TI| >= 0 (units of x); 0 = strict switch; default 0.02
   int side;          // +1: x >= TI (TD above), -1: x <= TI (TD below); default +1
   double tol;        // tolerance on x for "on the limit" and "violated" (units of x); default 1e-5
+  int coach_hold;    // zero thickness only. 0 (default): the strict switch above, the limit of
+                     // the transition function as the zone thins (a trainee above TI + tol is
+                     // released). 1: the constraint is also held (f = 1, goal TI) while the
+                     // COACH is on or beyond TI, wherever the trainee is: the classic switch
+                     // that produces the paper's "magnetic shoes"
 } ct_ineq_def;
 
 // Default definition: floor at 0, x >= 0, 2 cm zone, 10 um tolerance.

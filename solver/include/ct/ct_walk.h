@@ -48,6 +48,8 @@ typedef struct ct_walk_def_ {
   double thickness;             // transition-zone thickness, m (>= 0); default 0.02
   double floor_z;               // TI: floor height, m; default 0
   double tol;                   // constraint tolerance, m; default 1e-4
+  int coach_hold;               // strict switch (zero-thickness zone) held while the coach is
+                                // below the floor (ct_ineq_def.coach_hold); default 0
   double dt_max;                // largest internal step, s; default 0.01
   double dt_min;                // smallest internal step, s; default 1e-4
   double shorten;               // factor applied to a rejected step, (0,1); default 0.5
