@@ -230,10 +230,10 @@ static int jacobi_pair(double* B, double* nrm, int p, int q, int c, int ld, doub
 }
 
 // Orthogonalise the first c entries of the r rows of B (row stride ld >= c, both multiples
-// of 4, zero padded) by plane rotations; the rest of each row is rotated along. Sweeps visit the pairs in round-robin
-// order: each round holds r/2 disjoint pairs, whose rotations are independent (the processor
-// overlaps their divisions and square roots). On return nrm (r) holds the squared norms.
-// Returns the number of sweeps, or -1 if the rows did not converge.
+// of 4, zero padded) by plane rotations; the rest of each row is rotated along. Sweeps visit
+// the pairs in round-robin order: each round holds r/2 disjoint pairs, whose rotations are
+// independent (the processor overlaps their divisions and square roots). On return nrm (r)
+// holds the squared norms. Returns the number of sweeps, or -1 if the rows did not converge.
 static int jacobi_rows(double* B, double* nrm, int r, int c, int ld) {
   const double tol = (double)c * DBL_EPSILON;
   const double tol2 = tol * tol;
@@ -340,7 +340,8 @@ static ct_status svd_lapack(const ctu_pinv_ws* ws, const layout* L, const double
                              ws->mem + L->work, ws->lwork);
   if (info != 0) return CT_ERR_LAPACK;
   for (i = 0; i < k; i++)
-    for (j = 0; j < m; j++) ut[(size_t)i * (size_t)m + (size_t)j] = vt[(size_t)i + (size_t)j * (size_t)k];
+    for (j = 0; j < m; j++)
+      ut[(size_t)i * (size_t)m + (size_t)j] = vt[(size_t)i + (size_t)j * (size_t)k];
   s->U = ut;
   s->ldu = m;
   s->V = u;
@@ -496,12 +497,14 @@ ct_status ctu_nullspace(ctu_pinv_ws* ws, const ctu_pinv_def* def, double* P,
     }
   }
   for (r = 0; r < n; r++)
-    for (c = 0; c < r; c++) P[(size_t)r * (size_t)n + (size_t)c] = P[(size_t)c * (size_t)n + (size_t)r];
+    for (c = 0; c < r; c++)
+      P[(size_t)r * (size_t)n + (size_t)c] = P[(size_t)c * (size_t)n + (size_t)r];
   return CT_OK;
 }
 
 // ---------------------------------------------------------------- single row
-void ctu_pinv_row(const ctu_pinv_def* def, double* jp, const double* j, int n, ctu_pinv_diag* diag) {
+void ctu_pinv_row(const ctu_pinv_def* def, double* jp, const double* j, int n,
+                  ctu_pinv_diag* diag) {
   ctu_pinv_def d = def ? *def : ctu_default_pinv_def();
   double sigma = sqrt(dot(j, j, n));
   double g = ctu_pinv_gain(&d, sigma, sigma);

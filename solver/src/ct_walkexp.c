@@ -21,6 +21,7 @@
 
 static const char* const source_names[] = {"boulic", "gaitdata", NULL};
 static const char* const strict_names[] = {"limit", "coach", NULL};
+static const char* const svd_names[] = {"jacobi", "lapack", NULL};  // ctu_svd_kind order
 
 ct_walkexp_def ct_default_walkexp_def(void) {
   ct_walkexp_def d;
@@ -126,6 +127,7 @@ int ct_walkexp_read(ct_cfg* c, ct_cfg_obj* root, ct_walkexp_def* def) {
   ct_cfg_number(c, &corr, "lengthen", &def->walk.lengthen, 1, 4);
   ct_cfg_number(c, &corr, "sigma0", &def->walk.correct.pinv.sigma0, 0, 10);
   ct_cfg_number(c, &corr, "lambda_max", &def->walk.correct.pinv.lambda_max, 0, 10);
+  ct_cfg_choice(c, &corr, "svd", svd_names, &def->walk.correct.pinv.svd);
   ct_cfg_object(c, &corr, "loop", &loop);
   ct_cfg_int(c, &loop, "max_iter", &def->walk.loop.max_iter, 1, 100000);
   ct_cfg_number(c, &loop, "max_step", &def->walk.loop.max_step, 1e-5, 1);
@@ -185,6 +187,7 @@ cJSON* ct_walkexp_config_json(const ct_walkexp_def* d) {
   cJSON_AddNumberToObject(corr, "lengthen", d->walk.lengthen);
   cJSON_AddNumberToObject(corr, "sigma0", d->walk.correct.pinv.sigma0);
   cJSON_AddNumberToObject(corr, "lambda_max", d->walk.correct.pinv.lambda_max);
+  cJSON_AddStringToObject(corr, "svd", svd_names[d->walk.correct.pinv.svd ? 1 : 0]);
   loop = cJSON_AddObjectToObject(corr, "loop");
   cJSON_AddNumberToObject(loop, "max_iter", d->walk.loop.max_iter);
   cJSON_AddNumberToObject(loop, "max_step", d->walk.loop.max_step);
