@@ -116,8 +116,10 @@ static const double TASK_F6[6] = {1.0, 1.0, 0.6, 0.0, 0.5, 1.0};
 static const double TASK_ONES6[6] = {1.0, 1.0, 1.0, 1.0, 1.0, 1.0};
 
 // ---------------------------------------------------------------- benchmark state
-enum { BK_JACOBI = 0, BK_LAPACK = 1, BK_COUNT = 2 };
-static const char* const BK_NAME[BK_COUNT] = {"jacobi", "lapack"};
+enum { BK_JACOBI = 0, BK_LAPACK = 1, BK_DEFAULT = 2, BK_COUNT = 3 };
+// the SVD backends alone (certified path off), and the library default (certified normal-
+// equation path first, Jacobi SVD when the certificate fails: ct_solve.h)
+static const char* const BK_NAME[BK_COUNT] = {"jacobi", "lapack", "default"};
 
 typedef struct bench_ {
   mjModel* m;
@@ -285,7 +287,7 @@ typedef struct bench_case_ {
 enum {
   C_KIN, C_COMPOS, C_JACSITE, C_KIN_JAC,
   C_SCALAR_STEP, C_SCALAR_FULL,
-  C_SIX_STEP_J, C_SIX_STEP_L, C_SIX_FULL_J, C_SIX_FULL_L,
+  C_SIX_STEP_J, C_SIX_STEP_L, C_SIX_FULL_J, C_SIX_FULL_L, C_SIX_STEP_D, C_SIX_FULL_D,
   C_DGESVD, C_DGESVD_N,
 #ifdef CT_HAVE_KDL
   C_KDL_JAC, C_KDL_FK, C_KDL_SIX, C_KDL_SCALAR,
@@ -313,6 +315,10 @@ static bench_case g_cases[C_COUNT] = {
      0, {0}, {0}, 0, 0, 0, 0},
     {"six_full_lapack", "kin_jac + 6 x 7 gather + ct_solve, LAPACKE dgesvd", run_six_full,
      BK_LAPACK, 0, {0}, {0}, 0, 0, 0, 0},
+    {"six_step_default", "ct_solve 6 x 7, mixed F, library default: certified path (J given)",
+     run_six_step, BK_DEFAULT, 0, {0}, {0}, 0, 0, 0, 0},
+    {"six_full_default", "kin_jac + 6 x 7 gather + ct_solve, library default", run_six_full,
+     BK_DEFAULT, 0, {0}, {0}, 0, 0, 0, 0},
     {"dgesvd", "LAPACKE_dgesvd_work alone, 6 x 7, thin U and V (the LAPACK backend's call)",
      run_dgesvd, 0, 0, {0}, {0}, 0, 0, 0, 0},
     {"dgesvd_values", "LAPACKE_dgesvd_work alone, 6 x 7, singular values only", run_dgesvd, 1, 0,
@@ -434,8 +440,11 @@ static int bench_init(bench* b, char* err, int err_sz) {
   }
   b->def[BK_JACOBI] = ctu_default_pinv_def();
   b->def[BK_JACOBI].svd = CTU_SVD_JACOBI;
+  b->def[BK_JACOBI].certified_fast = 0;
   b->def[BK_LAPACK] = ctu_default_pinv_def();
   b->def[BK_LAPACK].svd = CTU_SVD_LAPACK;
+  b->def[BK_LAPACK].certified_fast = 0;
+  b->def[BK_DEFAULT] = ctu_default_pinv_def();
 
   // the bare dgesvd: its workspace query, once
   {
@@ -488,9 +497,22 @@ static int check_solver(bench* b) {
       fails++;
     }
   }
-  printf("pose: 6 x 7 Jacobian sigma_max %.4g, sigma_min %.4g (rank %d, %d damped below "
-         "sigma0 %.3g)\n",
-         diag.sigma_max, diag.sigma_min, diag.rank, diag.damped, b->def[0].sigma0);
+  if (ct_solve(&b->ws, &b->def[BK_JACOBI], dt[BK_JACOBI], b->J6, TASK_DX6, TASK_F6, TASK_DZ, 6,
+               NJ, &diag) == CT_OK)
+    printf("pose: 6 x 7 Jacobian sigma_max %.4g, sigma_min %.4g (rank %d, %d damped below "
+           "sigma0 %.3g)\n",
+           diag.sigma_max, diag.sigma_min, diag.rank, diag.damped, b->def[0].sigma0);
+  if (ct_solve(&b->ws, &b->def[BK_DEFAULT], dt[BK_DEFAULT], b->J6, TASK_DX6, TASK_F6, TASK_DZ, 6,
+               NJ, &diag) == CT_OK)
+    printf("pose: the library default %s the certified path\n",
+           diag.fast ? "takes" : "does not take");
+  {
+    double e = max_abs_diff(dt[BK_DEFAULT], dt[BK_JACOBI], NJ);
+    int ok = e <= SOL_TOL;
+    printf("check: 6-row step, default (certified) vs Jacobi SVD: max |ddtheta| = %.3g rad "
+           "(tol %g): %s\n", e, SOL_TOL, ok ? "ok" : "FAIL");
+    fails += !ok;
+  }
   {
     double e = max_abs_diff(dt[BK_JACOBI], dt[BK_LAPACK], NJ);
     int ok = e <= SOL_TOL;
@@ -717,6 +739,8 @@ int main(int argc, char** argv) {
 #ifdef CT_HAVE_KDL
   print_ratio("scalar_vs_kdl", ratio(C_KDL_SCALAR, C_SCALAR_FULL), "kdl_scalar / scalar_full",
               10.0);
+  print_ratio("six_row_vs_kdl[default]", ratio(C_KDL_SIX, C_SIX_FULL_D),
+              "kdl_six / six_full_default", 3.0);
   print_ratio("six_row_vs_kdl[jacobi]", ratio(C_KDL_SIX, C_SIX_FULL_J),
               "kdl_six / six_full_jacobi", 3.0);
   print_ratio("six_row_vs_kdl[lapack]", ratio(C_KDL_SIX, C_SIX_FULL_L),
@@ -726,6 +750,8 @@ int main(int argc, char** argv) {
 #endif
   print_ratio("scalar_vs_kinematics", ratio(C_SCALAR_STEP, C_KIN_JAC),
               "scalar_step / kin_jac (step cost in Jacobians)", 0.0);
+  print_ratio("six_row_vs_kinematics[default]", ratio(C_SIX_STEP_D, C_KIN_JAC),
+              "six_step_default / kin_jac", 0.0);
   print_ratio("six_row_vs_kinematics[jacobi]", ratio(C_SIX_STEP_J, C_KIN_JAC),
               "six_step_jacobi / kin_jac", 0.0);
   print_ratio("six_row_vs_kinematics[lapack]", ratio(C_SIX_STEP_L, C_KIN_JAC),

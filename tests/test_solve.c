@@ -1,5 +1,6 @@
 // test_solve.c: the Coach-Trainee general solution (ct_solve.h).
 #include <math.h>
+#include <stdio.h>
 #include <string.h>
 
 #include "ct/ct_solve.h"
@@ -8,7 +9,8 @@
 #define MAXM 6
 #define MAXN 7
 
-static const int backends[2] = {CTU_SVD_JACOBI, CTU_SVD_LAPACK};
+// the SVD backends alone, then the certified fast path (ct_solve.h) in front of Jacobi
+static const int backends[3] = {CTU_SVD_JACOBI, CTU_SVD_LAPACK, 2};
 
 // ---------------------------------------------------------------- helpers
 static unsigned long long rng = 0x9E3779B97F4A7C15ULL;
@@ -54,9 +56,48 @@ static double norm(const double* x, int n) {
 
 static ctu_pinv_def def_of(int svd, double lambda_max) {
   ctu_pinv_def d = ctu_default_pinv_def();
-  d.svd = svd;
+  d.svd = svd == 2 ? CTU_SVD_JACOBI : svd;
+  d.certified_fast = svd == 2;
   d.lambda_max = lambda_max;
   return d;
+}
+
+// the certified path gives the SVD path's answer, is taken on well-conditioned matrices and
+// refused where a singular value is at or below sigma0
+static void test_certified(ct_solve_ws* ws) {
+  double J[MAXM * MAXN], dx[MAXM], f[MAXM], dz[MAXN], a[MAXN], b[MAXN];
+  ctu_pinv_def fast = def_of(2, 0.02), svd = def_of(CTU_SVD_JACOBI, 0.02);
+  ctu_pinv_diag da, db;
+  double worst = 0.0;
+  int taken = 0, tries = 0;
+  for (int m = 2; m <= MAXM; m++)
+    for (int rep = 0; rep < 50; rep++) {
+      fill_rnd(J, m * MAXN);
+      fill_rnd(dx, m);
+      fill_rnd(dz, MAXN);
+      for (int i = 0; i < m; i++) f[i] = 0.5 * (rnd() + 1.0);
+      CT_CHECK(ct_solve(ws, &fast, a, J, dx, f, dz, m, MAXN, &da) == CT_OK);
+      CT_CHECK(ct_solve(ws, &svd, b, J, dx, f, dz, m, MAXN, &db) == CT_OK);
+      worst = fmax(worst, max_diff(a, b, MAXN));
+      taken += da.fast;
+      tries++;
+      // when taken, the certificate is right: nothing was damped on the SVD path either
+      if (da.fast) CT_CHECK(db.damped == 0 && db.rank == m && db.sigma_min >= da.sigma_min);
+    }
+  printf("certified path: taken %d of %d random solves, largest difference to the SVD %.3g\n",
+         taken, tries, worst);
+  CT_CHECK(worst < 1e-9);
+  CT_CHECK(taken > tries / 2);
+  // two nearly dependent rows (sigma_min ~ 1e-3 < sigma0): refused, the SVD damps
+  fill_rnd(J, MAXN);
+  for (int c = 0; c < MAXN; c++) J[MAXN + c] = J[c] + 1e-3 * rnd();
+  fill_rnd(dz, MAXN);
+  dx[0] = dx[1] = 0.1;
+  f[0] = f[1] = 1.0;
+  CT_CHECK(ct_solve(ws, &fast, a, J, dx, f, dz, 2, MAXN, &da) == CT_OK);
+  CT_CHECK(ct_solve(ws, &svd, b, J, dx, f, dz, 2, MAXN, &db) == CT_OK);
+  CT_CHECK(da.fast == 0 && da.damped > 0);
+  CT_CHECK(max_diff(a, b, MAXN) == 0.0);
 }
 
 // the paper's formula, unsimplified: J+ (F dx + (I - F) J dz) + (I - J+ J) dz
@@ -331,7 +372,7 @@ int main(void) {
   ct_solve_ws ws;
   int b;
   CT_CHECK(ct_solve_ws_init(&ws, MAXM, MAXN) == CT_OK);
-  for (b = 0; b < 2; b++) {
+  for (b = 0; b < 3; b++) {
     test_direct_kinematics(&ws, backends[b]);
     test_inverse_kinematics(&ws, backends[b]);
     test_mixed_2x2(&ws, backends[b]);
@@ -341,6 +382,7 @@ int main(void) {
     test_leg(&ws, backends[b]);
   }
   test_errors(&ws);
+  test_certified(&ws);
   ct_solve_ws_free(&ws);
   return ct_test_finish("test_solve");
 }

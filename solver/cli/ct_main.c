@@ -15,6 +15,7 @@ static const ct_subcommand subcommands[] = {
   {"transition", ct_cli_transition, "write the transition surface f(d, Delta) as CSV"},
   {"run",        ct_cli_run,        "run one experiment from a JSON config into DIR/run.json"},
   {"sweep",      ct_cli_sweep,      "run a parameter sweep (Cartesian product) on N workers"},
+  {"render",     ct_cli_render,     "draw a walk run (coach ghost over trainee): stills, video"},
 };
 static const int nsubcommands = (int)(sizeof(subcommands) / sizeof(subcommands[0]));
 

@@ -20,6 +20,7 @@ ctu_pinv_def ctu_default_pinv_def(void) {
   d.lambda_max = 0.02;
   d.rank_tol = 1e-10;
   d.svd = CTU_SVD_JACOBI;
+  d.certified_fast = 1;
   return d;
 }
 
@@ -147,6 +148,7 @@ static void fill_gains(const ctu_pinv_def* d, const double* sig, double* gain, i
     diag->damped = damped;
     diag->sigma_max = smax;
     diag->sigma_min = rank ? smin : 0.0;
+    diag->fast = 0;
   }
 }
 
@@ -517,5 +519,6 @@ void ctu_pinv_row(const ctu_pinv_def* def, double* jp, const double* j, int n,
     diag->damped = g > 0.0 && is_damped(&d, sigma);
     diag->sigma_max = sigma;
     diag->sigma_min = g > 0.0 ? sigma : 0.0;
+    diag->fast = 0;
   }
 }

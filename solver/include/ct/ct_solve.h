@@ -20,6 +20,7 @@ typedef struct ct_solve_ws_ {
   ctu_pinv_ws pinv;   // SVD workspace
   double* r;          // (m_max) scratch: F (dx - J dz)
   double* y;          // (n_max) scratch: J+ r
+  double* A;          // (2 m_max^2) scratch: J J^T and its Cholesky factor
 } ct_solve_ws;
 
 // Allocate a workspace for up to m_max rows and n_max joints.

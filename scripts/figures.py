@@ -1,0 +1,1242 @@
+#!/usr/bin/env python3
+"""figures.py RESULTS_DIR [--ct CT] [--select KEY=VALUE]... [--render auto|never] [--quiet]
+
+Every figure of a finished sweep into RESULTS_DIR/figures/ and the report RESULTS_DIR/report.md
+(with RESULTS_DIR/summary.md, the summary table alone). Reads only what the project wrote:
+metrics.json and sweep.json of the sweep, runs/<id>/trajectory.csv, the CSV of
+`ct transition --grid 41`, and, when the sweep ran without trajectories, the trajectories of
+the few runs it needs, replayed with `ct run` into RESULTS_DIR/figure-data/<id>/. No number
+shown in a figure or a caption is typed here. Figures and data sources: docs/figures.md.
+"""
+import argparse
+import copy
+import json
+import math
+import os
+import shutil
+import subprocess
+import sys
+
+import numpy as np
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+from matplotlib.colors import LogNorm  # noqa: E402
+from matplotlib.patches import Circle, FancyArrowPatch  # noqa: E402
+
+REPO = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+POINTS = ["heel", "foot_base", "toe_base", "toe_tip"]
+MODES = ["coach", "loop", "none", "symmetric", "dissymmetric"]
+SIDES = {"r": "right", "l": "left"}
+TIMINGS = ("us_per_frame", "frame_cost_vs_kinematics")  # the two non-deterministic metrics
+DPI = 110
+GRID = 41  # the grid of Fig. 4, as the issue asks: `ct transition --grid 41`
+
+COLUMNS = [  # summary table: (metric key, header)
+    ("penetration_max_mm", "pen max mm"),
+    ("coach_penetration_max_mm", "coach pen mm"),
+    ("points_penetration_max_mm", "4-pt pen mm"),
+    ("float_mean_mm", "float mm"),
+    ("skate_mean_mm", "skate mm"),
+    ("liftoff_delay_ms", "lift-off delay ms"),
+    ("liftoff_accel_ratio", "lift-off accel ratio"),
+    ("touchdown_speed_ratio", "touchdown speed ratio"),
+    ("joint_rms_deg", "joint rms deg"),
+    ("joint_vel_jump_max_deg_s", "vel jump deg/s"),
+    ("direct_fraction", "direct frac"),
+    ("step_shortenings", "shortenings"),
+    ("loop_iterations_per_frame", "loop it/frame"),
+    ("us_per_frame", "us/frame"),
+]
+
+# sweep maps: file, title, [(metric, label with unit, colour map, centre or None)]
+MAPS = [
+    ("sweep_penetration.png", "Penetration of the floor",
+     [("penetration_max_mm", "geometry penetration, max (mm)", "magma_r", None),
+      ("points_penetration_max_mm", "four-point penetration, max (mm)", "magma_r", None)]),
+    ("sweep_liftoff.png", "Lift-off (toe-off): magnetic shoes",
+     [("liftoff_delay_ms", "lift-off delay, trainee - coach (ms)", "viridis", None),
+      ("liftoff_accel_ratio", "lift-off acceleration ratio, trainee / coach", "RdBu_r", 1.0)]),
+    ("sweep_touchdown.png", "Touchdown (heel strike): mattress",
+     [("touchdown_speed_ratio", "touchdown speed ratio, trainee / coach", "RdBu_r", 1.0),
+      ("touchdown_lag_mm", "touchdown lag height (mm)", "viridis", None)]),
+    ("sweep_fidelity.png", "Fidelity to the coach",
+     [("joint_rms_deg", "joint RMS, trainee - coach (deg)", "viridis", None),
+      ("joint_vel_jump_max_deg_s", "largest joint velocity jump (deg/s)", "viridis", None)]),
+]
+
+
+# ---------------------------------------------------------------- small helpers
+
+def fmt(v):
+    if isinstance(v, bool):
+        return "true" if v else "false"
+    if isinstance(v, float):
+        return "%.3g" % v
+    return str(v)
+
+
+def fnum(v, digits=3):
+    """a number for a caption, %.<digits>g"""
+    return ("%%.%dg" % digits) % v
+
+
+def cell(v):
+    """a value in a map cell: about three significant digits in little room"""
+    if abs(v) >= 100:
+        return "%.0f" % v
+    if abs(v) >= 10:
+        return "%.1f" % v
+    return "%.2f" % v
+
+
+def write_text(path, text):
+    tmp = "%s.tmp.%d" % (path, os.getpid())
+    with open(tmp, "w") as fp:
+        fp.write(text)
+    os.replace(tmp, path)
+
+
+def save_fig(fig, path):
+    tmp = "%s.tmp.%d" % (path, os.getpid())
+    fig.savefig(tmp, format="png", dpi=DPI)
+    plt.close(fig)
+    os.replace(tmp, path)
+    return path
+
+
+def getpath(obj, dotted, default=None):
+    for part in dotted.split("."):
+        if not isinstance(obj, dict) or part not in obj:
+            return default
+        obj = obj[part]
+    return obj
+
+
+def same(a, b):
+    return json.dumps(a, sort_keys=True) == json.dumps(b, sort_keys=True)
+
+
+# ---------------------------------------------------------------- trajectories and events
+
+class Traj:
+    """trajectory.csv of a walking run: columns by name as float arrays"""
+
+    def __init__(self, path):
+        with open(path) as fp:
+            head = fp.readline().strip().split(",")
+        data = np.loadtxt(path, delimiter=",", skiprows=1, ndmin=2)
+        self.path = path
+        self.c = {k: data[:, i] for i, k in enumerate(head)}
+        self.t = self.c["t"]
+        self.n = len(self.t)
+        self.dt = float(self.t[1] - self.t[0]) if self.n > 1 else 1.0
+
+    def lowest(self, s, body):
+        """lowest of the four points of leg s ('r', 'l') of body ('t' trainee, 'c' coach), m"""
+        return np.min([self.c["%s_%s_z_%s" % (s, p, body)] for p in POINTS], axis=0)
+
+    def driving_z(self, s, body):
+        """height of the point that drives leg s (the trainee's lowest, r_active) on body, m"""
+        act = self.c["%s_active" % s].astype(int)
+        zs = np.array([self.c["%s_%s_z_%s" % (s, p, body)] for p in POINTS])
+        return zs[act, np.arange(self.n)]
+
+    def joint(self, s, j, body):
+        return self.c["%s_%s_%s_deg" % (s, j, body)]
+
+    def window(self, a, b):
+        return np.nonzero((self.t >= a - 1e-9) & (self.t <= b + 1e-9))[0]
+
+
+def stance_periods(z, dt, h):
+    """stance periods [a, e) of a lowest-point series, the rule of docs/metrics.md: frames with
+    z <= h, gaps shorter than 0.1 s merged, periods shorter than 0.05 s dropped"""
+    min_stance, min_swing = math.ceil(0.05 / dt), math.ceil(0.1 / dt)
+    n, k, per = len(z), 0, []
+    while k < n:
+        while k < n and z[k] > h:
+            k += 1
+        if k >= n:
+            break
+        a = k
+        while k < n and z[k] <= h:
+            k += 1
+        if per and a - per[-1][1] < min_swing:
+            per[-1][1] = k
+        else:
+            per.append([a, k])
+    return [(a, e) for a, e in per if e - a >= min_stance]
+
+
+def liftoff_frame(z, a, e, h):
+    """first frame after the period's lowest instant more than h above its minimum (None when
+    the period runs to the end)"""
+    if e >= len(z):
+        return None
+    kmin = a + int(np.nonzero(z[a:e] == z[a:e].min())[0][-1])
+    above = np.nonzero(z[kmin:] > z[a:e].min() + h)[0]
+    return kmin + int(above[0]) if len(above) else None
+
+
+class Events:
+    """stance periods, touchdown and lift-off frames of one leg of one body"""
+
+    def __init__(self, tr, s, body, h):
+        self.z = tr.lowest(s, body)
+        self.periods = stance_periods(self.z, tr.dt, h)
+        self.touchdowns = [a for a, _ in self.periods if a >= 1]
+        self.liftoffs = [k for k in (liftoff_frame(self.z, a, e, h) for a, e in self.periods)
+                         if k is not None]
+
+
+# ---------------------------------------------------------------- the sweep
+
+class Sweep:
+    def __init__(self, results, ct, selects, notes):
+        self.dir = results
+        self.ct = ct
+        self.notes = notes
+        path = os.path.join(results, "metrics.json")
+        try:
+            with open(path) as fp:
+                self.data = json.load(fp)
+        except (OSError, ValueError) as e:
+            sys.exit("figures.py: %s: %s (is the sweep finished?)" % (path, e))
+        self.sweep_cfg = {}
+        try:
+            with open(os.path.join(results, "sweep.json")) as fp:
+                self.sweep_cfg = json.load(fp)
+        except (OSError, ValueError):
+            pass
+        self.name = self.data.get("name") or self.sweep_cfg.get("name") or "sweep"
+        self.description = self.sweep_cfg.get("description", "")
+        self.runs = self.data.get("runs", [])
+        self.ok = [r for r in self.runs if "metrics" in r]
+        self.failed = [r for r in self.runs if "metrics" not in r]
+        self.walk = [r for r in self.ok if r.get("experiment") == "walk"]
+        self.keys = list(self.ok[0]["params"].keys()) if self.ok else []
+        self.values = {}  # sweep key -> its distinct values, in run order
+        for k in self.keys:
+            vals = []
+            for r in self.ok:
+                v = r["params"].get(k)
+                if not any(same(v, u) for u in vals):
+                    vals.append(v)
+            self.values[k] = vals
+        # reference values of the swept keys other than the mode: the middle of each list
+        self.ref = {}
+        for k in self.keys:
+            if k != "correction.mode":
+                self.ref[k] = self.values[k][len(self.values[k]) // 2]
+        for kv in selects:
+            k, _, v = kv.partition("=")
+            if k not in self.values:
+                sys.exit("figures.py: --select %s: %s is not a key of this sweep (%s)"
+                         % (kv, k, ", ".join(self.keys) or "no keys"))
+            try:
+                v = json.loads(v)
+            except ValueError:
+                pass
+            if not any(same(v, u) for u in self.values[k]):
+                sys.exit("figures.py: --select %s: not one of the sweep's values %s"
+                         % (kv, json.dumps(self.values[k])))
+            self.ref[k] = v
+        self.traj_cache = {}
+        self.replays = []  # (id, reproduced metrics?, detail)
+
+    @staticmethod
+    def mode(run):
+        return getpath(run, "config.correction.mode", "")
+
+    def reference(self, mode):
+        """the run of this mode at the reference values, or None"""
+        for r in self.walk:
+            if self.mode(r) == mode and all(same(r["params"].get(k), v)
+                                            for k, v in self.ref.items()):
+                return r
+        return None
+
+    @staticmethod
+    def setting(run):
+        """the walking setting of a run, from its recorded config"""
+        c = run["config"]
+        return "coach %s at %s m/s, legs x%s, zone %s mm" % (
+            getpath(c, "coach.source", "?"), fnum(getpath(c, "coach.speed", float("nan"))),
+            fnum(getpath(c, "walker.leg_scale", float("nan"))),
+            fnum(1e3 * getpath(c, "correction.thickness", float("nan"))))
+
+    def ref_label(self):
+        if not self.ref:
+            return "the sweep's only setting"
+        return ", ".join("%s = %s" % (k, fmt(v)) for k, v in self.ref.items())
+
+    def run_dir(self, run):
+        """a directory holding the run's run.json and trajectory.csv (replayed if needed)"""
+        d = os.path.join(self.dir, "runs", run["id"])
+        if os.path.exists(os.path.join(d, "trajectory.csv")):
+            return d
+        return self.replay(run)
+
+    def traj(self, run):
+        if run is None:
+            return None
+        if run["id"] not in self.traj_cache:
+            d = self.run_dir(run)
+            self.traj_cache[run["id"]] = Traj(os.path.join(d, "trajectory.csv")) if d else None
+        return self.traj_cache[run["id"]]
+
+    def replay(self, run):
+        """run the recorded config again with output.trajectory true into figure-data/<id>/"""
+        d = os.path.join(self.dir, "figure-data", run["id"])
+        cfg = copy.deepcopy(run["config"])
+        cfg.setdefault("output", {})["trajectory"] = True
+        old = None
+        try:
+            with open(os.path.join(d, "run.json")) as fp:
+                old = json.load(fp)
+        except (OSError, ValueError):
+            pass
+        if not (old and same(old.get("config"), cfg)
+                and os.path.exists(os.path.join(d, "trajectory.csv"))):
+            if not self.ct:
+                self.notes.append("run %s has no trajectory and no `ct` was found to replay it "
+                                  "(use --ct or build build/)" % run["id"])
+                return None
+            os.makedirs(d, exist_ok=True)
+            cfg_path = os.path.join(d, "config.json")
+            write_text(cfg_path, json.dumps(cfg, indent=1) + "\n")
+            p = subprocess.run([self.ct, "run", cfg_path, "-o", d, "--quiet"],
+                               stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+            if p.returncode != 0:
+                self.notes.append("replay of run %s failed: %s" % (run["id"], p.stderr.strip()))
+                return None
+            with open(os.path.join(d, "run.json")) as fp:
+                old = json.load(fp)
+        # the replay must give the sweep's metrics (the timings aside)
+        bad = []
+        for k, v in run["metrics"].items():
+            w = old.get("metrics", {}).get(k)
+            if k in TIMINGS:
+                continue
+            if not (isinstance(v, (int, float)) and isinstance(w, (int, float))
+                    and abs(v - w) <= 1e-9 * max(1.0, abs(v))):
+                if not same(v, w):
+                    bad.append(k)
+        self.replays.append((run["id"], not bad, ", ".join(bad)))
+        return d
+
+
+# ---------------------------------------------------------------- summary table
+
+def table(runs):
+    keys = list(runs[0]["params"].keys()) if runs else []
+    head = ["run"] + [k.split(".")[-1] for k in keys] + [h for _, h in COLUMNS]
+    rows = []
+    for r in runs:
+        m = r.get("metrics")
+        if m is None:
+            rows.append([r["id"].split("-")[0]] + [fmt(r["params"].get(k, "")) for k in keys]
+                        + ["failed: " + str(r.get("error", ""))] + [""] * (len(COLUMNS) - 1))
+            continue
+        rows.append([r["id"].split("-")[0]] + [fmt(r["params"][k]) for k in keys]
+                    + [fmt(m.get(k, "")) for k, _ in COLUMNS])
+    return head, rows
+
+
+def markdown(head, rows):
+    out = ["| " + " | ".join(head) + " |", "|" + "---|" * len(head)]
+    out += ["| " + " | ".join(r) + " |" for r in rows]
+    return "\n".join(out)
+
+
+def text_table(head, rows):
+    w = [max([len(h)] + [len(r[i]) for r in rows]) for i, h in enumerate(head)]
+    return "\n".join("  ".join(c.rjust(w[i]) for i, c in enumerate(cells))
+                     for cells in [head] + rows)
+
+
+# ---------------------------------------------------------------- windows
+
+def contact_height(run):
+    return getpath(run, "config.metrics.contact_height", 0.005)
+
+
+def cycle_window(sw, run, tr, ncycles):
+    """ncycles gait cycles from a right touchdown of the coach (the second one when the run is
+    long enough; touchdowns of stance periods, not of a toe brushing the floor): (t0, t1)"""
+    _, per = long_periods(run, tr, "r", "c")
+    td = [a for a, _ in per if a >= 1]
+    cyc = getpath(run, "diagnostics.coach_cycle_s", None)
+    i = 1 if len(td) >= ncycles + 2 else 0
+    if len(td) > i + ncycles:
+        return tr.t[td[i]], tr.t[td[i + ncycles]]
+    t0 = tr.t[td[i]] if len(td) > i else tr.t[0]
+    t1 = t0 + ncycles * cyc if cyc else tr.t[-1]
+    return t0, min(t1, tr.t[-1])
+
+
+def long_periods(run, tr, s, body):
+    """stance periods lasting at least a quarter of the coach's cycle (not a toe brush)"""
+    ev = Events(tr, s, body, contact_height(run))
+    cyc = getpath(run, "diagnostics.coach_cycle_s", None) or (tr.t[-1] - tr.t[0])
+    return ev, [(a, e) for a, e in ev.periods if (e - a) * tr.dt >= 0.25 * cyc]
+
+
+def zone_in_effect(run, tr, s):
+    """thickness of the zone the leg used at each frame (m): the mode's rule"""
+    mode, w = Sweep.mode(run), getpath(run, "config.correction.thickness", 0.0)
+    if mode == "symmetric":
+        return np.full(tr.n, w)
+    if mode == "dissymmetric":
+        return np.where(tr.c["%s_state" % s] > 0.5, w, 0.0)
+    return np.zeros(tr.n)
+
+
+# ---------------------------------------------------------------- Fig. 1
+
+def pick_joints(tr, s):
+    """the two leg joints whose velocity the loop changes most (RMS of the velocity difference
+    trainee - coach over the whole run)"""
+    names = sorted({k.split("_", 1)[1].rsplit("_", 2)[0] for k in tr.c
+                    if k.startswith(s + "_") and k.endswith("_t_deg")})
+    score = []
+    for j in names:
+        dv = np.diff(tr.joint(s, j, "t") - tr.joint(s, j, "c")) / tr.dt
+        cv = np.diff(tr.joint(s, j, "c")) / tr.dt
+        score.append((float(np.sqrt(np.mean(dv ** 2))), float(np.ptp(cv)), j))
+    score.sort(reverse=True)
+    return [j for _, _, j in score[:2]], {j: v for v, _, j in score}
+
+
+def fig1(sw, out):
+    loop, ct = sw.reference("loop"), sw.reference("dissymmetric")
+    tl, tc = sw.traj(loop), sw.traj(ct)
+    if tl is None or tc is None:
+        return None, "needs the `loop` and `dissymmetric` runs with trajectories"
+    s = "r"
+    joints, score = pick_joints(tl, s)
+    t0, t1 = cycle_window(sw, ct, tc, 1)
+    fig, ax = plt.subplots(3, 2, figsize=(11, 8.6), sharex=True, sharey="row")
+    cols = [(tl, loop, "(a) simple correction loop (mode loop): configuration tracking"),
+            (tc, ct, "(c) Coach-Trainee (mode dissymmetric): corrects its previous pose")]
+    colors = ["C0", "C2"]
+    vel = {}
+    for j, (tr, run, title) in enumerate(cols):
+        k = tr.window(t0, t1)
+        t = tr.t[k]
+        a = ax[0][j]
+        a.plot(t, 1e3 * tr.lowest(s, "t")[k], color="C3", lw=1.6, label="trainee")
+        a.plot(t, 1e3 * tr.lowest(s, "c")[k], color="k", ls="--", lw=1.1, label="coach")
+        a.axhline(1e3 * getpath(run, "config.correction.floor", 0.0), color="k", lw=0.8,
+                  label="floor (TI)")
+        a.set_title(title, fontsize=9)
+        if j == 0:
+            a.set_ylabel("right foot, lowest point (mm)")
+        a.legend(fontsize=7, loc="upper left")
+        a = ax[1][j]
+        for jn, cj in zip(joints, colors):
+            a.plot(t, tr.joint(s, jn, "c")[k], color=cj, ls="--", lw=1.2,
+                   label="%s, coach" % jn)
+            a.plot(t, tr.joint(s, jn, "t")[k], color=cj, lw=1.6, label="%s, trainee" % jn)
+        if j == 0:
+            a.set_ylabel("right joint angle (deg)")
+        a.legend(fontsize=7, loc="best", ncol=2)
+        a = ax[2][j]
+        tm = 0.5 * (t[1:] + t[:-1])
+        for jn, cj in zip(joints, colors):
+            vc = np.diff(tr.joint(s, jn, "c")[k]) / tr.dt
+            vt = np.diff(tr.joint(s, jn, "t")[k]) / tr.dt
+            vel[(j, jn)] = float(np.sqrt(np.mean((vt - vc) ** 2)))
+            a.plot(tm, vc, color=cj, ls="--", lw=1.2, label="%s, coach" % jn)
+            a.plot(tm, vt, color=cj, lw=1.6, label="%s, trainee" % jn)
+        if j == 0:
+            a.set_ylabel("right joint velocity (deg/s)")
+        a.set_xlabel("time (s)")
+        a.legend(fontsize=7, loc="best", ncol=2)
+        if j == 0:
+            a.set_title("(b) the loop loses the coach's kinematics: joint velocities", fontsize=9)
+        else:
+            a.set_title("(c) the coach's kinematics kept: joint velocities", fontsize=9)
+    fig.suptitle("Fig. 1: correction loop against Coach-Trainee over one gait cycle "
+                 "(%s)" % sw.setting(ct), fontsize=10)
+    fig.tight_layout()
+    path = save_fig(fig, os.path.join(out, "fig1_correction_loop.png"))
+    ml, mc = loop["metrics"], ct["metrics"]
+    cap = ("Right leg over one gait cycle (t = %s to %s s, from a right heel strike of the coach) "
+           "of run `%s` (left column) and run `%s` (right column); dashed: the coach, solid: the "
+           "trainee. Top: the lowest of the foot's four points; the coach goes %s mm through "
+           "the floor. Middle and bottom: the two joints whose velocity the loop changes most "
+           "(%s), their angles and their velocities (finite differences over frames). The loop "
+           "(a) restarts from the current coach pose at every frame and tracks its configuration "
+           "(joint RMS %s deg over the run, against %s deg for Coach-Trainee) but not its "
+           "velocity (b): RMS velocity difference in this cycle %s and %s deg/s against %s and "
+           "%s deg/s, largest joint-velocity jump %s deg/s against %s (coach %s). "
+           "Coach-Trainee (c) corrects its previous corrected pose and follows the coach's "
+           "increments."
+           % (fnum(t0), fnum(t1), loop["id"], ct["id"],
+              fnum(ml["coach_penetration_max_mm"]), " and ".join(joints),
+              fnum(ml["joint_rms_deg"]), fnum(mc["joint_rms_deg"]),
+              fnum(vel[(0, joints[0])]), fnum(vel[(0, joints[1])]),
+              fnum(vel[(1, joints[0])]), fnum(vel[(1, joints[1])]),
+              fnum(ml["joint_vel_jump_max_deg_s"]), fnum(mc["joint_vel_jump_max_deg_s"]),
+              fnum(coach_metric(sw, "joint_vel_jump_max_deg_s", loop))))
+    return path, cap
+
+
+def coach_metric(sw, key, like):
+    """a metric of the coach run with the same swept values (but the mode) as run like"""
+    for r in sw.walk:
+        if sw.mode(r) == "coach" and all(same(r["params"].get(k), v)
+                                         for k, v in like["params"].items()
+                                         if k != "correction.mode"):
+            return r["metrics"].get(key, float("nan"))
+    return float("nan")
+
+
+# ---------------------------------------------------------------- Fig. 2 and 3
+
+def fig2(sw, out):
+    run = sw.reference("symmetric")
+    tr = sw.traj(run)
+    if tr is None:
+        return None, "needs the `symmetric` run with a trajectory"
+    s = "r"
+    ti = getpath(run, "config.correction.floor", 0.0)
+    w = getpath(run, "config.correction.thickness", 0.0)
+    t0, t1 = cycle_window(sw, run, tr, 1)
+    k = tr.window(t0, t1)
+    t = tr.t[k]
+    zt, zc = 1e3 * tr.lowest(s, "t")[k], 1e3 * tr.driving_z(s, "c")[k]
+    goal = 1e3 * tr.c["%s_goal" % s][k]
+    fig, ax = plt.subplots(2, 1, figsize=(10, 6.6), sharex=True,
+                           gridspec_kw={"height_ratios": [3, 1.2]})
+    a = ax[0]
+    lo = min(zc.min(), zt.min(), 1e3 * ti)
+    hi = max(zc.max(), zt.max(), 1e3 * (ti + w))
+    pad = 0.06 * (hi - lo)
+    a.axhspan(lo - pad, 1e3 * ti, color="C3", alpha=0.08, label="x < TI: constraint violated")
+    if w > 0:
+        a.axhspan(1e3 * ti, 1e3 * (ti + w), color="C1", alpha=0.25,
+                  label="transition zone TI < x < TD")
+    a.axhspan(1e3 * (ti + w), hi + pad, color="C2", alpha=0.06,
+              label="x > TD: direct kinematics")
+    a.axhline(1e3 * ti, color="k", lw=0.9)
+    a.axhline(1e3 * (ti + w), color="C1", lw=0.9, ls="-.")
+    a.plot(t, zt, color="C0", lw=1.7, label="trainee, lowest point = driving point (x_t)")
+    a.plot(t, zc, color="k", ls="--", lw=1.1, label="coach, the same point (x_c)")
+    a.plot(t, goal, color="C3", ls=":", lw=1.6, label="trainee goal clamp(x_c, TI, TD)")
+    a.text(t[0], 1e3 * ti, " TI = %s mm" % fnum(1e3 * ti), va="bottom", fontsize=8)
+    a.text(t[0], 1e3 * (ti + w), " TD = %s mm" % fnum(1e3 * (ti + w)), va="bottom", fontsize=8)
+    a.set_ylim(lo - pad, hi + pad)
+    a.set_ylabel("height of the right foot's driving point (mm)")
+    a.legend(fontsize=7, loc="upper right")
+    a.set_title("inequality constraint x >= TI with a transition zone of %s mm, along the right "
+                "foot of run %s" % (fnum(1e3 * w), run["id"]), fontsize=9)
+    a = ax[1]
+    a.plot(t, tr.c["%s_f" % s][k], color="C4", lw=1.5, label="f")
+    a.set_ylim(-0.05, 1.05)
+    a.set_ylabel("transition f")
+    a.set_xlabel("time (s)")
+    a.legend(fontsize=7, loc="upper right")
+    fig.suptitle("Fig. 2: the transition zone along a walking foot trajectory (mode symmetric, "
+                 "%s)" % sw.setting(run), fontsize=10)
+    fig.tight_layout()
+    path = save_fig(fig, os.path.join(out, "fig2_transition_zone.png"))
+    cap = ("The floor constraint x >= TI (TI = %s mm) with its transition zone up to TD = %s mm, "
+           "over one gait cycle (t = %s to %s s) of run `%s`. x is the height of the right "
+           "foot's driving point (the trainee's lowest of its four points; the coach's curve is "
+           "the same point on the coach, so it jumps when the driving point changes). While the "
+           "coach is under TI the trainee's goal is TI; inside the zone it is the coach's "
+           "height; above TD it is TD, and the trainee copies the coach (f = 0). Bottom: f of "
+           "the last internal step before each frame: 1 while the trainee stands on the floor, "
+           "0 once it is above TD, between while it crosses the zone."
+           % (fnum(1e3 * ti), fnum(1e3 * (ti + w)), fnum(t0), fnum(t1), run["id"]))
+    return path, cap
+
+
+def fig3(sw, out):
+    run = sw.reference("symmetric")
+    tr = sw.traj(run)
+    if tr is None:
+        return None, "needs the `symmetric` run with a trajectory"
+    s = "r"
+    ti = getpath(run, "config.correction.floor", 0.0)
+    w = getpath(run, "config.correction.thickness", 0.0)
+    if w <= 0:
+        return None, "the reference symmetric run has a zero-thickness zone"
+    ev, per = long_periods(run, tr, s, "t")
+    t0, _ = cycle_window(sw, run, tr, 1)
+    los = [liftoff_frame(ev.z, a, e, contact_height(run)) for a, e in per]
+    los = [x for x in los if x is not None and tr.t[x] >= t0]
+    tds = [a for a, _ in per if a >= 1 and tr.t[a] >= t0]
+    if not los or not tds:
+        return None, "no lift-off or touchdown of the trainee's right foot after t = %s s" % t0
+    half = 0.12
+    wins = [("toe-off", tr.t[los[0]]), ("heel strike", tr.t[tds[0]])]
+    fig = plt.figure(figsize=(13.5, 6.6))
+    gs = fig.add_gridspec(2, 3, width_ratios=[1, 1, 0.8])
+    xn = lambda z: (z - ti) / w  # noqa: E731
+    snap = None
+    for j, (name, tcen) in enumerate(wins):
+        k = tr.window(tcen - half, tcen + half)
+        t = tr.t[k]
+        a = fig.add_subplot(gs[0, j])
+        a.axhspan(0, 1, color="C1", alpha=0.2, label="zone (0 = TI, 1 = TD)")
+        a.plot(t, xn(tr.driving_z(s, "c")[k]), "--o", color="0.4", ms=2.5, lw=1.2,
+               label="coach (x_c - TI)/(TD - TI)")
+        a.plot(t, xn(tr.lowest(s, "t")[k]), "-o", color="C0", ms=2.5, lw=1.5,
+               label="trainee (x_t - TI)/(TD - TI)")
+        a.plot(t, tr.c["%s_tg" % s][k], "-", color="C3", lw=2.2, alpha=0.6, label="Tg")
+        a.axvline(tcen, color="C3", lw=0.8, ls=":")
+        a.set_ylabel("normalised height")
+        a.set_title("%s at t = %s s: heights in zone units" % (name, fnum(tcen)), fontsize=9)
+        a.legend(fontsize=6.5, loc="best")
+        a = fig.add_subplot(gs[1, j])
+        a.plot(t, tr.c["%s_tg" % s][k], color="C3", lw=3.5, alpha=0.35, label="Tg")
+        a.plot(t, tr.c["%s_d" % s][k], "--", color="C3", lw=1.2, label="d (= Tg here)")
+        a.plot(t, tr.c["%s_D" % s][k], color="C0", lw=3.5, alpha=0.35, label="D")
+        a.plot(t, tr.c["%s_delta" % s][k], "--", color="C0", lw=1.2,
+               label="$\\Delta$ (= D here)")
+        a.plot(t, tr.c["%s_f" % s][k], "-o", color="C4", ms=2.5, lw=1.5, label="f")
+        a.axhline(0, color="k", lw=0.6)
+        a.axvline(tcen, color="C3", lw=0.8, ls=":")
+        a.set_xlabel("time (s)")
+        a.set_ylabel("transition variables (zone units)")
+        a.legend(fontsize=6.5, loc="best", ncol=2)
+        lo, hi = np.percentile(np.r_[tr.c["%s_D" % s][k], 0, 1], [0, 100])
+        a.set_ylim(max(lo, -2.5) - 0.1, min(hi, 2.5) + 0.1)
+        # the snapshot: a frame whose step had the coach inside the zone and 0 < f < 1
+        f, tg = tr.c["%s_f" % s][k], tr.c["%s_tg" % s][k]
+        cand = [i for i in range(len(k)) if 0.02 < f[i] < 0.98 and 0 < tg[i] < 1]
+        if snap is None and cand:
+            snap = k[cand[0]]
+    a = fig.add_subplot(gs[:, 2])
+    if snap is not None:
+        tg, d, D = (tr.c["%s_%s" % (s, v)][snap] for v in ("tg", "d", "D"))
+        dl, f = tr.c["%s_delta" % s][snap], tr.c["%s_f" % s][snap]
+        xt = tg - D  # the trainee's normalised height the step saw
+        a.axhspan(0, 1, color="C1", alpha=0.2)
+        a.axhline(0, color="k", lw=1)
+        a.axhline(1, color="C1", lw=1, ls="-.")
+        a.text(0.02, 0, "TI", va="bottom", fontsize=9)
+        a.text(0.02, 1, "TD", va="bottom", fontsize=9)
+        a.plot([0.35], [tg], "s", color="0.4", ms=9, label="coach x_c (Tg = %s)" % fnum(tg))
+        a.plot([0.75], [xt], "o", color="C0", ms=9, label="trainee x_t")
+        a.plot([0.35, 0.75], [tg, tg], ":", color="C3", lw=1.5, label="goal")
+        a.add_patch(FancyArrowPatch((0.2, 0), (0.2, d), arrowstyle="<->", mutation_scale=12,
+                                    color="C3"))
+        a.text(0.22, d / 2, "d = %s" % fnum(d), color="C3", fontsize=9, va="center")
+        a.add_patch(FancyArrowPatch((0.85, xt), (0.85, tg), arrowstyle="->", mutation_scale=12,
+                                    color="C0"))
+        a.text(0.87, (xt + tg) / 2, "D = %s\n$\\Delta$ = %s" % (fnum(D), fnum(dl)), color="C0",
+               fontsize=9, va="center")
+        a.set_xlim(0, 1.3)
+        a.set_ylim(min(-0.3, xt - 0.2), max(1.3, xt + 0.2))
+        a.set_xticks([])
+        a.set_ylabel("normalised height (x - TI) / (TD - TI)")
+        a.legend(fontsize=7, loc="upper right")
+        a.set_title("one step, frame t = %s s: f(d, $\\Delta$) = %s" % (fnum(tr.t[snap]), fnum(f)),
+                    fontsize=9)
+    else:
+        a.text(0.5, 0.5, "no frame with 0 < f < 1 and\nthe coach inside the zone", ha="center",
+               va="center", transform=a.transAxes)
+        a.set_axis_off()
+    fig.suptitle("Fig. 3: the variables Tg, d, D and $\\Delta$ of the transition function around "
+                 "a toe-off and a heel strike (right foot, mode symmetric, %s)" % sw.setting(run),
+                 fontsize=10)
+    fig.tight_layout()
+    path = save_fig(fig, os.path.join(out, "fig3_transition_variables.png"))
+    cap = ("Run `%s`, right foot, +-%s s around the trainee's first lift-off (t = %s s) and "
+           "touchdown (t = %s s) of the cycle of Fig. 2. Top: the heights of the coach's and the "
+           "trainee's driving point in zone units, 0 at TI and 1 at TD (TD - TI = %s mm), with "
+           "Tg, the coach's clamped place in the zone. Bottom: d, D, Delta and f as recorded "
+           "from the last internal step before each frame (evaluated on the trainee's previous "
+           "corrected pose, so they lag the frame's heights by up to one step). For the floor "
+           "(TD > TI, signe = +1) d = Tg and Delta = D: the dashed lines lie on the wide ones. "
+           "D is not clamped: above TD it goes below -1 and f = 0."
+           % (run["id"], fnum(half), fnum(wins[0][1]), fnum(wins[1][1]), fnum(1e3 * w)))
+    if snap is not None:
+        cap += (" Right: the step of the frame t = %s s drawn as the paper's Fig. 3: the coach "
+                "at Tg = %s inside the zone sets the goal, d = %s is the goal's distance to TI, "
+                "D = %s the trainee's deviation from the goal, and f(d, Delta) = %s."
+                % (fnum(tr.t[snap]), fnum(tr.c["r_tg"][snap]), fnum(tr.c["r_d"][snap]),
+                   fnum(tr.c["r_D"][snap]), fnum(tr.c["r_f"][snap])))
+    return path, cap
+
+
+# ---------------------------------------------------------------- Fig. 4
+
+def fig4(sw, out, data_dir):
+    if not sw.ct:
+        return None, "no `ct` program found (use --ct or build build/)"
+    csv_path = os.path.join(data_dir, "transition_grid%d.csv" % GRID)
+    p = subprocess.run([sw.ct, "transition", "--grid", str(GRID), "-o", csv_path],
+                       stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+    if p.returncode != 0:
+        return None, "`ct transition --grid %d` failed: %s" % (GRID, p.stderr.strip())
+    g = np.loadtxt(csv_path, delimiter=",", skiprows=1, ndmin=2)
+    ds, dls = np.unique(g[:, 0]), np.unique(g[:, 1])
+    F = g[:, 2].reshape(len(ds), len(dls))  # d is the outer loop
+    DL, Dd = np.meshgrid(dls, ds)
+    fig = plt.figure(figsize=(12.5, 5.4))
+    a = fig.add_subplot(1, 2, 1, projection="3d")
+    surf = a.plot_surface(Dd, DL, F, cmap="viridis", rstride=1, cstride=1, linewidth=0.1,
+                          edgecolor="k", antialiased=True)
+    a.set_xlabel("d (normalised goal distance to TI)")
+    a.set_ylabel("$\\Delta$ (signed normalised deviation)")
+    a.set_zlabel("f")
+    a.view_init(elev=28, azim=-128)
+    a.set_title("surface f(d, $\\Delta$)", fontsize=9)
+    fig.colorbar(surf, ax=a, shrink=0.6, pad=0.1, label="f")
+    a = fig.add_subplot(1, 2, 2)
+    cs = a.contourf(Dd, DL, F, levels=np.linspace(0, 1, 11), cmap="viridis")
+    a.contour(Dd, DL, F, levels=np.linspace(0, 1, 11)[1:-1], colors="k", linewidths=0.4)
+    fig.colorbar(cs, ax=a, label="f")
+    # the (d, Delta) pairs the walking run met inside the zone
+    run = sw.reference("symmetric") or sw.reference("dissymmetric")
+    tr = sw.traj(run) if run else None
+    nvis = 0
+    if tr is not None:
+        for s, mk in (("r", "o"), ("l", "^")):
+            sel = (tr.c["%s_f" % s] > 0) & (tr.c["%s_f" % s] < 1)
+            nvis += int(sel.sum())
+            a.scatter(tr.c["%s_d" % s][sel], tr.c["%s_delta" % s][sel], s=22, marker=mk,
+                      c=tr.c["%s_f" % s][sel], cmap="viridis", vmin=0, vmax=1,
+                      edgecolors="C3", linewidths=0.8,
+                      label="%s foot, steps with 0 < f < 1 (run %s), filled with their f"
+                      % (SIDES[s], run["id"]))
+        a.legend(fontsize=7, loc="lower right")
+    a.set_xlabel("d (normalised goal distance to TI)")
+    a.set_ylabel("$\\Delta$ (signed normalised deviation)")
+    a.set_title("contour map (levels every 0.1)", fontsize=9)
+    fig.suptitle("Fig. 4: the normalised transition function f(d, $\\Delta$) "
+                 "(`ct transition --grid %d`)" % GRID, fontsize=10)
+    fig.tight_layout()
+    path = save_fig(fig, os.path.join(out, "fig4_transition_surface.png"))
+    cap = ("f(d, Delta) on the %d x %d grid written by `ct transition --grid %d` (d in [%s, %s], "
+           "Delta in [%s, %s]; the CSV plotted is [figure-data/%s](figure-data/%s)). f is 0 for "
+           "Delta <= d - 1, 1 for Delta >= d and the cubic step between (errata of "
+           "shared/paper/NOTES.md), so the contours are parallel lines: f depends on Delta - d, "
+           "i.e. on where the trainee is in the zone only."
+           % (len(ds), len(dls), GRID, fnum(ds[0]), fnum(ds[-1]), fnum(dls[0]), fnum(dls[-1]),
+              os.path.basename(csv_path), os.path.basename(csv_path)))
+    if tr is not None:
+        cap += (" Right, red-edged markers: the %d (d, Delta) pairs of the frames of run `%s` "
+                "whose last step had 0 < f < 1 (both feet), filled with the f the run recorded: "
+                "they lie in the band and their colour matches the surface's."
+                % (nvis, run["id"]))
+    return path, cap
+
+
+# ---------------------------------------------------------------- Fig. 5
+
+def fig5(sw, out):
+    run = sw.reference("dissymmetric")
+    tr = sw.traj(run)
+    if tr is None:
+        return None, "needs the `dissymmetric` run with a trajectory"
+    t0, t1 = cycle_window(sw, run, tr, 2)
+    k = tr.window(t0, t1)
+    t = tr.t[k]
+    ti = getpath(run, "config.correction.floor", 0.0)
+    w = getpath(run, "config.correction.thickness", 0.0)
+    fig = plt.figure(figsize=(13, 8.2))
+    gs = fig.add_gridspec(4, 2, width_ratios=[3.2, 1], height_ratios=[2, 1, 2, 1])
+    counts = {}
+    ax0 = None
+    for i, s in enumerate(("r", "l")):
+        a = fig.add_subplot(gs[2 * i, 0], sharex=ax0)
+        ax0 = ax0 or a
+        st = tr.c["%s_state" % s][k]
+        zone = zone_in_effect(run, tr, s)[k]
+        a.fill_between(t, 1e3 * ti, 1e3 * (ti + zone), step="mid", color="C1", alpha=0.3,
+                       label="zone in effect (INVERSE: %s mm, DIRECT: 0)" % fnum(1e3 * w))
+        a.plot(t, 1e3 * tr.lowest(s, "c")[k], color="0.5", ls="--", lw=1.3, label="coach")
+        a.plot(t, 1e3 * tr.lowest(s, "t")[k], color="C0", lw=1.6, label="trainee")
+        a.axhline(1e3 * ti, color="k", lw=0.8)
+        a.set_ylabel("%s foot, lowest\npoint (mm)" % SIDES[s])
+        a.set_title("%s leg" % SIDES[s], fontsize=9)
+        a.legend(fontsize=7, loc="upper right", ncol=3)
+        a.set_ylim(top=1e3 * max(tr.lowest(s, "t")[k].max(), tr.lowest(s, "c")[k].max()) * 1.4)
+        a.tick_params(labelbottom=False)
+        b = fig.add_subplot(gs[2 * i + 1, 0], sharex=ax0)
+        b.fill_between(t, 0, st, step="mid", color="C2", alpha=0.25, label="state (1 = INVERSE)")
+        b.step(t, st, where="mid", color="C2", lw=1.2)
+        b.plot(t, tr.c["%s_f" % s][k], color="C4", lw=1.4, label="f")
+        up = [x for x in range(1, len(k)) if st[x] > st[x - 1]]
+        dn = [x for x in range(1, len(k)) if st[x] < st[x - 1]]
+        b.plot(t[up], np.ones(len(up)), "^", color="C3", ms=6, label="DIRECT -> INVERSE")
+        b.plot(t[dn], np.zeros(len(dn)), "v", color="k", ms=6, label="INVERSE -> DIRECT")
+        counts[s] = (len(up), len(dn))
+        b.set_ylim(-0.15, 1.75)
+        b.set_yticks([0, 1])
+        b.set_yticklabels(["DIRECT\nf = 0", "INVERSE\nf = 1"], fontsize=7)
+        b.legend(fontsize=6.5, loc="upper center", ncol=4)
+        if i == 1:
+            b.set_xlabel("time (s)")
+        else:
+            b.tick_params(labelbottom=False)
+    # the automaton, with the run's own transition counts
+    a = fig.add_subplot(gs[:, 1])
+    a.set_xlim(0, 1)
+    a.set_ylim(0, 1)
+    a.set_aspect("equal")
+    a.set_axis_off()
+    for (x, y), name, zone in (((0.5, 0.8), "DIRECT", 0.0), ((0.5, 0.25), "INVERSE", w)):
+        a.add_patch(Circle((x, y), 0.14, fc="C2" if name == "INVERSE" else "w", alpha=0.3,
+                           ec="k"))
+        a.add_patch(Circle((x, y), 0.14, fc="none", ec="k"))
+        a.text(x, y + 0.02, name, ha="center", va="center", fontsize=10, weight="bold")
+        a.text(x, y - 0.05, "zone %s mm" % fnum(1e3 * zone), ha="center", va="center",
+               fontsize=7)
+    tot = {tt["leg"]: tt for tt in getpath(run, "diagnostics.transitions", [])}
+    a.add_patch(FancyArrowPatch((0.36, 0.74), (0.36, 0.31), connectionstyle="arc3,rad=0.4",
+                                arrowstyle="-|>", mutation_scale=14, color="C3"))
+    a.add_patch(FancyArrowPatch((0.64, 0.31), (0.64, 0.74), connectionstyle="arc3,rad=0.4",
+                                arrowstyle="-|>", mutation_scale=14, color="k"))
+    a.text(0.02, 0.53, "f = 1\n(strict test\nmeets the floor:\nheel strike, or\na toe brushing it)\n\n%s" %
+           "\n".join("%s: %d" % (leg, tot[leg]["direct_to_inverse"]) for leg in tot),
+           fontsize=7, va="center", color="C3")
+    a.text(0.98, 0.53, "f = 0\n(trainee\nabove TD:\nleft the zone)\n\n%s" %
+           "\n".join("%s: %d" % (leg, tot[leg]["inverse_to_direct"]) for leg in tot),
+           fontsize=7, va="center", ha="right")
+    a.set_title("the automaton of each leg\n(transitions in the whole run)", fontsize=9)
+    fig.suptitle("Fig. 5: the dissymmetric automaton over two gait cycles, both legs "
+                 "(run %s: %s)" % (run["id"], sw.setting(run)), fontsize=10)
+    fig.tight_layout()
+    path = save_fig(fig, os.path.join(out, "fig5_automaton.png"))
+    cap = ("Run `%s` from t = %s to %s s (two gait cycles of the coach). Per leg: the lowest "
+           "point of the coach (dashed) and the trainee, with the zone in effect shaded "
+           "(%s mm while the leg is INVERSE, none while it is DIRECT: heel strike is a strict "
+           "switch, toe-off goes through the zone); below, the leg's state and f. A toe that "
+           "brushes the floor in swing also meets the strict test and switches. In this "
+           "window the right leg switches DIRECT -> INVERSE %d and INVERSE -> DIRECT %d times, "
+           "the left one %d and %d; over the whole run (run.json diagnostics) %s."
+           % (run["id"], fnum(t0), fnum(t1), fnum(1e3 * w), counts["r"][0], counts["r"][1],
+              counts["l"][0], counts["l"][1],
+              "; ".join("%s %d and %d" % (leg, v["direct_to_inverse"], v["inverse_to_direct"])
+                        for leg, v in tot.items())))
+    return path, cap
+
+
+# ---------------------------------------------------------------- Fig. 6
+
+def fig6_drawn(sw, out):
+    run = sw.reference("dissymmetric")
+    tr = sw.traj(run)
+    if tr is None:
+        return None, "needs the `dissymmetric` run with a trajectory"
+    s = "r"
+    ev, per = long_periods(run, tr, s, "t")
+    t0, _ = cycle_window(sw, run, tr, 1)
+    per = [p for p in per if tr.t[p[0]] >= t0 and p[0] >= 1] or per
+    if not per:
+        return None, "no stance period of the trainee's right foot"
+    a0, e0 = per[0]
+    lof = liftoff_frame(ev.z, a0, e0, contact_height(run))
+    deep = a0 + int(np.argmin(tr.lowest(s, "c")[a0:e0]))
+    frames = [("touchdown", a0), ("coach deepest in the floor", deep),
+              ("last frame before lift-off", (lof if lof is not None else e0) - 1)]
+    ti = getpath(run, "config.correction.floor", 0.0)
+    geo = []  # per frame: x0, {body: (xs, zs)} in mm
+    for _, f in frames:
+        x0 = tr.c["%s_heel_x_t" % s][f]
+        geo.append({b: (1e3 * (np.array([tr.c["%s_%s_x_%s" % (s, p, b)][f] for p in POINTS]) - x0),
+                        1e3 * np.array([tr.c["%s_%s_z_%s" % (s, p, b)][f] for p in POINTS]))
+                    for b in ("t", "c")})
+    fig, axs = plt.subplots(1, 3, figsize=(14, 5.4))
+    mk = {"heel": "o", "foot_base": "s", "toe_base": "D", "toe_tip": "^"}
+    lift = {"heel": (0, 9, "center"), "foot_base": (-8, -14, "right"),
+            "toe_base": (8, 8, "left"), "toe_tip": (0, -14, "center")}
+    for a, (name, f), g in zip(axs, frames, geo):
+        for body, col, ls, lab in (("c", "0.45", "--", "coach"), ("t", "C0", "-", "trainee")):
+            xs, zs = g[body]
+            a.plot(xs[:2], zs[:2], ls, color=col, lw=2, label="%s: heel - foot_base (foot)" % lab)
+            a.plot(xs[2:], zs[2:], ls, color=col, lw=1.2,
+                   label="%s: toe_base - toe_tip (toes)" % lab)
+            a.plot(xs[1:3], zs[1:3], ":", color=col, lw=0.8)
+            for p, x, z in zip(POINTS, xs, zs):
+                a.plot(x, z, mk[p], color=col, ms=7, mfc=col if body == "t" else "w")
+                if body == "t":
+                    a.annotate(p, (x, z), textcoords="offset points", xytext=lift[p][:2],
+                               ha=lift[p][2], fontsize=7, color="C0")
+        act = int(tr.c["%s_active" % s][f])
+        p = POINTS[act]
+        a.plot(g["t"][0][act], g["t"][1][act], "o", ms=16, mfc="none", mec="C3", mew=1.5,
+               label="driving point of the last step")
+        zone = zone_in_effect(run, tr, s)[f]
+        if zone > 0:
+            a.axhspan(1e3 * ti, 1e3 * (ti + zone), color="C1", alpha=0.2,
+                      label="transition zone in effect")
+        a.axhline(1e3 * ti, color="k", lw=0.9, label="floor (TI)")
+        allx = np.concatenate([g[b][0] for b in g])
+        allz = np.concatenate([g[b][1] for b in g] + [[1e3 * ti]])
+        span = max(np.ptp(allx), np.ptp(allz)) + 60
+        cx, cz = 0.5 * (allx.min() + allx.max()), 0.5 * (allz.min() + allz.max())
+        a.set_xlim(cx - span / 2, cx + span / 2)
+        a.set_ylim(cz - span / 2, cz + span / 2)
+        a.set_aspect("equal", adjustable="box")
+        a.set_xlabel("x - trainee heel x (mm)")
+        a.set_ylabel("height z (mm)")
+        a.set_title("%s, t = %s s, leg %s, driving point %s\nMuJoCo geometry to the floor: "
+                    "trainee %s mm, coach %s mm"
+                    % (name, fnum(tr.t[f]),
+                       "INVERSE" if tr.c["%s_state" % s][f] > 0.5 else "DIRECT", p,
+                       fnum(1e3 * tr.c["%s_geo_t" % s][f]), fnum(1e3 * tr.c["%s_geo_c" % s][f])),
+                    fontsize=8)
+    axs[0].legend(fontsize=6.5, loc="upper left")
+    fig.suptitle("Fig. 6: the four points submitted to the floor constraint, right foot seen "
+                 "from the side (run %s, drawn from trajectory.csv)" % run["id"], fontsize=10)
+    fig.tight_layout()
+    path = save_fig(fig, os.path.join(out, "fig6_foot_points.png"))
+    gf = [1e3 * tr.c["%s_geo_t" % s][f] for _, f in frames]
+    cap = ("Drawn from the trajectory (not rendered): the heel and foot_base (moved by the "
+           "ankle) and the toe_base and toe_tip (moved by the toe joint too) of the right foot "
+           "of run `%s`, side view, at the trainee's touchdown (t = %s s), the frame of its "
+           "stance where the coach is deepest in the floor (t = %s s) and its last frame before "
+           "lift-off (t = %s s); x relative to the "
+           "trainee's heel, trainee filled and blue, coach open and dashed. The circled point "
+           "is the one that drove the leg's last step (the trainee's lowest). The titles give "
+           "MuJoCo's signed distance of the foot geometry to the floor (negative: penetration; "
+           "here %s mm for the trainee): the four points lie on the sole's midline, so the "
+           "sole's edge can be through the floor while they are on it."
+           % (run["id"], fnum(tr.t[frames[0][1]]), fnum(tr.t[frames[1][1]]),
+              fnum(tr.t[frames[2][1]]), ", ".join(fnum(v) for v in gf)))
+    return path, cap
+
+
+def fig6_render(sw, out, data_dir, mode):
+    """`ct render RUN_DIR -o OUTDIR --foot` when the program has it: (path, caption, note)"""
+    run = sw.reference("dissymmetric")
+    if mode == "never":
+        return None, None, "`ct render` not tried (--render never)"
+    if not sw.ct or run is None:
+        return None, None, "`ct render` not tried (no ct or no dissymmetric run)"
+    p = subprocess.run([sw.ct, "--help"], stdout=subprocess.PIPE, stderr=subprocess.STDOUT,
+                       text=True)
+    if "render" not in p.stdout.split():
+        return None, None, "this `ct` has no `render` command"
+    rd = sw.run_dir(run)
+    if rd is None:
+        return None, None, "no run directory to render"
+    od = os.path.join(data_dir, "render")
+    cmd = [sw.ct, "render", rd, "-o", od, "--foot"]
+    if not os.environ.get("DISPLAY") and shutil.which("xvfb-run"):
+        cmd = ["xvfb-run", "-a"] + cmd
+    try:
+        p = subprocess.run(cmd, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True,
+                           timeout=300)
+    except subprocess.TimeoutExpired:
+        return None, None, "`%s` timed out" % " ".join(cmd)
+    src = os.path.join(od, "foot_points.png")
+    if p.returncode != 0 or not os.path.exists(src) or os.path.getsize(src) == 0:
+        return None, None, ("`%s` failed (exit %d): %s"
+                            % (" ".join(cmd), p.returncode, p.stderr.strip()[-300:]))
+    dst = os.path.join(out, "fig6_foot_points_render.png")
+    tmp = "%s.tmp.%d" % (dst, os.getpid())
+    shutil.copyfile(src, tmp)
+    os.replace(tmp, dst)
+    cap = ("The four points on the foot as MuJoCo renders it: `%s` on run `%s` (its own "
+           "output, figure-data/render/foot_points.png)." % (" ".join(cmd[-5:]), run["id"]))
+    return dst, cap, "rendered by `ct render`"
+
+
+# ---------------------------------------------------------------- the artifact figure
+
+def artifacts(sw, out):
+    modes = [m for m in ("none", "symmetric", "dissymmetric") if sw.reference(m)]
+    trs = {m: sw.traj(sw.reference(m)) for m in modes}
+    modes = [m for m in modes if trs[m] is not None]
+    if not modes:
+        return None, "needs the none, symmetric or dissymmetric runs with trajectories"
+    s = "r"
+    refrun = sw.reference(modes[-1])
+    ref = trs[modes[-1]]
+    ev, per = long_periods(refrun, ref, s, "t")
+    los = [liftoff_frame(ev.z, a, e, contact_height(refrun)) for a, e in per]
+    los = [x for x in los if x is not None]
+    tds = [a for a, _ in per if a >= 1]
+    if not los or not tds:
+        return None, "no lift-off or touchdown of the trainee's right foot"
+    il, it = min(1, len(los) - 1), min(1, len(tds) - 1)
+    centers = [("toe-off", ref.t[los[il]]), ("heel strike", ref.t[tds[it]])]
+    half = 0.2
+    fig, axes = plt.subplots(2, len(modes), figsize=(4.4 * len(modes), 6.8), squeeze=False,
+                             sharey="row")
+    titles = {"none": "none (zero-thickness zone)", "symmetric": "symmetric zone",
+              "dissymmetric": "dissymmetric automaton"}
+    for j, mode in enumerate(modes):
+        run, tr = sw.reference(mode), trs[mode]
+        h = contact_height(run)
+        et, ec = Events(tr, s, "t", h), Events(tr, s, "c", h)
+        zone = zone_in_effect(run, tr, s)
+        for i, (name, tc) in enumerate(centers):
+            a = axes[i][j]
+            k = tr.window(tc - half, tc + half)
+            t = tr.t[k]
+            a.fill_between(t, 0, 1e3 * zone[k], step="mid", color="C1", alpha=0.2,
+                           label="transition zone in effect")
+            a.plot(t, 1e3 * tr.lowest(s, "c")[k], color="0.55", lw=1.5, ls="--", label="coach")
+            a.plot(t, 1e3 * tr.lowest(s, "t")[k], color="C0", lw=1.8, label="trainee")
+            a.axhline(0, color="k", lw=0.8)
+            evs_t = et.liftoffs if i == 0 else et.touchdowns
+            evs_c = ec.liftoffs if i == 0 else ec.touchdowns
+            first = True
+            for e in evs_c:
+                if abs(tr.t[e] - tc) <= half:
+                    a.axvline(tr.t[e], color="0.4", lw=2.2, ls="--", alpha=0.5,
+                              label="coach %s" % ("lift-off" if i == 0 else "touchdown")
+                              if first else None)
+                    first = False
+            first = True
+            for e in evs_t:
+                if abs(tr.t[e] - tc) <= half:
+                    a.axvline(tr.t[e], color="C3", lw=1, ls=":",
+                              label="trainee %s" % ("lift-off" if i == 0 else "touchdown")
+                              if first else None)
+                    first = False
+            a.set_title("%s: %s" % (titles[mode], name), fontsize=9)
+            a.set_xlabel("time (s)")
+            if j == 0:
+                a.set_ylabel("right foot, lowest of the 4 points (mm)")
+            if j == 0 or i == 0:
+                a.legend(fontsize=6.5, loc="upper left" if i == 0 else "upper right")
+    fig.suptitle("Coach and trainee foot height around toe-off and heel strike, contact instants "
+                 "marked (%s)" % sw.setting(refrun), fontsize=10)
+    fig.tight_layout()
+    path = save_fig(fig, os.path.join(out, "artifacts.png"))
+    parts = []
+    for m in modes:
+        mt = sw.reference(m)["metrics"]
+        parts.append("%s: lift-off delay %s ms, lift-off acceleration ratio %s, touchdown speed "
+                     "ratio %s" % (m, fnum(mt["liftoff_delay_ms"]),
+                                   fnum(mt["liftoff_accel_ratio"]),
+                                   fnum(mt["touchdown_speed_ratio"])))
+    cap = ("The paper's two artifacts. The right foot's lowest point (of heel, foot_base, "
+           "toe_base, toe_tip) for the coach (dashed) and the trainee, +-%s s around the "
+           "trainee's lift-off at t = %s s (top) and touchdown at t = %s s (bottom) of run `%s`, "
+           "for each corrected mode (one column each). Vertical lines: the lift-off and "
+           "touchdown instants of the trainee (red, dotted) and the coach (grey, dashed) by the "
+           "event rule of docs/metrics.md; "
+           "shaded: the zone the mode used at each frame. Magnetic shoes: the trainee held on "
+           "the floor after the coach lifts off; mattress: the trainee slowed before touchdown. "
+           "Over the whole runs: %s."
+           % (fnum(half), fnum(centers[0][1]), fnum(centers[1][1]), refrun["id"],
+              "; ".join(parts)))
+    return path, cap
+
+
+# ---------------------------------------------------------------- sweep maps
+
+def sweep_maps(sw, out):
+    """speed x thickness maps of the MAPS metrics, one panel per mode: [(path, caption)] or a
+    reason to skip"""
+    ks, kt = "coach.speed", "correction.thickness"
+    if ks not in sw.values or kt not in sw.values:
+        return [], ("the sweep does not vary both %s and %s (its keys: %s)"
+                    % (ks, kt, ", ".join(sw.keys) or "none"))
+    speeds = sorted(sw.values[ks])
+    thick = sorted(sw.values[kt])
+    if len(speeds) < 2 or len(thick) < 2:
+        return [], ("the sweep has %d speed(s) and %d thickness(es); the maps need at least two "
+                    "of each" % (len(speeds), len(thick)))
+    others = {k: v for k, v in sw.ref.items() if k not in (ks, kt)}
+    modes = [m for m in MODES if any(sw.mode(r) == m for r in sw.walk)]
+    grid = {}
+    for r in sw.walk:
+        if all(same(r["params"].get(k), v) for k, v in others.items()):
+            grid[(sw.mode(r), r["params"][ks], r["params"][kt])] = r["metrics"]
+    res = []
+    for fname, title, rows in MAPS:
+        fig, axs = plt.subplots(len(rows), len(modes), figsize=(2.45 * len(modes) + 1.4,
+                                                                3.6 * len(rows)),
+                                squeeze=False, constrained_layout=True)
+        ranges, beyond = [], []
+        for i, (key, label, cmap, centre) in enumerate(rows):
+            vals = np.array([[[grid.get((m, v, w), {}).get(key, np.nan) for w in thick]
+                              for v in speeds] for m in modes], dtype=float)
+            ranges.append((key, np.nanmin(vals), np.nanmax(vals)))
+            # the colour scale spans the corrected modes; the coach (the violation) may lie
+            # beyond it and then takes the end colour
+            corr = vals[[j for j, m in enumerate(modes) if m != "coach"]] if len(modes) > 1 \
+                else vals
+            vmin, vmax = np.nanmin(corr), np.nanmax(corr)
+            if vmax <= vmin:
+                vmax = vmin + 1
+            if centre is not None and vmin > 0:
+                # a ratio: white at the centre (1, as the coach), range symmetric in log
+                half = max(abs(math.log(vmax / centre)), abs(math.log(vmin / centre)), 1e-3)
+                vmin, vmax = centre * math.exp(-half), centre * math.exp(half)
+                norm = LogNorm(vmin=vmin, vmax=vmax)
+            else:
+                norm = plt.Normalize(vmin=vmin, vmax=vmax)
+            extend = {(False, False): "neither", (True, False): "min", (False, True): "max",
+                      (True, True): "both"}[(bool(np.nanmin(vals) < vmin),
+                                             bool(np.nanmax(vals) > vmax))]
+            if extend != "neither":
+                beyond.append(key)
+            for j, m in enumerate(modes):
+                a = axs[i][j]
+                im = a.pcolormesh(np.arange(len(thick) + 1), np.arange(len(speeds) + 1),
+                                  vals[j], cmap=cmap, norm=norm, shading="flat")
+                for yi in range(len(speeds)):
+                    for xi in range(len(thick)):
+                        v = vals[j][yi][xi]
+                        if np.isfinite(v):
+                            rgba = im.cmap(im.norm(v))
+                            lum = 0.299 * rgba[0] + 0.587 * rgba[1] + 0.114 * rgba[2]
+                            a.text(xi + 0.5, yi + 0.5, cell(v), ha="center", va="center",
+                                   fontsize=5.5, color="k" if lum > 0.5 else "w")
+                a.set_xticks(np.arange(len(thick)) + 0.5)
+                a.set_xticklabels([fnum(1e3 * w) for w in thick], fontsize=7)
+                a.set_yticks(np.arange(len(speeds)) + 0.5)
+                a.set_yticklabels([fnum(v) for v in speeds], fontsize=7)
+                a.set_xlabel("zone thickness (mm)", fontsize=8)
+                if j == 0:
+                    a.set_ylabel("coach speed (m/s)", fontsize=8)
+                a.set_title("%s\n%s" % (m, label), fontsize=7.5)
+            cb = fig.colorbar(im, ax=list(axs[i]), shrink=0.9, pad=0.01, label=label,
+                              extend=extend)
+            if isinstance(norm, LogNorm):
+                ticks = np.geomspace(vmin, vmax, 5)
+                cb.ax.minorticks_off()
+                cb.set_ticks(ticks)
+                cb.set_ticklabels(["%.2g" % v for v in ticks])
+        fig.suptitle("%s: speed x zone thickness, one panel per mode%s" % (
+            title, (" (%s)" % ", ".join("%s = %s" % (k, fmt(v)) for k, v in others.items()))
+            if others else ""), fontsize=10)
+        path = save_fig(fig, os.path.join(out, fname))
+        cap = ("%s for every speed (rows, m/s) and zone thickness (columns, mm) of the sweep, "
+               "one panel per mode, the value in each cell, one colour scale per row spanning "
+               "the corrected modes%s; ratios on a log scale, white at 1 (as the coach). %s. (coach and loop do not use the zone, and none always "
+               "uses a zero-thickness zone, so their panels repeat along the thickness.)"
+               % (title, (" (the coach's values beyond it, for %s, take the end colour)"
+                          % ", ".join(beyond)) if beyond else "",
+                  "; ".join("%s from %s to %s" % (k, fnum(lo), fnum(hi))
+                            for k, lo, hi in ranges)))
+        res.append((path, cap))
+    return res, None
+
+
+# ---------------------------------------------------------------- main
+
+def find_ct(opt):
+    if opt:
+        if not (os.path.isfile(opt) and os.access(opt, os.X_OK)):
+            sys.exit("figures.py: --ct %s: not an executable file" % opt)
+        return os.path.abspath(opt)
+    cand = os.path.join(REPO, "build", "ct")
+    return cand if os.path.isfile(cand) and os.access(cand, os.X_OK) else None
+
+
+def main():
+    ap = argparse.ArgumentParser(
+        prog="figures",
+        description="Every figure of a finished sweep into RESULTS_DIR/figures/ and the report "
+                    "RESULTS_DIR/report.md (docs/figures.md).")
+    ap.add_argument("results", metavar="RESULTS_DIR", help="a finished `ct sweep` directory")
+    ap.add_argument("--ct", help="the ct program (default: build/ct of this repository)")
+    ap.add_argument("--select", action="append", default=[], metavar="KEY=VALUE",
+                    help="the swept value of the runs drawn in the trajectory figures "
+                         "(default: the middle of each list), e.g. coach.speed=1.3")
+    ap.add_argument("--render", choices=["auto", "never"], default="auto",
+                    help="auto: Fig. 6 also rendered by `ct render` when ct has it")
+    ap.add_argument("--quiet", action="store_true", help="do not print the summary table")
+    args = ap.parse_args()
+    results = args.results
+    notes = []
+    sw = Sweep(results, find_ct(args.ct), args.select, notes)
+    head, rows = table(sw.runs)
+    if not args.quiet:
+        print(text_table(head, rows))
+    md = markdown(head, rows)
+    figs = os.path.join(results, "figures")
+    data_dir = os.path.join(results, "figure-data")
+    os.makedirs(figs, exist_ok=True)
+    os.makedirs(data_dir, exist_ok=True)
+
+    walk = bool(sw.walk)
+    items = []  # (section title, path or None, caption or reason)
+
+    def add(title, fn, *a):
+        if not walk and fn is not fig4:
+            items.append((title, None, "the sweep has no walking runs"))
+            return
+        try:
+            path, cap = fn(*a)
+        except Exception as e:  # a figure that cannot be drawn must not lose the others
+            path, cap = None, "failed: %s: %s" % (type(e).__name__, e)
+        items.append((title, path, cap))
+
+    add("Artifacts: magnetic shoes and mattress", artifacts, sw, figs)
+    add("Fig. 1: correction loop against Coach-Trainee", fig1, sw, figs)
+    add("Fig. 2: the transition zone", fig2, sw, figs)
+    add("Fig. 3: the transition variables", fig3, sw, figs)
+    add("Fig. 4: the transition function f(d, Delta)", fig4, sw, figs, data_dir)
+    add("Fig. 5: the dissymmetric automaton", fig5, sw, figs)
+    render_note = None
+    if walk:
+        try:
+            rpath, rcap, render_note = fig6_render(sw, figs, data_dir, args.render)
+        except Exception as e:
+            rpath, rcap, render_note = None, None, "`ct render` failed: %s" % e
+        if rpath:
+            items.append(("Fig. 6: the four points on the rendered foot", rpath, rcap))
+    add("Fig. 6%s: the four points on the foot, from the trajectory"
+        % ("b" if walk and rpath else ""), fig6_drawn, sw, figs)
+    maps, why = sweep_maps(sw, figs) if walk else ([], "the sweep has no walking runs")
+
+    # the report
+    rep = ["# %s" % sw.name, ""]
+    if sw.description:
+        rep += [sw.description, ""]
+    rep += ["Generated by `scripts/figures` (scripts/figures.py) from this directory's "
+            "metrics.json: %d runs, %d failed. Metric definitions: docs/metrics.md; the figures "
+            "and how to regenerate them: docs/figures.md." % (len(sw.runs), len(sw.failed)), ""]
+    if walk:
+        refs = ["`%s`" % r["id"] for r in (sw.reference(m) for m in MODES) if r]
+        rep += ["The trajectory figures use the runs at %s: %s." % (sw.ref_label(),
+                                                                   ", ".join(refs)), ""]
+        if sw.replays:
+            ok = all(x for _, x, _ in sw.replays)
+            rep += ["This sweep ran without trajectories: %d runs were replayed with "
+                    "`output.trajectory` true into figure-data/<id>/ with `ct run` (%s); their "
+                    "metrics %s the sweep's (timings aside)."
+                    % (len(sw.replays), sw.ct, "equal" if ok else "DIFFER FROM"), ""]
+            for rid, good, bad in sw.replays:
+                if not good:
+                    rep += ["- replay of `%s` differs in: %s" % (rid, bad)]
+        rep += ["Fig. 6: %s." % (render_note or "not made"), ""]
+    for title, path, cap in items:
+        rep += ["## %s" % title, ""]
+        if path and os.path.exists(path):
+            rel = os.path.relpath(path, results)
+            rep += ["![%s](%s)" % (os.path.basename(path), rel), "", cap, ""]
+        else:
+            rep += ["Not made: %s." % cap, ""]
+    rep += ["## Sweep maps", ""]
+    if maps:
+        for path, cap in maps:
+            rel = os.path.relpath(path, results)
+            rep += ["![%s](%s)" % (os.path.basename(path), rel), "", cap, ""]
+    else:
+        rep += ["Not made: %s." % why, ""]
+    if notes:
+        rep += ["## Notes", ""] + ["- %s" % n for n in notes] + [""]
+    rep += ["## Summary table", "", md, ""]
+    write_text(os.path.join(results, "summary.md"), md + "\n")
+    write_text(os.path.join(results, "report.md"), "\n".join(rep))
+    made = [p for _, p, _ in items if p] + [p for p, _ in maps]
+    print("\nfigures: %d written into %s; report: %s"
+          % (len(made), figs, os.path.join(results, "report.md")))
+    for title, path, cap in items:
+        if not path:
+            print("figures: not made: %s: %s" % (title, cap), file=sys.stderr)
+    if not maps:
+        print("figures: no sweep maps: %s" % why, file=sys.stderr)
+
+
+if __name__ == "__main__":
+    main()
