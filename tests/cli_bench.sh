@@ -22,7 +22,7 @@ if grep -q "Orocos KDL not built in" "$T/out.txt"; then
 else
   kdl=1
   grep -q "^check: KDL Jacobian vs MuJoCo site Jacobian .*: ok$" "$T/out.txt" || fail "KDL Jacobian check line"
-  [ "$(grep -c '^check: KDL pinv_nso vs ct_solve .*: ok$' "$T/out.txt")" -eq 2 ] || fail "KDL solution check lines"
+  [ "$(grep -c '^check: KDL pinv_nso vs ct_solve .*: ok$' "$T/out.txt")" -eq 3 ] || fail "KDL solution check lines"
 fi
 grep -q "FAIL" "$T/out.txt" && fail "a check printed FAIL"
 
@@ -37,7 +37,7 @@ for r in 'scalar_vs_kinematics' 'six_row_vs_kinematics\[jacobi\]' 'six_row_vs_ki
   grep -Eq "^ratio $r +=  *[0-9]+\.[0-9]+ " "$T/out.txt" || fail "ratio line $r"
 done
 if [ $kdl -eq 1 ]; then
-  for r in 'scalar_vs_kdl' 'six_row_vs_kdl\[jacobi\]' 'six_row_vs_kdl\[lapack\]'; do
+  for r in 'scalar_vs_kdl' 'six_row_vs_kdl\[default\]' 'six_row_vs_kdl\[jacobi\]' 'six_row_vs_kdl\[lapack\]'; do
     grep -Eq "^ratio $r +=  *[0-9]+\.[0-9]+ .*target >= [0-9]+: (met|NOT met)$" "$T/out.txt" \
       || fail "ratio line $r"
   done
