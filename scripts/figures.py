@@ -32,6 +32,7 @@ SIDES = {"r": "right", "l": "left"}
 TIMINGS = ("us_per_frame", "frame_cost_vs_kinematics")  # the two non-deterministic metrics
 DPI = 110
 GRID = 41  # the grid of Fig. 4, as the issue asks: `ct transition --grid 41`
+FIGURES = ["artifacts", "fig1", "fig2", "fig3", "fig4", "fig5", "fig6", "maps"]
 
 COLUMNS = [  # summary table: (metric key, header)
     ("penetration_max_mm", "pen max mm"),
@@ -938,8 +939,20 @@ def fig6_render(sw, out, data_dir, mode):
     tmp = "%s.tmp.%d" % (dst, os.getpid())
     shutil.copyfile(src, tmp)
     os.replace(tmp, dst)
-    cap = ("The four points on the foot as MuJoCo renders it: `%s` on run `%s` (its own "
-           "output, figure-data/render/foot_points.png)." % (" ".join(cmd[-5:]), run["id"]))
+    rel = lambda p: os.path.relpath(p, sw.dir)  # noqa: E731
+    cap = ("The right foot of run `%s` as MuJoCo draws it, with its four constrained points, "
+           "rendered by `%sct render %s -o %s --foot` (figure-data/render/foot_points.png)."
+           % (run["id"], "xvfb-run -a " if cmd[0] == "xvfb-run" else "", rel(rd), rel(od)))
+    try:
+        with open(os.path.join(od, "render.json")) as fp:
+            info = json.load(fp).get("foot_points", {})
+        pts = info.get("points_m", {})
+        cap += (" The frame is the one `ct render` chose, t = %s s (frame %s); the points' "
+                "heights there (render.json): %s."
+                % (fnum(info["t"]), info["frame"],
+                   ", ".join("%s %s mm" % (p, fnum(1e3 * pts[p][2])) for p in POINTS if p in pts)))
+    except (OSError, ValueError, KeyError, TypeError, IndexError):
+        pass
     return dst, cap, "rendered by `ct render`"
 
 
@@ -1143,8 +1156,18 @@ def main():
                          "(default: the middle of each list), e.g. coach.speed=1.3")
     ap.add_argument("--render", choices=["auto", "never"], default="auto",
                     help="auto: Fig. 6 also rendered by `ct render` when ct has it")
+    ap.add_argument("--only", metavar="NAME[,NAME...]",
+                    help="make only these figures (%s); the report then holds only them"
+                    % ", ".join(FIGURES))
     ap.add_argument("--quiet", action="store_true", help="do not print the summary table")
     args = ap.parse_args()
+    only = FIGURES
+    if args.only:
+        only = [x for x in args.only.split(",") if x]
+        bad = [x for x in only if x not in FIGURES]
+        if bad:
+            ap.error("--only: unknown figure %s (choose from %s)"
+                     % (", ".join(bad), ", ".join(FIGURES)))
     results = args.results
     notes = []
     sw = Sweep(results, find_ct(args.ct), args.select, notes)
@@ -1160,7 +1183,9 @@ def main():
     walk = bool(sw.walk)
     items = []  # (section title, path or None, caption or reason)
 
-    def add(title, fn, *a):
+    def add(name, title, fn, *a):
+        if name not in only:
+            return
         if not walk and fn is not fig4:
             items.append((title, None, "the sweep has no walking runs"))
             return
@@ -1170,23 +1195,25 @@ def main():
             path, cap = None, "failed: %s: %s" % (type(e).__name__, e)
         items.append((title, path, cap))
 
-    add("Artifacts: magnetic shoes and mattress", artifacts, sw, figs)
-    add("Fig. 1: correction loop against Coach-Trainee", fig1, sw, figs)
-    add("Fig. 2: the transition zone", fig2, sw, figs)
-    add("Fig. 3: the transition variables", fig3, sw, figs)
-    add("Fig. 4: the transition function f(d, Delta)", fig4, sw, figs, data_dir)
-    add("Fig. 5: the dissymmetric automaton", fig5, sw, figs)
-    render_note = None
-    if walk:
+    add("artifacts", "Artifacts: magnetic shoes and mattress", artifacts, sw, figs)
+    add("fig1", "Fig. 1: correction loop against Coach-Trainee", fig1, sw, figs)
+    add("fig2", "Fig. 2: the transition zone", fig2, sw, figs)
+    add("fig3", "Fig. 3: the transition variables", fig3, sw, figs)
+    add("fig4", "Fig. 4: the transition function f(d, Delta)", fig4, sw, figs, data_dir)
+    add("fig5", "Fig. 5: the dissymmetric automaton", fig5, sw, figs)
+    render_note, rpath = None, None
+    if walk and "fig6" in only:
         try:
             rpath, rcap, render_note = fig6_render(sw, figs, data_dir, args.render)
         except Exception as e:
             rpath, rcap, render_note = None, None, "`ct render` failed: %s" % e
         if rpath:
             items.append(("Fig. 6: the four points on the rendered foot", rpath, rcap))
-    add("Fig. 6%s: the four points on the foot, from the trajectory"
-        % ("b" if walk and rpath else ""), fig6_drawn, sw, figs)
-    maps, why = sweep_maps(sw, figs) if walk else ([], "the sweep has no walking runs")
+    add("fig6", "Fig. 6%s: the four points on the foot, from the trajectory"
+        % ("b" if rpath else ""), fig6_drawn, sw, figs)
+    maps, why = [], None
+    if "maps" in only:
+        maps, why = sweep_maps(sw, figs) if walk else ([], "the sweep has no walking runs")
 
     # the report
     rep = ["# %s" % sw.name, ""]
@@ -1208,7 +1235,10 @@ def main():
             for rid, good, bad in sw.replays:
                 if not good:
                     rep += ["- replay of `%s` differs in: %s" % (rid, bad)]
-        rep += ["Fig. 6: %s." % (render_note or "not made"), ""]
+        if "fig6" in only:
+            rep += ["Fig. 6: %s." % render_note, ""]
+    if args.only:
+        rep += ["Partial report: only the figures %s (`--only`)." % ", ".join(only), ""]
     for title, path, cap in items:
         rep += ["## %s" % title, ""]
         if path and os.path.exists(path):
@@ -1216,13 +1246,13 @@ def main():
             rep += ["![%s](%s)" % (os.path.basename(path), rel), "", cap, ""]
         else:
             rep += ["Not made: %s." % cap, ""]
-    rep += ["## Sweep maps", ""]
-    if maps:
+    if "maps" in only:
+        rep += ["## Sweep maps", ""]
         for path, cap in maps:
             rel = os.path.relpath(path, results)
             rep += ["![%s](%s)" % (os.path.basename(path), rel), "", cap, ""]
-    else:
-        rep += ["Not made: %s." % why, ""]
+        if not maps:
+            rep += ["Not made: %s." % why, ""]
     if notes:
         rep += ["## Notes", ""] + ["- %s" % n for n in notes] + [""]
     rep += ["## Summary table", "", md, ""]
@@ -1234,7 +1264,7 @@ def main():
     for title, path, cap in items:
         if not path:
             print("figures: not made: %s: %s" % (title, cap), file=sys.stderr)
-    if not maps:
+    if why:
         print("figures: no sweep maps: %s" % why, file=sys.stderr)
 
 

@@ -76,13 +76,16 @@ ls "$T"/tiny/figures/*.tmp* "$T"/tiny/*.tmp* > /dev/null 2>&1 && fail "temporary
 # a second invocation reuses the replays (same run.json, not rewritten)
 before=$(stat -c %Y.%s "$T"/tiny/figure-data/*-mode=loop/run.json)
 sleep 1
-./scripts/figures "$T/tiny" --ct "$CT" --render never --quiet > /dev/null 2> "$T/fig2.err" \
+./scripts/figures "$T/tiny" --ct "$CT" --render never --quiet --only fig1 > /dev/null \
+  2> "$T/fig2.err" \
   || fail "figures again: exit $? ($(cat "$T/fig2.err"))"
 [ "$(stat -c %Y.%s "$T"/tiny/figure-data/*-mode=loop/run.json)" = "$before" ] \
   || fail "the second invocation replayed the runs again"
+grep -qF "Partial report: only the figures fig1" "$T/tiny/report.md" || fail "--only not reported"
+[ "$(grep -c '^!\[' "$T/tiny/report.md")" -eq 1 ] || fail "--only fig1: other figures in the report"
 # --select picks other reference runs
-./scripts/figures "$T/tiny" --ct "$CT" --render never --quiet --select coach.speed=1.1 \
-  --select correction.thickness=0.02 > /dev/null 2> "$T/fig3.err" \
+./scripts/figures "$T/tiny" --ct "$CT" --render never --quiet --only fig1 \
+  --select coach.speed=1.1 --select correction.thickness=0.02 > /dev/null 2> "$T/fig3.err" \
   || fail "figures --select: exit $? ($(cat "$T/fig3.err"))"
 grep -qF "at coach.speed = 1.1, correction.thickness = 0.02" "$T/tiny/report.md" \
   || fail "--select: reference runs not reported"
@@ -98,10 +101,9 @@ cat > "$T/one.json" <<'JSON'
 JSON
 "$CT" sweep "$T/one.json" -o "$T/one" -j 2 -q > /dev/null 2> "$T/sweep1.err" \
   || fail "one-setting sweep: exit $? ($(cat "$T/sweep1.err"))"
-./scripts/figures "$T/one" --ct "$CT" --render never --quiet > /dev/null 2> "$T/one.err" \
-  || fail "figures on the one-setting sweep: exit $? ($(cat "$T/one.err"))"
-for f in artifacts fig1_correction_loop fig2_transition_zone fig3_transition_variables \
-         fig4_transition_surface fig5_automaton fig6_foot_points; do
+./scripts/figures "$T/one" --ct "$CT" --render never --quiet --only artifacts,fig1,fig5,maps \
+  > /dev/null 2> "$T/one.err" || fail "figures on the one-setting sweep: exit $? ($(cat "$T/one.err"))"
+for f in artifacts fig1_correction_loop fig5_automaton; do
   [ -s "$T/one/figures/$f.png" ] || fail "one-setting sweep: $f.png missing"
 done
 ls "$T"/one/figures/sweep_*.png > /dev/null 2>&1 && fail "one-setting sweep: maps were drawn"

@@ -83,6 +83,29 @@ static void test_constraint_holds(void) {
   }
 }
 
+// the corner candidates (the vertices of the sole boxes) keep MuJoCo's geometry itself out of
+// the floor, where the paper's four midline points let the edge of a rolled foot dig in
+static void test_corner_points(void) {
+  const ct_walk_points sets[2] = {CT_POINTS_PAPER, CT_POINTS_CORNERS};
+  double depth[2] = {0, 0};
+  for (int i = 0; i < 2; i++) {
+    ct_walkexp_def def = ct_default_walkexp_def();
+    cJSON *m = NULL, *d = NULL;
+    char err[1024];
+    def.duration = 2.0;
+    def.walker.leg_scale = 1.05;
+    def.walk.points = sets[i];
+    CT_CHECK(ct_walkexp_run(&def, NULL, 1, NULL, NULL, &m, &d, err, sizeof(err)) == CT_OK);
+    if (m) depth[i] = cJSON_GetObjectItem(m, "penetration_max_mm")->valuedouble;
+    cJSON_Delete(m);
+    cJSON_Delete(d);
+  }
+  printf("geometry penetration: paper points %.2f mm, corner points %.2f mm\n", depth[0],
+         depth[1]);
+  CT_CHECK(depth[1] < 0.5);
+  CT_CHECK(depth[0] > 1.0);
+}
+
 // output frames land exactly on k / fps whatever steps were taken in between
 static void test_frame_sync(void) {
   fixture fx;
@@ -216,6 +239,7 @@ static void test_deterministic(void) {
 
 int main(void) {
   test_constraint_holds();
+  test_corner_points();
   test_frame_sync();
   test_automaton_order();
   test_coach_and_loop();

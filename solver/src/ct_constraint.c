@@ -20,6 +20,33 @@ ct_measure ct_measure_site_axis(const ct_site_axis* sa) {
   return me;
 }
 
+void ct_body_point_pos(const mjData* d, const ct_body_point* bp, double pos[3]) {
+  const mjtNum* x = d->xpos + 3 * bp->body;
+  const mjtNum* R = d->xmat + 9 * bp->body;
+  for (int i = 0; i < 3; i++)
+    pos[i] = x[i] + R[3 * i] * bp->pos[0] + R[3 * i + 1] * bp->pos[1] + R[3 * i + 2] * bp->pos[2];
+}
+
+static void body_point_fn(const void* ctx, const mjModel* m, const mjData* d, double* value,
+                          mjtNum* jac_full, mjtNum* scratch) {
+  const ct_body_point* bp = (const ct_body_point*)ctx;
+  double p[3];
+  ct_body_point_pos(d, bp, p);
+  *value = p[bp->axis];
+  if (jac_full) {
+    // the translational Jacobian of the world point on its body (mj_comPos done), one row
+    mj_jac(m, d, scratch, NULL, p, bp->body);
+    for (int k = 0; k < m->nv; k++) jac_full[k] = scratch[bp->axis * m->nv + k];
+  }
+}
+
+ct_measure ct_measure_body_point(const ct_body_point* bp) {
+  ct_measure me;
+  me.fn = body_point_fn;
+  me.ctx = bp;
+  return me;
+}
+
 // ---------------------------------------------------------------- constraint rows
 
 void ct_con_eval(const ct_con* con, double xc, double xt, ct_transition* out) {

@@ -15,6 +15,7 @@ ct_walk_def ct_default_walk_def(void) {
   d.floor_z = 0.0;
   d.tol = 1e-4;
   d.coach_hold = 0;
+  d.points = CT_POINTS_PAPER;
   d.dt_max = 0.01;
   d.dt_min = 1e-4;
   d.shorten = 0.5;
@@ -109,9 +110,40 @@ ct_status ct_walk_init(ct_walk* w, const ct_walk_def* def, const mjModel* m,
       ct_walk_free(w);
       return s;
     }
+    // the four sites as points of their bodies, then the vertices of the two sole boxes
+    leg->npts = 0;
     for (int k = 0; k < 4; k++) {
-      leg->point[k].site = w->map.site[side][k];
-      leg->point[k].axis = 2;
+      int site = w->map.site[side][k];
+      ct_body_point* bp = &leg->pt[leg->npts];
+      bp->body = m->site_bodyid[site];
+      bp->axis = 2;
+      for (int i = 0; i < 3; i++) bp->pos[i] = m->site_pos[3 * site + i];
+      leg->pt_toes[leg->npts++] = bp->body == w->map.toes_body[side];
+    }
+    if (def->points == CT_POINTS_CORNERS) {
+      const int geoms[2] = {w->map.foot_geom[side], w->map.toes_geom[side]};
+      for (int g = 0; g < 2; g++) {
+        int id = geoms[g];
+        mjtNum R[9];
+        if (m->geom_type[id] != mjGEOM_BOX || m->geom_bodyid[id] < 0) {
+          snprintf(err, (size_t)err_sz, "walk: the corner points need box geoms for the feet");
+          ct_walk_free(w);
+          return CT_ERR_MODEL;
+        }
+        mju_quat2Mat(R, m->geom_quat + 4 * id);
+        for (int c = 0; c < 8; c++) {
+          ct_body_point* bp = &leg->pt[leg->npts];
+          const mjtNum* hs = m->geom_size + 3 * id;
+          double v[3] = {(c & 1 ? 1 : -1) * hs[0], (c & 2 ? 1 : -1) * hs[1],
+                         (c & 4 ? 1 : -1) * hs[2]};
+          bp->body = m->geom_bodyid[id];
+          bp->axis = 2;
+          for (int i = 0; i < 3; i++)
+            bp->pos[i] = m->geom_pos[3 * id + i] + R[3 * i] * v[0] + R[3 * i + 1] * v[1] +
+                         R[3 * i + 2] * v[2];
+          leg->pt_toes[leg->npts++] = bp->body == w->map.toes_body[side];
+        }
+      }
     }
     leg->state = CT_LEG_INVERSE;
     leg->active = CT_POINT_HEEL;
@@ -148,15 +180,17 @@ ct_status ct_walk_init(ct_walk* w, const ct_walk_def* def, const mjModel* m,
 
 // ---------------------------------------------------------------- per-step pieces
 
-// height of a point of a leg in state d (after forward kinematics)
+// height of a candidate point of a leg in state d (after forward kinematics)
 static double point_z(const ct_walk* w, const mjData* d, int side, int k) {
-  return d->site_xpos[3 * w->map.site[side][k] + 2];
+  double p[3];
+  ct_body_point_pos(d, &w->leg[side].pt[k], p);
+  return p[2];
 }
 
-// the lowest of the four points of a leg
+// the lowest of the candidate points of a leg
 static int lowest_point(const ct_walk* w, const mjData* d, int side) {
   int best = 0;
-  for (int k = 1; k < 4; k++)
+  for (int k = 1; k < w->leg[side].npts; k++)
     if (point_z(w, d, side, k) < point_z(w, d, side, best)) best = k;
   return best;
 }
@@ -182,7 +216,7 @@ static void floor_row(const ct_walk* w, const ct_walk_leg* leg, int point, doubl
   row->ineq.tol = w->def.tol;
   row->ineq.coach_hold = w->def.coach_hold;
   row->eq = ct_default_eq_def();
-  row->measure = ct_measure_site_axis(&leg->point[point]);
+  row->measure = ct_measure_body_point(&leg->pt[point]);
 }
 
 // one attempt of a step of length h from the accepted state; fills cand_d and per-leg results
@@ -207,8 +241,7 @@ static ct_status attempt(ct_walk* w, double h, int active[2], ct_transition tr[2
     ct_walk_leg* leg = &w->leg[side];
     ct_con row;
     int k = lowest_point(w, w->trainee_d, side);
-    const ct_chain* chain = (k == CT_POINT_HEEL || k == CT_POINT_FOOT_BASE) ? &leg->chain_ankle
-                                                                             : &leg->chain_toe;
+    const ct_chain* chain = leg->pt_toes[k] ? &leg->chain_toe : &leg->chain_ankle;
     floor_row(w, leg, k, leg_thickness(w, leg), &row);
     s = ct_correct_chain(&w->cws, &w->def.correct, m, w->coach_d, w->trainee_d, chain, &row, 1,
                          NULL, w->qvel, &cd);
@@ -271,11 +304,22 @@ static ct_status loop_frame(ct_walk* w) {
   mju_copy(w->trainee_d->qpos, w->q_coach, m->nq);
   for (int side = 0; side < 2; side++) {
     ct_walk_leg* leg = &w->leg[side];
-    ct_con rows[4];
+    ct_con rows[CT_LOOP_MAX_ROWS];
     ct_status ls;
-    for (int k = 0; k < 4; k++) floor_row(w, leg, k, 0.0, &rows[k]);
+    int nrows = 0, used[CT_WALK_MAX_POINTS] = {0};
+    // the candidates, lowest first, as many as the loop holds (all four in the paper's set)
+    mj_kinematics(m, w->trainee_d);
+    while (nrows < CT_LOOP_MAX_ROWS && nrows < leg->npts) {
+      int best = -1;
+      for (int k = 0; k < leg->npts; k++)
+        if (!used[k] && (best < 0 || point_z(w, w->trainee_d, side, k) <
+                                         point_z(w, w->trainee_d, side, best)))
+          best = k;
+      used[best] = 1;
+      floor_row(w, leg, best, 0.0, &rows[nrows++]);
+    }
     ls = ct_loop_correct(&w->lws, &w->def.loop, m, w->trainee_d, w->q_coach, &leg->chain_toe,
-                         rows, 4, &res);
+                         rows, nrows, &res);
     w->diag.loop_iterations += res.iterations;
     w->diag.kin_evals += res.kinematics_evals;
     if (ls == CT_ERR_NOT_CONVERGED) {

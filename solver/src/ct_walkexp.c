@@ -22,6 +22,7 @@
 static const char* const source_names[] = {"boulic", "gaitdata", NULL};
 static const char* const strict_names[] = {"limit", "coach", NULL};
 static const char* const svd_names[] = {"jacobi", "lapack", NULL};  // ctu_svd_kind order
+static const char* const points_names[] = {"paper", "corners", NULL};   // ct_walk_points order
 
 ct_walkexp_def ct_default_walkexp_def(void) {
   ct_walkexp_def d;
@@ -120,6 +121,11 @@ int ct_walkexp_read(ct_cfg* c, ct_cfg_obj* root, ct_walkexp_def* def) {
   ct_cfg_number(c, &corr, "floor", &def->walk.floor_z, -1, 1);
   ct_cfg_number(c, &corr, "tol", &def->walk.tol, 0, 0.01);
   ct_cfg_choice(c, &corr, "strict_switch", strict_names, &def->walk.coach_hold);
+  {
+    int pts = (int)def->walk.points;
+    ct_cfg_choice(c, &corr, "points", points_names, &pts);
+    def->walk.points = (ct_walk_points)pts;
+  }
   ct_cfg_number(c, &corr, "gap_rate", &def->walk.secondary.gap_rate, 0, 100);
   ct_cfg_number(c, &corr, "dt_max", &def->walk.dt_max, 1e-5, 0.1);
   ct_cfg_number(c, &corr, "dt_min", &def->walk.dt_min, 1e-6, 0.1);
@@ -180,6 +186,7 @@ cJSON* ct_walkexp_config_json(const ct_walkexp_def* d) {
   cJSON_AddNumberToObject(corr, "floor", d->walk.floor_z);
   cJSON_AddNumberToObject(corr, "tol", d->walk.tol);
   cJSON_AddStringToObject(corr, "strict_switch", strict_names[d->walk.coach_hold ? 1 : 0]);
+  cJSON_AddStringToObject(corr, "points", points_names[d->walk.points]);
   cJSON_AddNumberToObject(corr, "gap_rate", d->walk.secondary.gap_rate);
   cJSON_AddNumberToObject(corr, "dt_max", d->walk.dt_max);
   cJSON_AddNumberToObject(corr, "dt_min", d->walk.dt_min);

@@ -29,6 +29,20 @@ typedef struct ct_site_axis_ {
 // Measure of a world coordinate of a site (height of a foot point for axis 2).
 ct_measure ct_measure_site_axis(const ct_site_axis* sa);
 
+// Parameters of the built-in body-point measure: a point fixed in a body (a vertex of a foot
+// geom, say), in the body's frame.
+typedef struct ct_body_point_ {
+  int body;        // body id
+  double pos[3];   // m, the point in the body frame
+  int axis;        // 0, 1, 2 = world x, y, z
+} ct_body_point;
+
+// World position of a body point (after ct_kin_forward or mj_kinematics).
+void ct_body_point_pos(const mjData* d, const ct_body_point* bp, double pos[3]);
+
+// Measure of a world coordinate of a body point (Jacobian through mj_jac at the point).
+ct_measure ct_measure_body_point(const ct_body_point* bp);
+
 // ---------------------------------------------------------------- constraint rows
 typedef enum ct_con_kind_ { CT_CON_INEQ = 0, CT_CON_EQ = 1 } ct_con_kind;
 

@@ -42,12 +42,22 @@ extern const char* const ct_walk_mode_names[];
 
 enum { CT_LEG_DIRECT = 0, CT_LEG_INVERSE = 1 };
 
+// The candidate points of a foot that may drive its correction.
+typedef enum ct_walk_points_ {
+  CT_POINTS_PAPER = 0,    // the paper's four (Fig. 6): heel, foot_base, toe_base, toe_tip
+  CT_POINTS_CORNERS = 1   // the four, then the 8 vertices of the foot box and of the toe box:
+                          // the "most demanding vertex" of the paper's ideal solution
+} ct_walk_points;
+
+#define CT_WALK_MAX_POINTS 20
+
 // ---------------------------------------------------------------- definition
 typedef struct ct_walk_def_ {
   ct_walk_mode mode;            // default CT_WALK_DISSYMMETRIC
   double thickness;             // transition-zone thickness, m (>= 0); default 0.02
   double floor_z;               // TI: floor height, m; default 0
   double tol;                   // constraint tolerance, m; default 1e-4
+  ct_walk_points points;        // candidate points per foot; default CT_POINTS_PAPER
   int coach_hold;               // strict switch (zero-thickness zone) held while the coach is
                                 // below the floor (ct_ineq_def.coach_hold); default 0
   double dt_max;                // largest internal step, s; default 0.01
@@ -79,9 +89,12 @@ typedef struct ct_walk_diag_ {
 typedef struct ct_walk_leg_ {
   ct_chain chain_ankle;       // hip (3) + knee + ankle (2)
   ct_chain chain_toe;         // chain_ankle + toe
-  ct_site_axis point[4];      // the four points' heights (site z)
+  int npts;                   // candidate points (4 or 20)
+  ct_body_point pt[CT_WALK_MAX_POINTS];   // their heights (z): the four sites first
+  int pt_toes[CT_WALK_MAX_POINTS];        // 1 if the point moves with the toes (toe chain)
   int state;                  // CT_LEG_DIRECT or CT_LEG_INVERSE
-  int active;                 // CT_POINT_* driving the last accepted step
+  int active;                 // candidate driving the last accepted step (0-3: CT_POINT_*,
+                              // 4-11 foot box vertices, 12-19 toe box vertices)
   double f;                   // transition value of the last accepted step
   ct_transition tr;           // every transition variable of the last accepted step
 } ct_walk_leg;
