@@ -65,18 +65,21 @@ target_link_libraries(ct_cli PRIVATE ct)
 # ---------------------------------------------------------------- rendering (ct render, optional)
 # `ct render` draws a run with MuJoCo's renderer, which needs an OpenGL context: a hidden GLFW
 # window (libglfw3-dev), OpenGL (libgl-dev) and libpng (libpng-dev) for the images. Only
-# solver/cli/cli_render.c uses them; without them `ct render` says it was built without.
-pkg_check_modules(GLFW IMPORTED_TARGET glfw3)
-pkg_check_modules(PNG IMPORTED_TARGET libpng)
-set(OpenGL_GL_PREFERENCE GLVND)
-find_package(OpenGL)
-if(GLFW_FOUND AND PNG_FOUND AND OPENGL_FOUND AND TARGET OpenGL::GL)
+# solver/cli/cli_render.c uses them; without them (or with -DCT_RENDER=OFF) `ct render` says
+# it was built without. (Debian's MuJoCo config already requires OpenGL itself.)
+option(CT_RENDER "Build ct render when GLFW, libpng and OpenGL are found" ON)
+if(CT_RENDER)
+  pkg_check_modules(GLFW IMPORTED_TARGET glfw3)
+  pkg_check_modules(PNG IMPORTED_TARGET libpng)
+  find_package(OpenGL)
+endif()
+if(CT_RENDER AND GLFW_FOUND AND PNG_FOUND AND OPENGL_FOUND AND TARGET OpenGL::GL)
   set_source_files_properties(${CMAKE_SOURCE_DIR}/solver/cli/cli_render.c PROPERTIES
                               COMPILE_DEFINITIONS CT_HAVE_RENDER=1)
   target_link_libraries(ct_cli PRIVATE PkgConfig::GLFW PkgConfig::PNG OpenGL::GL)
   message(STATUS "ct render: enabled (GLFW ${GLFW_VERSION}, libpng ${PNG_VERSION}, OpenGL)")
 else()
-  message(STATUS "ct render: disabled (needs glfw3, libpng and OpenGL: libglfw3-dev libpng-dev libgl-dev)")
+  message(STATUS "ct render: disabled (CT_RENDER=${CT_RENDER}; needs glfw3, libpng and OpenGL: libglfw3-dev libpng-dev libgl-dev)")
 endif()
 
 # ---------------------------------------------------------------- benchmarks (experiments/bench_*.c)

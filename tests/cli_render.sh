@@ -39,7 +39,8 @@ grep -q "xvfb-run" "$T/help.txt" || fail "--help does not document the headless 
 # a program built without GLFW / OpenGL / libpng must say so (exit 1); nothing more to test
 env -u DISPLAY "$CT" render "$T/nothing" -o "$T/o" 2> "$T/stub.err"
 if grep -q "built without rendering support" "$T/stub.err"; then
-  echo "SKIP: ct was built without rendering support ($(head -c 200 "$T/stub.err"))"
+  grep -q "exit status" "$T/help.txt" || fail "the stub's --help"
+  echo "SKIP: ct was built without rendering support"
   exit $fails
 fi
 

@@ -65,9 +65,9 @@ int ct_cli_render(int argc, char** argv) {
       return 0;
     }
   fprintf(stderr,
-          "ct render: this ct was built without rendering support (CMake did not find GLFW 3,\n"
-          "OpenGL and libpng: install libglfw3-dev libgl-dev libpng-dev, see scripts/deps,\n"
-          "and rebuild)\n");
+          "ct render: this ct was built without rendering support (configured with\n"
+          "-DCT_RENDER=OFF, or CMake did not find GLFW 3, OpenGL and libpng: install\n"
+          "libglfw3-dev libgl-dev libpng-dev, see scripts/deps, and rebuild)\n");
   return 1;
 }
 
@@ -344,6 +344,27 @@ static void record_frame(void* user, const mjModel* m, const mjData* coach,
   rec->frames[rec->count++] = *frame;
 }
 
+// a and b equal, numbers within a relative 1e-9 (a rebuilt program may round differently)
+static int json_close(const cJSON* a, const cJSON* b) {
+  if (cJSON_IsNumber(a) && cJSON_IsNumber(b)) {
+    double x = a->valuedouble, y = b->valuedouble, s = fabs(x) > fabs(y) ? fabs(x) : fabs(y);
+    return fabs(x - y) <= 1e-9 * (s > 1 ? s : 1);
+  }
+  if (cJSON_IsObject(a) && cJSON_IsObject(b)) {
+    if (cJSON_GetArraySize(a) != cJSON_GetArraySize(b)) return 0;
+    for (const cJSON* x = a->child; x; x = x->next)
+      if (!json_close(x, cJSON_GetObjectItemCaseSensitive(b, x->string))) return 0;
+    return 1;
+  }
+  if (cJSON_IsArray(a) && cJSON_IsArray(b)) {
+    const cJSON *x = a->child, *y = b->child;
+    for (; x && y; x = x->next, y = y->next)
+      if (!json_close(x, y)) return 0;
+    return !x && !y;
+  }
+  return a && b && cJSON_Compare(a, b, 1);
+}
+
 // remove the timings (not deterministic) from a metrics object (a copy)
 static cJSON* deterministic_metrics(const cJSON* metrics) {
   cJSON* c = cJSON_Duplicate(metrics, 1);
@@ -436,18 +457,20 @@ static still_pick pick_event(const recorder* rec, int kind, int automaton, doubl
   return p;
 }
 
-// the stance frame of the foot picture: the right foot flattest on the floor (smallest
-// highest point of the four), after t_min when the run is long enough
-static int pick_stance(const recorder* rec, double t_min) {
+// the stance frame of the foot picture: the right foot of the trainee touching the floor
+// (lowest point at most h high) and flattest on it (smallest highest point of the four),
+// after t_min; relaxed to any time, then to any height when no frame qualifies
+static int pick_stance(const recorder* rec, double t_min, double h) {
   int best = -1;
   double best_z = 0;
-  for (int pass = 0; pass < 2 && best < 0; pass++)
+  for (int pass = 0; pass < 3 && best < 0; pass++)
     for (int k = 0; k < rec->count; k++) {
+      const ct_walk_frame* fr = &rec->frames[k];
       double z = -1e300;
-      if (pass == 0 && rec->frames[k].t < t_min) continue;
+      if (pass == 0 && fr->t < t_min) continue;
+      if (pass < 2 && right_lowest(fr, CT_BODY_TRAINEE) > h) continue;
       for (int p = 0; p < 4; p++)
-        if (rec->frames[k].pz[CT_BODY_TRAINEE][0][p] > z)
-          z = rec->frames[k].pz[CT_BODY_TRAINEE][0][p];
+        if (fr->pz[CT_BODY_TRAINEE][0][p] > z) z = fr->pz[CT_BODY_TRAINEE][0][p];
       if (best < 0 || z < best_z) {
         best = k;
         best_z = z;
@@ -543,6 +566,10 @@ static int renderer_init(renderer* r, const ct_walkexp_def* def, int w, int h, i
       h = nh;
     }
   }
+  // a 2048 shadow map looks the same as the default 4096 at these sizes, at a quarter of its
+  // memory and set-up time in software rendering
+  if ((w > h ? w : h) <= 1600 && r->m->vis.quality.shadowsize > 2048)
+    r->m->vis.quality.shadowsize = 2048;
   r->m->vis.global.offwidth = w;
   r->m->vis.global.offheight = h;
   fontscale = h <= 400 ? mjFONTSCALE_100 : h <= 800 ? mjFONTSCALE_150 : mjFONTSCALE_200;
@@ -874,7 +901,7 @@ static int render_all(const render_opts* o, const char* run_path, ct_walkexp_def
     // the replay must give the recorded metrics: else the program changed since the run
     const cJSON* recorded = cJSON_GetObjectItemCaseSensitive(run, "metrics");
     cJSON *x = deterministic_metrics(recorded), *y = deterministic_metrics(metrics);
-    if (!o->quiet && (!x || !y || !cJSON_Compare(x, y, 1)))
+    if (!o->quiet && (!x || !y || !json_close(x, y)))
       fprintf(stderr,
               "ct render: warning: the replay's metrics differ from those of %s (made by "
               "another version of ct?): the pictures show this program's run\n",
@@ -926,6 +953,8 @@ static int render_all(const render_opts* o, const char* run_path, ct_walkexp_def
     }
     snprintf(g_tmp.frames_dir, PATH_SZ, "%s", dir);
     g_tmp.frame_a = g_tmp.frame_b = a;
+    if (!o->quiet && !isatty(2))
+      fprintf(stderr, "ct render: video: %d frames of %dx%d\n", b - a, r.w, r.h);
     for (int k = a; k < b; k++) {
       char file[PATH_SZ + 32];
       load_frame(&r, &rec, k);
@@ -1007,7 +1036,7 @@ static int render_all(const render_opts* o, const char* run_path, ct_walkexp_def
 
   // the foot: the four points of a stance frame
   if (o->foot) {
-    int k = pick_stance(&rec, t_min);
+    int k = pick_stance(&rec, t_min, h);
     cJSON *s = cJSON_AddObjectToObject(out, "foot_points"), *pts;
     load_frame(&r, &rec, k);
     build_scene(&r, VIEW_FOOT_CLOSE, 0);
