@@ -66,6 +66,12 @@ MAPS = [
      [("joint_rms_deg", "joint RMS, trainee - coach (deg)", "viridis", None),
       ("joint_vel_jump_max_deg_s", "largest joint velocity jump (deg/s)", "viridis", None)]),
 ]
+FILES = {  # the files of each figure in RESULTS_DIR/figures/
+    "artifacts": ["artifacts.png"], "fig1": ["fig1_correction_loop.png"],
+    "fig2": ["fig2_transition_zone.png"], "fig3": ["fig3_transition_variables.png"],
+    "fig4": ["fig4_transition_surface.png"], "fig5": ["fig5_automaton.png"],
+    "fig6": ["fig6_foot_points.png", "fig6_foot_points_render.png"],
+    "maps": [m[0] for m in MAPS]}
 
 
 # ---------------------------------------------------------------- small helpers
@@ -139,10 +145,14 @@ class Traj:
         return np.min([self.c["%s_%s_z_%s" % (s, p, body)] for p in POINTS], axis=0)
 
     def driving_z(self, s, body):
-        """height of the point that drives leg s (the trainee's lowest, r_active) on body, m"""
+        """height on body of the point that drove leg s's last step (r_active), m; NaN when
+        it is not one of the four points of the file (a sole corner, correction.points =
+        corners)"""
         act = self.c["%s_active" % s].astype(int)
-        zs = np.array([self.c["%s_%s_z_%s" % (s, p, body)] for p in POINTS])
-        return zs[act, np.arange(self.n)]
+        zs = np.array([self.c["%s_%s_z_%s" % (s, p, body)] for p in POINTS]
+                      + [np.full(self.n, np.nan)])
+        return zs[np.where((act >= 0) & (act < len(POINTS)), act, len(POINTS)),
+                  np.arange(self.n)]
 
     def joint(self, s, j, body):
         return self.c["%s_%s_%s_deg" % (s, j, body)]
@@ -245,7 +255,8 @@ class Sweep:
                          % (kv, json.dumps(self.values[k])))
             self.ref[k] = v
         self.traj_cache = {}
-        self.replays = []  # (id, reproduced metrics?, detail)
+        self.replays = {}  # id -> (reproduced metrics?, the metrics that differ)
+        self.dirs = {}  # id -> the directory with its trajectory (or None)
 
     @staticmethod
     def mode(run):
@@ -275,10 +286,12 @@ class Sweep:
 
     def run_dir(self, run):
         """a directory holding the run's run.json and trajectory.csv (replayed if needed)"""
-        d = os.path.join(self.dir, "runs", run["id"])
-        if os.path.exists(os.path.join(d, "trajectory.csv")):
-            return d
-        return self.replay(run)
+        if run["id"] not in self.dirs:
+            d = os.path.join(self.dir, "runs", run["id"])
+            if not os.path.exists(os.path.join(d, "trajectory.csv")):
+                d = self.replay(run)
+            self.dirs[run["id"]] = d
+        return self.dirs[run["id"]]
 
     def traj(self, run):
         if run is None:
@@ -325,7 +338,7 @@ class Sweep:
                     and abs(v - w) <= 1e-9 * max(1.0, abs(v))):
                 if not same(v, w):
                     bad.append(k)
-        self.replays.append((run["id"], not bad, ", ".join(bad)))
+        self.replays[run["id"]] = (not bad, ", ".join(bad))
         return d
 
 
@@ -339,7 +352,8 @@ def table(runs):
         m = r.get("metrics")
         if m is None:
             rows.append([r["id"].split("-")[0]] + [fmt(r["params"].get(k, "")) for k in keys]
-                        + ["failed: " + str(r.get("error", ""))] + [""] * (len(COLUMNS) - 1))
+                        + ["failed: " + str(r.get("error", "")).replace("|", "/")]
+                        + [""] * (len(COLUMNS) - 1))
             continue
         rows.append([r["id"].split("-")[0]] + [fmt(r["params"][k]) for k in keys]
                     + [fmt(m.get(k, "")) for k, _ in COLUMNS])
@@ -510,12 +524,14 @@ def fig2(sw, out):
     k = tr.window(t0, t1)
     t = tr.t[k]
     zt, zc = 1e3 * tr.lowest(s, "t")[k], 1e3 * tr.driving_z(s, "c")[k]
+    zcl = np.where(np.isnan(zc), 1e3 * tr.lowest(s, "c")[k], np.nan)  # where a corner drives
     goal = 1e3 * tr.c["%s_goal" % s][k]
     fig, ax = plt.subplots(2, 1, figsize=(10, 6.6), sharex=True,
                            gridspec_kw={"height_ratios": [3, 1.2]})
     a = ax[0]
-    lo = min(zc.min(), zt.min(), 1e3 * ti)
-    hi = max(zc.max(), zt.max(), 1e3 * (ti + w))
+    zcall = np.where(np.isnan(zc), zcl, zc)
+    lo = min(zcall.min(), zt.min(), 1e3 * ti)
+    hi = max(zcall.max(), zt.max(), 1e3 * (ti + w))
     pad = 0.06 * (hi - lo)
     a.axhspan(lo - pad, 1e3 * ti, color="C3", alpha=0.08, label="x < TI: constraint violated")
     if w > 0:
@@ -525,8 +541,11 @@ def fig2(sw, out):
               label="x > TD: direct kinematics")
     a.axhline(1e3 * ti, color="k", lw=0.9)
     a.axhline(1e3 * (ti + w), color="C1", lw=0.9, ls="-.")
-    a.plot(t, zt, color="C0", lw=1.7, label="trainee, lowest point = driving point (x_t)")
+    a.plot(t, zt, color="C0", lw=1.7, label="trainee, lowest of its four points (x_t)")
     a.plot(t, zc, color="k", ls="--", lw=1.1, label="coach, the same point (x_c)")
+    if np.isfinite(zcl).any():
+        a.plot(t, zcl, color="0.5", ls=":", lw=1.1,
+               label="coach, lowest of its four points (a corner drives)")
     a.plot(t, goal, color="C3", ls=":", lw=1.6, label="trainee goal clamp(x_c, TI, TD)")
     a.text(t[0], 1e3 * ti, " TI = %s mm" % fnum(1e3 * ti), va="bottom", fontsize=8)
     a.text(t[0], 1e3 * (ti + w), " TD = %s mm" % fnum(1e3 * (ti + w)), va="bottom", fontsize=8)
@@ -547,14 +566,25 @@ def fig2(sw, out):
     path = save_fig(fig, os.path.join(out, "fig2_transition_zone.png"))
     cap = ("The floor constraint x >= TI (TI = %s mm) with its transition zone up to TD = %s mm, "
            "over one gait cycle (t = %s to %s s) of run `%s`. x is the height of the right "
-           "foot's driving point (the trainee's lowest of its four points; the coach's curve is "
-           "the same point on the coach, so it jumps when the driving point changes). While the "
+           "foot's driving point: the trainee's lowest of its four points, and the same point "
+           "on the coach (its curve jumps when the driving point changes)%s. While the "
            "coach is under TI the trainee's goal is TI; inside the zone it is the coach's "
            "height; above TD it is TD, and the trainee copies the coach (f = 0). Bottom: f of "
            "the last internal step before each frame: 1 while the trainee stands on the floor, "
            "0 once it is above TD, between while it crosses the zone."
-           % (fnum(1e3 * ti), fnum(1e3 * (ti + w)), fnum(t0), fnum(t1), run["id"]))
+           % (fnum(1e3 * ti), fnum(1e3 * (ti + w)), fnum(t0), fnum(t1), run["id"],
+              corner_note(run)))
     return path, cap
+
+
+def corner_note(run):
+    if getpath(run, "config.correction.points", "paper") == "paper":
+        return ""
+    return ("; this run's candidates also include the sole boxes' corners "
+            "(correction.points = %s), whose heights trajectory.csv does not hold: where a "
+            "corner drives, the coach's curve is its lowest of the four points (dotted) and "
+            "the trainee's lowest of the four is not the driving point"
+            % getpath(run, "config.correction.points"))
 
 
 def fig3(sw, out):
@@ -587,6 +617,10 @@ def fig3(sw, out):
         a.axhspan(0, 1, color="C1", alpha=0.2, label="zone (0 = TI, 1 = TD)")
         a.plot(t, xn(tr.driving_z(s, "c")[k]), "--o", color="0.4", ms=2.5, lw=1.2,
                label="coach (x_c - TI)/(TD - TI)")
+        zcl = np.where(np.isnan(tr.driving_z(s, "c")[k]), tr.lowest(s, "c")[k], np.nan)
+        if np.isfinite(zcl).any():
+            a.plot(t, xn(zcl), ":", color="0.5", lw=1.1,
+                   label="coach, lowest of its four (a corner drives)")
         a.plot(t, xn(tr.lowest(s, "t")[k]), "-o", color="C0", ms=2.5, lw=1.5,
                label="trainee (x_t - TI)/(TD - TI)")
         a.plot(t, tr.c["%s_tg" % s][k], "-", color="C3", lw=2.2, alpha=0.6, label="Tg")
@@ -689,6 +723,7 @@ def fig4(sw, out, data_dir):
     a.set_ylabel("$\\Delta$ (signed normalised deviation)")
     a.set_zlabel("f")
     a.view_init(elev=28, azim=-128)
+    a.set_box_aspect(None, zoom=0.85)
     a.set_title("surface f(d, $\\Delta$)", fontsize=9)
     fig.colorbar(surf, ax=a, shrink=0.6, pad=0.1, label="f")
     a = fig.add_subplot(1, 2, 2)
@@ -706,12 +741,13 @@ def fig4(sw, out, data_dir):
             a.scatter(tr.c["%s_d" % s][sel], tr.c["%s_delta" % s][sel], s=22, marker=mk,
                       c=tr.c["%s_f" % s][sel], cmap="viridis", vmin=0, vmax=1,
                       edgecolors="C3", linewidths=0.8,
-                      label="%s foot, steps with 0 < f < 1 (run %s), filled with their f"
-                      % (SIDES[s], run["id"]))
+                      label="%s foot" % SIDES[s])
         a.legend(fontsize=7, loc="lower right")
     a.set_xlabel("d (normalised goal distance to TI)")
     a.set_ylabel("$\\Delta$ (signed normalised deviation)")
-    a.set_title("contour map (levels every 0.1)", fontsize=9)
+    a.set_title("contour map (levels every 0.1)%s" % (
+        "\nmarkers: steps of run %s with 0 < f < 1, filled with their f" % run["id"]
+        if tr is not None else ""), fontsize=9)
     fig.suptitle("Fig. 4: the normalised transition function f(d, $\\Delta$) "
                  "(`ct transition --grid %d`)" % GRID, fontsize=10)
     fig.tight_layout()
@@ -864,9 +900,12 @@ def fig6_drawn(sw, out):
                     a.annotate(p, (x, z), textcoords="offset points", xytext=lift[p][:2],
                                ha=lift[p][2], fontsize=7, color="C0")
         act = int(tr.c["%s_active" % s][f])
-        p = POINTS[act]
-        a.plot(g["t"][0][act], g["t"][1][act], "o", ms=16, mfc="none", mec="C3", mew=1.5,
-               label="driving point of the last step")
+        if 0 <= act < len(POINTS):
+            p = POINTS[act]
+            a.plot(g["t"][0][act], g["t"][1][act], "o", ms=16, mfc="none", mec="C3", mew=1.5,
+                   label="driving point of the last step")
+        else:
+            p = "sole corner %d" % act
         zone = zone_in_effect(run, tr, s)[f]
         if zone > 0:
             a.axhspan(1e3 * ti, 1e3 * (ti + zone), color="C1", alpha=0.2,
@@ -881,7 +920,7 @@ def fig6_drawn(sw, out):
         a.set_aspect("equal", adjustable="box")
         a.set_xlabel("x - trainee heel x (mm)")
         a.set_ylabel("height z (mm)")
-        a.set_title("%s, t = %s s, leg %s, driving point %s\nMuJoCo geometry to the floor: "
+        a.set_title("%s, t = %s s\nleg %s, driving point %s\nMuJoCo geometry to the floor: "
                     "trainee %s mm, coach %s mm"
                     % (name, fnum(tr.t[f]),
                        "INVERSE" if tr.c["%s_state" % s][f] > 0.5 else "DIRECT", p,
@@ -899,12 +938,16 @@ def fig6_drawn(sw, out):
            "stance where the coach is deepest in the floor (t = %s s) and its last frame before "
            "lift-off (t = %s s); x relative to the "
            "trainee's heel, trainee filled and blue, coach open and dashed. The circled point "
-           "is the one that drove the leg's last step (the trainee's lowest). The titles give "
+           "is the one that drove the leg's last step (the trainee's lowest%s). The titles give "
            "MuJoCo's signed distance of the foot geometry to the floor (negative: penetration; "
            "here %s mm for the trainee): the four points lie on the sole's midline, so the "
            "sole's edge can be through the floor while they are on it."
            % (run["id"], fnum(tr.t[frames[0][1]]), fnum(tr.t[frames[1][1]]),
-              fnum(tr.t[frames[2][1]]), ", ".join(fnum(v) for v in gf)))
+              fnum(tr.t[frames[2][1]]),
+              "" if getpath(run, "config.correction.points", "paper") == "paper" else
+              "; with correction.points = %s a sole corner, not drawn, may drive"
+              % getpath(run, "config.correction.points"),
+              ", ".join(fnum(v) for v in gf)))
     return path, cap
 
 
@@ -923,7 +966,10 @@ def fig6_render(sw, out, data_dir, mode):
     if rd is None:
         return None, None, "no run directory to render"
     od = os.path.join(data_dir, "render")
-    cmd = [sw.ct, "render", rd, "-o", od, "--foot"]
+    src = os.path.join(od, "foot_points.png")
+    if os.path.exists(src):
+        os.remove(src)
+    cmd = [sw.ct, "render", rd, "-o", od, "--foot", "--quiet"]
     if not os.environ.get("DISPLAY") and shutil.which("xvfb-run"):
         cmd = ["xvfb-run", "-a"] + cmd
     try:
@@ -931,7 +977,6 @@ def fig6_render(sw, out, data_dir, mode):
                            timeout=300)
     except subprocess.TimeoutExpired:
         return None, None, "`%s` timed out" % " ".join(cmd)
-    src = os.path.join(od, "foot_points.png")
     if p.returncode != 0 or not os.path.exists(src) or os.path.getsize(src) == 0:
         return None, None, ("`%s` failed (exit %d): %s"
                             % (" ".join(cmd), p.returncode, p.stderr.strip()[-300:]))
@@ -941,7 +986,7 @@ def fig6_render(sw, out, data_dir, mode):
     os.replace(tmp, dst)
     rel = lambda p: os.path.relpath(p, sw.dir)  # noqa: E731
     cap = ("The right foot of run `%s` as MuJoCo draws it, with its four constrained points, "
-           "rendered by `%sct render %s -o %s --foot` (figure-data/render/foot_points.png)."
+           "rendered by `%sct render %s -o %s --foot` (its output figure-data/render/foot_points.png)."
            % (run["id"], "xvfb-run -a " if cmd[0] == "xvfb-run" else "", rel(rd), rel(od)))
     try:
         with open(os.path.join(od, "render.json")) as fp:
@@ -1180,7 +1225,14 @@ def main():
     os.makedirs(figs, exist_ok=True)
     os.makedirs(data_dir, exist_ok=True)
 
+    # the files of the figures asked for are made again or not at all: no stale figure
+    for name in only:
+        for f in FILES[name]:
+            if os.path.exists(os.path.join(figs, f)):
+                os.remove(os.path.join(figs, f))
+
     walk = bool(sw.walk)
+    errors = []  # figures that failed (a bug or bad data), not those the sweep cannot give
     items = []  # (section title, path or None, caption or reason)
 
     def add(name, title, fn, *a):
@@ -1193,6 +1245,7 @@ def main():
             path, cap = fn(*a)
         except Exception as e:  # a figure that cannot be drawn must not lose the others
             path, cap = None, "failed: %s: %s" % (type(e).__name__, e)
+            errors.append(title)
         items.append((title, path, cap))
 
     add("artifacts", "Artifacts: magnetic shoes and mattress", artifacts, sw, figs)
@@ -1213,7 +1266,11 @@ def main():
         % ("b" if rpath else ""), fig6_drawn, sw, figs)
     maps, why = [], None
     if "maps" in only:
-        maps, why = sweep_maps(sw, figs) if walk else ([], "the sweep has no walking runs")
+        try:
+            maps, why = sweep_maps(sw, figs) if walk else ([], "the sweep has no walking runs")
+        except Exception as e:
+            maps, why = [], "failed: %s: %s" % (type(e).__name__, e)
+            errors.append("sweep maps")
 
     # the report
     rep = ["# %s" % sw.name, ""]
@@ -1227,14 +1284,17 @@ def main():
         rep += ["The trajectory figures use the runs at %s: %s." % (sw.ref_label(),
                                                                    ", ".join(refs)), ""]
         if sw.replays:
-            ok = all(x for _, x, _ in sw.replays)
-            rep += ["This sweep ran without trajectories: %d runs were replayed with "
-                    "`output.trajectory` true into figure-data/<id>/ with `ct run` (%s); their "
-                    "metrics %s the sweep's (timings aside)."
-                    % (len(sw.replays), sw.ct, "equal" if ok else "DIFFER FROM"), ""]
-            for rid, good, bad in sw.replays:
+            ok = all(x for x, _ in sw.replays.values())
+            n = len(sw.replays)
+            rep += ["This sweep ran without trajectories: %d %s replayed with "
+                    "`output.trajectory` true into `figure-data/<id>/` with `ct run` (`%s`); "
+                    "%s the sweep's (timings aside)."
+                    % (n, "run was" if n == 1 else "runs were", sw.ct,
+                       ("its metrics equal" if n == 1 else "their metrics equal") if ok
+                       else "the metrics DIFFER FROM"), ""]
+            for rid, (good, bad) in sw.replays.items():
                 if not good:
-                    rep += ["- replay of `%s` differs in: %s" % (rid, bad)]
+                    rep += ["- replay of `%s` differs in: %s" % (rid, bad), ""]
         if "fig6" in only:
             rep += ["Fig. 6: %s." % render_note, ""]
     if args.only:
@@ -1266,6 +1326,8 @@ def main():
             print("figures: not made: %s: %s" % (title, cap), file=sys.stderr)
     if why:
         print("figures: no sweep maps: %s" % why, file=sys.stderr)
+    if errors:
+        sys.exit("figures: %d figure(s) failed: %s" % (len(errors), "; ".join(errors)))
 
 
 if __name__ == "__main__":

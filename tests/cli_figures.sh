@@ -2,9 +2,10 @@
 # cli_figures.sh BUILD_DIR: scripts/figures on a tiny sweep run without trajectories (2 speeds x
 # 2 zone thicknesses x the five modes, 2.5 s each): every figure is written and is a PNG, the
 # replayed runs give the sweep's metrics, the report links only files that exist, the data of
-# Fig. 4 is `ct transition --grid 41`'s output, a second invocation reuses the replays; a
-# one-setting sweep with trajectories gets its trajectory figures without replays and no maps;
-# a directory without metrics.json is refused.
+# Fig. 4 is `ct transition --grid 41`'s output, a second invocation reuses the replays, --only
+# and --select; a one-setting sweep with trajectories gets its trajectory figures without
+# replays and no maps (with the reason in the report); a directory without metrics.json is
+# refused. Fig. 6 is drawn from the data (--render never: no X server needed).
 set -uo pipefail
 CT="$1/ct"
 T=$(mktemp -d)
