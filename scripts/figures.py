@@ -1313,6 +1313,27 @@ def main():
             rep += ["![%s](%s)" % (os.path.basename(path), rel), "", cap, ""]
         if not maps:
             rep += ["Not made: %s." % why, ""]
+    # MuJoCo renders made by scripts/renders, when present
+    rdir = os.path.join(results, "renders")
+    if os.path.isdir(rdir):
+        shots = []
+        for rid in sorted(os.listdir(rdir)):
+            files = [f for f in ("heel_strike.png", "toe_off.png", "video.gif", "video.mp4")
+                     if os.path.exists(os.path.join(rdir, rid, f))]
+            if files:
+                shots.append((rid, files))
+        if shots:
+            rep += ["## Renders", "",
+                    "MuJoCo's offscreen renders (`scripts/renders`, docs/render.md): the trainee "
+                    "solid, the coach as a translucent ghost, at the right heel strike and "
+                    "toe-off of each run.", ""]
+            for rid, files in shots:
+                imgs = " ".join("![%s](renders/%s/%s)" % (f, rid, f) for f in files
+                                if f.endswith(".png"))
+                vids = ", ".join("[%s](renders/%s/%s)" % (f, rid, f) for f in files
+                                 if not f.endswith(".png"))
+                rep += ["**%s**: heel strike, toe-off%s" % (rid, (" (" + vids + ")") if vids else ""),
+                        "", imgs, ""]
     if notes:
         rep += ["## Notes", ""] + ["- %s" % n for n in notes] + [""]
     rep += ["## Summary table", "", md, ""]

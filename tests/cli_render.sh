@@ -138,5 +138,14 @@ done
 [ "$(ls "$T/keep/frames" | wc -l)" -eq 3 ] || fail "--keep-frames: $(ls "$T/keep/frames")"
 [ ! -s "$T/keep.err" ] || fail "--quiet printed: $(cat "$T/keep.err")"
 
+# scripts/renders: the stills of every run of a (one-run) sweep, under the same X server
+mkdir -p "$T/sw/runs/0000-x"
+cp "$T/run/run.json" "$T/sw/runs/0000-x/run.json"
+"$(dirname "$0")/../scripts/renders" "$T/sw" --ct "$CT" 2> "$T/renders.err" ||
+  fail "scripts/renders: exit $? ($(cat "$T/renders.err"))"
+for f in heel_strike.png toe_off.png render.json; do
+  [ -s "$T/sw/renders/0000-x/$f" ] || fail "scripts/renders: renders/0000-x/$f missing"
+done
+
 [ $fails -eq 0 ] && echo "cli_render: all checks passed"
 exit $fails
