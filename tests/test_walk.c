@@ -228,6 +228,7 @@ static void test_deterministic(void) {
     s2 = cJSON_Print(m2);
     CT_CHECK(s1 && s2 && strcmp(s1, s2) == 0);
     CT_CHECK(cJSON_GetObjectItem(m1, "frames")->valuedouble == 120);
+    CT_CHECK(cJSON_GetObjectItem(d1, "mujoco_warnings")->valuedouble == 0);
     cJSON_free(s1);
     cJSON_free(s2);
   }

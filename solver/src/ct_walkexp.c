@@ -315,8 +315,16 @@ static cJSON* metrics_json(const ct_walk_metrics* mt, const ct_walk_diag* dg, do
   return o;
 }
 
-static cJSON* diag_json(const ct_walk_diag* dg, double pelvis_z, double cycle) {
+// MuJoCo's own warning counters of a data (numerical trouble is data, not silence)
+static int mujoco_warnings(const mjData* d) {
+  int n = 0;
+  for (int i = 0; i < mjNWARNING; i++) n += d->warning[i].number;
+  return n;
+}
+
+static cJSON* diag_json(const ct_walk_diag* dg, double pelvis_z, double cycle, int mj_warnings) {
   cJSON* o = cJSON_CreateObject();
+  cJSON_AddNumberToObject(o, "mujoco_warnings", mj_warnings);
   cJSON* tr = cJSON_CreateArray();
   cJSON_AddNumberToObject(o, "steps", (double)dg->steps);
   cJSON_AddNumberToObject(o, "shortenings", (double)dg->shortenings);
@@ -496,7 +504,9 @@ ct_status ct_walkexp_run(const ct_walkexp_def* def, const char* outdir, int quie
 
   ct_walk_metrics_compute(&def->metrics, frames, nframes, 1.0 / def->fps, &mt);
   *metrics_out = metrics_json(&mt, &w.diag, 1e6 * elapsed / nframes, us_kin);
-  *diag_out = diag_json(&w.diag, pelvis_z, cycle);
+  *diag_out = diag_json(&w.diag, pelvis_z, cycle,
+                        mujoco_warnings(w.coach_d) + mujoco_warnings(w.trainee_d) +
+                            mujoco_warnings(w.cand_d));
 
   if (traj) {
     int bad = fclose(traj) != 0;
