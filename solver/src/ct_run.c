@@ -7,6 +7,7 @@
 #include <time.h>
 
 #include "ct/ct_cfg.h"
+#include "ct/ct_glass.h"
 #include "ct/ct_io.h"
 #include "ct/ct_version.h"
 #include "ct/ct_walkexp.h"
@@ -47,12 +48,13 @@ static cJSON* selftest_config(const selftest_def* def) {
 }
 
 // ---------------------------------------------------------------- dispatch
-static const char* const experiments[] = {"walk", "selftest", NULL};
-enum { EXP_WALK = 0, EXP_SELFTEST = 1 };
+static const char* const experiments[] = {"walk", "selftest", "glass", NULL};
+enum { EXP_WALK = 0, EXP_SELFTEST = 1, EXP_GLASS = 2 };
 
 // read and check the whole config; fills def for the selftest
 static ct_status read_config(const cJSON* config, const ct_run_opts* opts, int* kind,
-                             selftest_def* st, ct_walkexp_def* wd, char* err, int err_sz) {
+                             selftest_def* st, ct_walkexp_def* wd, ct_glass_def* gd, char* err,
+                             int err_sz) {
   ct_cfg c;
   ct_cfg_obj root;
   ct_cfg_begin(&c, opts->source, err, err_sz);
@@ -62,6 +64,9 @@ static ct_status read_config(const cJSON* config, const ct_run_opts* opts, int* 
   if (c.failed) return CT_ERR_CONFIG;
   if (*kind == EXP_SELFTEST) {
     selftest_read(&c, &root, st);
+  } else if (*kind == EXP_GLASS) {
+    *gd = ct_default_glass_def();
+    ct_glass_read(&c, &root, gd);
   } else {
     *wd = ct_default_walkexp_def();
     ct_walkexp_read(&c, &root, wd);
@@ -74,8 +79,9 @@ ct_status ct_run_validate(const cJSON* config, const ct_run_opts* opts, char* er
   int kind;
   selftest_def st;
   ct_walkexp_def wd;
+  ct_glass_def gd;
   ct_run_opts o = opts ? *opts : ct_default_run_opts();
-  return read_config(config, &o, &kind, &st, &wd, err, err_sz);
+  return read_config(config, &o, &kind, &st, &wd, &gd, err, err_sz);
 }
 
 // write {"project","version","experiment","config","metrics"} to outdir/run.json
@@ -110,10 +116,17 @@ ct_status ct_run_experiment(const cJSON* config, const ct_run_opts* opts, const 
   int kind;
   selftest_def st;
   ct_walkexp_def wd;
+  ct_glass_def gd;
   ct_status s;
   cJSON *metrics = NULL, *diag = NULL;
   ct_run_opts o = opts ? *opts : ct_default_run_opts();
-  if ((s = read_config(config, &o, &kind, &st, &wd, err, err_sz)) != CT_OK) return s;
+  if ((s = read_config(config, &o, &kind, &st, &wd, &gd, err, err_sz)) != CT_OK) return s;
+  if (kind == EXP_GLASS) {
+    ct_glass_result gr;
+    if ((s = ct_glass_run(&gd, &gr, err, err_sz)) != CT_OK) return s;
+    return write_result(outdir, "glass", ct_glass_config_json(&gd), ct_glass_metrics_json(&gr),
+                        NULL, err, err_sz);
+  }
   if (kind == EXP_SELFTEST) {
     cJSON* st_metrics = cJSON_CreateObject();
     if (st.sleep_s > 0) {
