@@ -19,7 +19,7 @@
 
 #define CT_PI 3.14159265358979323846
 
-static const char* const source_names[] = {"boulic", "gaitdata", NULL};
+static const char* const source_names[] = {"boulic", "gaitdata", "bvh", NULL};
 static const char* const strict_names[] = {"limit", "coach", NULL};
 static const char* const svd_names[] = {"jacobi", "lapack", NULL};  // ctu_svd_kind order
 static const char* const points_names[] = {"paper", "corners", NULL};   // ct_walk_points order
@@ -36,6 +36,9 @@ ct_walkexp_def ct_default_walkexp_def(void) {
   d.gaitdata = ct_default_gaitdata_def();
   snprintf(d.gait_csv, sizeof(d.gait_csv), "%s",
            CT_SOURCE_DIR "/../shared/data/gait/schwartz2008_kinematics_means.csv");
+  snprintf(d.bvh, sizeof(d.bvh), "%s",
+           CT_SOURCE_DIR "/../shared/data/mocap/cmu_131_01_start_walk_stop.bvh");
+  d.bvh_start = 1.0 / 120.0;
   d.walk = ct_default_walk_def();
   d.metrics = ct_default_metrics_def();
   d.trajectory = 0;
@@ -87,7 +90,27 @@ int ct_walkexp_read(ct_cfg* c, ct_cfg_obj* root, ct_walkexp_def* def) {
   ct_cfg_number(c, &coach, "ankle_gain", &ankle, 0, 2);
   ct_cfg_number(c, &coach, "step_gain", &def->boulic.step_gain, 0.5, 2);
   ct_cfg_string(c, &coach, "data", def->gait_csv, (int)sizeof(def->gait_csv));
+  ct_cfg_string(c, &coach, "bvh", def->bvh, (int)sizeof(def->bvh));
+  ct_cfg_number(c, &coach, "bvh_start", &def->bvh_start, 0, 3600);
   ct_cfg_finish(c, &coach);
+  if (!c->failed && src == CT_COACH_BVH) {
+    // the clip must parse, and hold the whole run after its start (it is not periodic)
+    ct_bvh* b = (ct_bvh*)calloc(1, sizeof(*b));
+    if (!b) {
+      ct_cfg_error(c, "$.coach.bvh", "out of memory");
+    } else if (ct_bvh_load(b, def->bvh, err, (int)sizeof(err)) != CT_OK) {
+      ct_cfg_error(c, "$.coach.bvh", "%s", err);
+    } else if (!(def->bvh_start < ct_bvh_duration(b))) {
+      ct_cfg_error(c, "$.coach.bvh_start", "%g s is not inside the clip %s (%g s)",
+                   def->bvh_start, def->bvh, ct_bvh_duration(b));
+    } else if (def->duration > ct_bvh_duration(b) - def->bvh_start + 1e-9) {
+      ct_cfg_error(c, "$.duration",
+                   "%g s is longer than the BVH clip after coach.bvh_start: %g s (%s)",
+                   def->duration, ct_bvh_duration(b) - def->bvh_start, def->bvh);
+    }
+    if (b) ct_bvh_free(b);
+    free(b);
+  }
   def->source = (ct_coach_source)src;
   def->boulic.speed = def->gaitdata.speed = speed;
   def->boulic.hip_gain = def->gaitdata.hip_gain = hip;
@@ -180,6 +203,8 @@ cJSON* ct_walkexp_config_json(const ct_walkexp_def* d) {
   cJSON_AddNumberToObject(coach, "ankle_gain", d->boulic.ankle_gain);
   cJSON_AddNumberToObject(coach, "step_gain", d->boulic.step_gain);
   cJSON_AddStringToObject(coach, "data", d->gait_csv);
+  cJSON_AddStringToObject(coach, "bvh", d->bvh);
+  cJSON_AddNumberToObject(coach, "bvh_start", d->bvh_start);
   corr = cJSON_AddObjectToObject(cfg, "correction");
   cJSON_AddStringToObject(corr, "mode", ct_walk_mode_names[d->walk.mode]);
   cJSON_AddNumberToObject(corr, "thickness", d->walk.thickness);
@@ -363,6 +388,8 @@ ct_status ct_walkexp_run(const ct_walkexp_def* def, const char* outdir, int quie
   ct_boulic boulic, boulic_nominal;
   ct_gaitdata gd, gd_nominal;
   ct_gaitdata_table* table = NULL;
+  ct_bvh* bvh = NULL;
+  ct_bvhcoach bvhcoach;
   ct_walkcoach wc;
   ct_walk w;
   ct_walk_frame* frames = NULL;
@@ -420,6 +447,28 @@ ct_status ct_walkexp_run(const ct_walkexp_def* def, const char* outdir, int quie
     src = &boulic;
     src_nominal = &boulic_nominal;
     cycle = boulic.dc;
+  } else if (def->source == CT_COACH_BVH) {
+    // the clip retargeted on the nominal leg length; no personification gains
+    ct_bvhcoach_def bd = ct_default_bvhcoach_def();
+    bd.start = def->bvh_start;
+    bd.leg_length = 0.491 * def->walker.height;
+    if (!(bvh = (ct_bvh*)calloc(1, sizeof(*bvh)))) {
+      s = CT_ERR_NOMEM;
+      goto end;
+    }
+    if ((s = ct_bvh_load(bvh, def->bvh, err, err_sz)) != CT_OK ||
+        (s = ct_bvhcoach_init(&bvhcoach, bvh, &bd, err, err_sz)) != CT_OK)
+      goto end;
+    if ((double)(nframes - 1) / def->fps > bvhcoach.duration + 1e-9) {
+      snprintf(err, (size_t)err_sz,
+               "$.duration: %g s is longer than the BVH clip after coach.bvh_start: %g s (%s)",
+               def->duration, bvhcoach.duration, def->bvh);
+      s = CT_ERR_RANGE;
+      goto end;
+    }
+    pose = ct_bvhcoach_pose_fn;
+    src = src_nominal = &bvhcoach;
+    cycle = bvhcoach.duration;  // the calibration spans the whole clip
   } else {
     ct_gaitdata_def gn = def->gaitdata;
     gn.hip_gain = gn.knee_gain = gn.ankle_gain = 1.0;
@@ -437,12 +486,17 @@ ct_status ct_walkexp_run(const ct_walkexp_def* def, const char* outdir, int quie
     src_nominal = &gd_nominal;
     cycle = gd.cycle_duration;
   }
-  if ((s = ct_walkcoach_calibrate(nominal, pose, src_nominal, cycle, 200, def->walk.floor_z,
-                                  &pelvis_z, err, err_sz)) != CT_OK ||
-      (s = ct_walkcoach_init(&wc, m, pose, src, pelvis_z, source_names[def->source], err,
-                             err_sz)) != CT_OK ||
-      (s = ct_walk_init(&w, &def->walk, m, &wc.coach, err, err_sz)) != CT_OK)
-    goto end;
+  {
+    // a clip is sampled at its own frame rate (one cycle of a model at 200 phases)
+    int nsamples = def->source == CT_COACH_BVH ? bvh->nframe : 200;
+    if ((s = ct_walkcoach_calibrate(nominal, pose, src_nominal, cycle, nsamples,
+                                    def->walk.floor_z, &pelvis_z, err, err_sz)) != CT_OK ||
+        (s = ct_walkcoach_init(&wc, m, pose, src, pelvis_z, source_names[def->source], err,
+                               err_sz)) != CT_OK)
+      goto end;
+  }
+  if (def->source == CT_COACH_BVH) wc.coach.duration = bvhcoach.duration;
+  if ((s = ct_walk_init(&w, &def->walk, m, &wc.coach, err, err_sz)) != CT_OK) goto end;
 
   // every buffer of the frame loop is allocated here, once
   frames = (ct_walk_frame*)calloc((size_t)nframes, sizeof(*frames));
@@ -528,6 +582,8 @@ end:
   }
   free(frames);
   free(table);
+  if (bvh) ct_bvh_free(bvh);
+  free(bvh);
   ct_walk_free(&w);
   if (m) mj_deleteModel(m);
   if (nominal) mj_deleteModel(nominal);

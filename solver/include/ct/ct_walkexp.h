@@ -8,12 +8,15 @@
 
 #include <cjson/cJSON.h>
 #include "ct/ct_boulic.h"
+#include "ct/ct_bvhcoach.h"
 #include "ct/ct_cfg.h"
 #include "ct/ct_gaitdata.h"
 #include "ct/ct_walk.h"
 #include "ct/ct_walkmetrics.h"
 
-typedef enum ct_coach_source_ { CT_COACH_BOULIC = 0, CT_COACH_GAITDATA = 1 } ct_coach_source;
+typedef enum ct_coach_source_ {
+  CT_COACH_BOULIC = 0, CT_COACH_GAITDATA = 1, CT_COACH_BVH = 2
+} ct_coach_source;
 
 typedef struct ct_walkexp_def_ {
   double duration;           // s of output; default 10
@@ -24,6 +27,8 @@ typedef struct ct_walkexp_def_ {
   ct_boulic_def boulic;      // speed, height, personification
   ct_gaitdata_def gaitdata;  // speed, leg length, gains (height from walker)
   char gait_csv[1024];       // normative curves; default the shared data set
+  char bvh[1024];            // BVH clip (source CT_COACH_BVH); default the shared CMU clip
+  double bvh_start;          // s of clip skipped (a reference first frame); default 1/120
   ct_walk_def walk;          // the correction
   ct_metrics_def metrics;    // metric thresholds
   int trajectory;            // 1: write trajectory.csv; default 0
