@@ -4,6 +4,8 @@
 
 #include "ct/ct_pinv.h"
 #include "ct_test.h"
+#define CT_TEST_SEED 88172645463325252ULL
+#include "ct_test_math.h"
 
 #define MAXM 8
 #define MAXN 10
@@ -11,39 +13,6 @@
 static const int backends[2] = {CTU_SVD_JACOBI, CTU_SVD_LAPACK};
 
 // ---------------------------------------------------------------- helpers
-static unsigned long long rng = 88172645463325252ULL;
-
-// uniform in [-1, 1] (xorshift64, fixed seed)
-static double rnd(void) {
-  rng ^= rng << 13;
-  rng ^= rng >> 7;
-  rng ^= rng << 17;
-  return (double)(rng >> 11) / 4503599627370496.0 - 1.0;
-}
-
-static void fill_rnd(double* x, int n) {
-  int i;
-  for (i = 0; i < n; i++) x[i] = rnd();
-}
-
-// C (r x c) = A (r x k) B (k x c)
-static void matmul(double* C, const double* A, const double* B, int r, int k, int c) {
-  int i, j, l;
-  for (i = 0; i < r; i++)
-    for (j = 0; j < c; j++) {
-      double s = 0.0;
-      for (l = 0; l < k; l++) s += A[i * k + l] * B[l * c + j];
-      C[i * c + j] = s;
-    }
-}
-
-static double max_diff(const double* a, const double* b, int n) {
-  double d = 0.0;
-  int i;
-  for (i = 0; i < n; i++)
-    if (fabs(a[i] - b[i]) > d) d = fabs(a[i] - b[i]);
-  return d;
-}
 
 // largest |A - A^T| of a square n x n matrix
 static double asym(const double* A, int n) {

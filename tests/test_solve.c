@@ -5,6 +5,8 @@
 
 #include "ct/ct_solve.h"
 #include "ct_test.h"
+#define CT_TEST_SEED 0x9E3779B97F4A7C15ULL
+#include "ct_test_math.h"
 
 #define MAXM 6
 #define MAXN 7
@@ -13,39 +15,6 @@
 static const int backends[3] = {CTU_SVD_JACOBI, CTU_SVD_LAPACK, 2};
 
 // ---------------------------------------------------------------- helpers
-static unsigned long long rng = 0x9E3779B97F4A7C15ULL;
-
-// uniform in [-1, 1] (xorshift64, fixed seed)
-static double rnd(void) {
-  rng ^= rng << 13;
-  rng ^= rng >> 7;
-  rng ^= rng << 17;
-  return (double)(rng >> 11) / 4503599627370496.0 - 1.0;
-}
-
-static void fill_rnd(double* x, int n) {
-  int i;
-  for (i = 0; i < n; i++) x[i] = rnd();
-}
-
-// C (r x c) = A (r x k) B (k x c)
-static void matmul(double* C, const double* A, const double* B, int r, int k, int c) {
-  int i, j, l;
-  for (i = 0; i < r; i++)
-    for (j = 0; j < c; j++) {
-      double s = 0.0;
-      for (l = 0; l < k; l++) s += A[i * k + l] * B[l * c + j];
-      C[i * c + j] = s;
-    }
-}
-
-static double max_diff(const double* a, const double* b, int n) {
-  double d = 0.0;
-  int i;
-  for (i = 0; i < n; i++)
-    if (fabs(a[i] - b[i]) > d) d = fabs(a[i] - b[i]);
-  return d;
-}
 
 static double norm(const double* x, int n) {
   double s = 0.0;

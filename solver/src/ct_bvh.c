@@ -393,7 +393,7 @@ double ct_bvh_duration(const ct_bvh* b) { return (b->nframe - 1) * b->frame_time
 
 // ---------------------------------------------------------------- rotations
 
-static void mat_mul(double out[9], const double a[9], const double c[9]) {
+void ctu_mat3_mul(double out[9], const double a[9], const double c[9]) {
   double t[9];
   for (int i = 0; i < 3; i++)
     for (int k = 0; k < 3; k++)
@@ -487,7 +487,7 @@ static void joint_frame(const ct_bvh_joint* jt, const double* v, double R[9], do
       p[c] += v[k];
     } else {
       mat_axis(A, c - CT_BVH_XROT, v[k]);
-      mat_mul(R, R, A);
+      ctu_mat3_mul(R, R, A);
     }
   }
 }
@@ -536,6 +536,6 @@ void ct_bvh_global(const ct_bvh* b, double t, ct_bvh_interp interp, double R[][9
       q[i] = p[pa][i] + R[pa][3 * i] * p[j][0] + R[pa][3 * i + 1] * p[j][1] +
              R[pa][3 * i + 2] * p[j][2];
     memcpy(p[j], q, sizeof(q));
-    mat_mul(R[j], R[pa], R[j]);
+    ctu_mat3_mul(R[j], R[pa], R[j]);
   }
 }

@@ -23,13 +23,6 @@ ct_bvhcoach_def ct_default_bvhcoach_def(void) {
 
 // ---------------------------------------------------------------- small 3x3 helpers (row major)
 
-static void mul(double out[9], const double a[9], const double b[9]) {
-  double t[9];
-  for (int i = 0; i < 3; i++)
-    for (int k = 0; k < 3; k++)
-      t[3 * i + k] = a[3 * i] * b[k] + a[3 * i + 1] * b[3 + k] + a[3 * i + 2] * b[6 + k];
-  memcpy(out, t, sizeof(t));
-}
 
 // out = a^T b
 static void mul_tn(double out[9], const double a[9], const double b[9]) {
@@ -154,7 +147,7 @@ ct_status ct_bvhcoach_init(ct_bvhcoach* bc, const ct_bvh* bvh, const ct_bvhcoach
   {
     double c = cos(bc->heading), s = sin(bc->heading);
     const double Hz[9] = {c, s, 0, -s, c, 0, 0, 0, 1};  // Rz(-heading)
-    mul(bc->world, Hz, W);
+    ctu_mat3_mul(bc->world, Hz, W);
   }
 
   // anatomical frames in each joint's local frame. Pelvis: the skeleton's rest axes.
@@ -208,8 +201,8 @@ ct_status ct_bvhcoach_pose(const ct_bvhcoach* bc, double t, ct_gait_pose* pose) 
     mid[i] = 0.5 * (p[bc->j_thigh[0]][i] + p[bc->j_thigh[1]][i]) - bc->origin[i];
   mul_v(pose->pelvis_pos, bc->world, mid);
   for (int i = 0; i < 3; i++) pose->pelvis_pos[i] *= bc->scale;
-  mul(Ap, R[bc->j_pelvis], bc->C_pelvis);
-  mul(Ap, bc->world, Ap);
+  ctu_mat3_mul(Ap, R[bc->j_pelvis], bc->C_pelvis);
+  ctu_mat3_mul(Ap, bc->world, Ap);
   // R_pelvis = Rz(-torsion) Rx(list) Ry(tilt)
   euler_zxy(Ap, &a, &b, &c);
   pose->pelvis_torsion = -a;
@@ -220,11 +213,11 @@ ct_status ct_bvhcoach_pose(const ct_bvhcoach* bc, double t, ct_gait_pose* pose) 
   for (int s = 0; s < 2; s++) {
     const double sg = s == CT_RIGHT ? -1.0 : 1.0;  // mirrored axes: -x / +x, -z / +z
     // the segments' anatomical frames in the file's world (the world rotation cancels)
-    mul(A[0], R[bc->j_pelvis], bc->C_pelvis);
-    mul(A[1], R[bc->j_thigh[s]], bc->C_thigh[s]);
-    mul(A[2], R[bc->j_knee[s]], bc->C_shank[s]);
-    mul(A[3], R[bc->j_ankle[s]], bc->C_foot[s]);
-    mul(A[4], R[bc->j_toe[s]], bc->C_toe[s]);
+    ctu_mat3_mul(A[0], R[bc->j_pelvis], bc->C_pelvis);
+    ctu_mat3_mul(A[1], R[bc->j_thigh[s]], bc->C_thigh[s]);
+    ctu_mat3_mul(A[2], R[bc->j_knee[s]], bc->C_shank[s]);
+    ctu_mat3_mul(A[3], R[bc->j_ankle[s]], bc->C_foot[s]);
+    ctu_mat3_mul(A[4], R[bc->j_toe[s]], bc->C_toe[s]);
     // hip: R_thigh/pelvis = Ry(-flex) Rx(sg abd) Rz(sg rot)
     mul_tn(rel, A[0], A[1]);
     euler_yxz(rel, &a, &b, &c);
