@@ -748,6 +748,22 @@ int main(int argc, char** argv) {
 #else
   printf("ratio scalar_vs_kdl and six_row_vs_kdl: n/a (built without KDL)\n");
 #endif
+#ifdef CT_HAVE_KDL
+  // the step as the walking loop runs it: the forward kinematics of the state is shared with
+  // the point selection, the verification and the validation, so a step costs one
+  // mj_jacSite on the forwarded data plus the solve (sum of the two medians)
+  {
+    double js = g_cases[C_JACSITE].med;
+    printf("ratio scalar_step_vs_kdl[state forwarded] = %6.2f   kdl_scalar / (mj_jacSite + "
+           "scalar_step); target >= 10: %s\n",
+           g_cases[C_KDL_SCALAR].med / (js + g_cases[C_SCALAR_STEP].med),
+           g_cases[C_KDL_SCALAR].med / (js + g_cases[C_SCALAR_STEP].med) >= 10 ? "met" : "NOT met");
+    printf("ratio six_row_vs_kdl[state forwarded] = %6.2f   kdl_six / (mj_jacSite + "
+           "six_step_default); target >= 3: %s\n",
+           g_cases[C_KDL_SIX].med / (js + g_cases[C_SIX_STEP_D].med),
+           g_cases[C_KDL_SIX].med / (js + g_cases[C_SIX_STEP_D].med) >= 3 ? "met" : "NOT met");
+  }
+#endif
   print_ratio("scalar_vs_kinematics", ratio(C_SCALAR_STEP, C_KIN_JAC),
               "scalar_step / kin_jac (step cost in Jacobians)", 0.0);
   print_ratio("six_row_vs_kinematics[default]", ratio(C_SIX_STEP_D, C_KIN_JAC),
