@@ -47,6 +47,32 @@ ct_measure ct_measure_body_point(const ct_body_point* bp) {
   return me;
 }
 
+// coordinate of a hinge or slide joint; its Jacobian row is the unit vector of its dof
+static void joint_fn(const void* ctx, const mjModel* m, const mjData* d, double* value,
+                     mjtNum* jac_full, mjtNum* scratch) {
+  const ct_joint_coord* jc = (const ct_joint_coord*)ctx;
+  int t = m->jnt_type[jc->joint];
+  (void)scratch;
+  if (t != mjJNT_HINGE && t != mjJNT_SLIDE) {
+    // a free or ball joint has no single coordinate: the solver reports it as numeric
+    *value = NAN;
+    if (jac_full) mju_zero(jac_full, m->nv);
+    return;
+  }
+  *value = d->qpos[m->jnt_qposadr[jc->joint]];
+  if (jac_full) {
+    mju_zero(jac_full, m->nv);
+    jac_full[m->jnt_dofadr[jc->joint]] = 1.0;
+  }
+}
+
+ct_measure ct_measure_joint(const ct_joint_coord* jc) {
+  ct_measure me;
+  me.fn = joint_fn;
+  me.ctx = jc;
+  return me;
+}
+
 // ---------------------------------------------------------------- constraint rows
 
 void ct_con_eval(const ct_con* con, double xc, double xt, ct_transition* out) {

@@ -20,6 +20,9 @@ ct_walk_def ct_default_walk_def(void) {
   d.dt_min = 1e-4;
   d.shorten = 0.5;
   d.lengthen = 1.5;
+  d.joint_limits = 0;
+  d.limit_zone = 5.0 * 3.14159265358979323846 / 180.0;
+  d.limit_tol = 1e-4;
   d.secondary = ct_default_secondary_def();
   d.correct = ct_default_correct_def();
   d.loop = ct_default_loop_def();
@@ -55,10 +58,12 @@ static ct_status check_def(const ct_walk_def* d, char* err, int err_sz) {
   }
   if (!(d->thickness >= 0) || !isfinite(d->thickness) || !(d->tol >= 0) ||
       !(d->dt_min > 0) || !(d->dt_max >= d->dt_min) || !(d->shorten > 0 && d->shorten < 1) ||
-      !(d->lengthen >= 1) || !isfinite(d->floor_z)) {
+      !(d->lengthen >= 1) || !isfinite(d->floor_z) || !(d->limit_zone >= 0) ||
+      !(d->limit_zone <= 0.25 * 3.14159265358979323846 + 1e-12) || !(d->limit_tol >= 0) ||
+      !isfinite(d->limit_tol)) {
     snprintf(err, (size_t)err_sz,
              "walk: invalid definition (thickness >= 0, tol >= 0, 0 < dt_min <= dt_max, "
-             "0 < shorten < 1, lengthen >= 1)");
+             "0 < shorten < 1, lengthen >= 1, 0 <= limit_zone <= pi/4, limit_tol >= 0)");
     return CT_ERR_RANGE;
   }
   return CT_OK;
@@ -145,6 +150,17 @@ ct_status ct_walk_init(ct_walk* w, const ct_walk_def* def, const mjModel* m,
         }
       }
     }
+    // the leg's joints and their ranges (the rows of joint_limits)
+    for (int j = 0; j < 7; j++) {
+      int id = mj_name2id(m, mjOBJ_JOINT, leg_joints[side][j]);
+      int t = m->jnt_type[id];
+      leg->jnt[j].joint = id;
+      leg->jnt_limited[j] = m->jnt_limited[id] && (t == mjJNT_HINGE || t == mjJNT_SLIDE) &&
+                            m->jnt_range[2 * id] < m->jnt_range[2 * id + 1];
+      leg->jnt_lo[j] = m->jnt_range[2 * id];
+      leg->jnt_hi[j] = m->jnt_range[2 * id + 1];
+    }
+    leg->nlimit = 0;
     leg->state = CT_LEG_INVERSE;
     leg->active = CT_POINT_HEEL;
     leg->f = 0;
@@ -219,8 +235,73 @@ static void floor_row(const ct_walk* w, const ct_walk_leg* leg, int point, doubl
   row->measure = ct_measure_body_point(&leg->pt[point]);
 }
 
+// index of the toe joint in a leg's joint list (only in the toe chain)
+#define LEG_TOE_JOINT 6
+
+// the joint-limit rows of a leg after its floor row: one inequality per limited joint whose
+// trainee value q is within limit_zone of a limit or beyond it (x >= lo with TD = lo + zone,
+// or x <= hi with TD = hi - zone; the nearer limit if both qualify). At most max_rows rows:
+// if more joints qualify, the nearest to their limits (smallest signed margin) are kept; with
+// the walker's 7 leg joints and CT_CORRECT_MAX_ROWS = 8 this never truncates. *need_toe is
+// set when the toe joint gets a row (the chain must then hold the toe dof).
+static int limit_rows(const ct_walk* w, const ct_walk_leg* leg, const mjData* d, ct_con* rows,
+                      int max_rows, int* need_toe) {
+  double margin[7];
+  int side[7], cand[7], ncand = 0, n = 0;
+  const double zone = w->def.limit_zone;
+  *need_toe = 0;
+  for (int j = 0; j < 7; j++) {
+    double q, mlo, mhi;
+    if (!leg->jnt_limited[j]) continue;
+    q = d->qpos[w->m->jnt_qposadr[leg->jnt[j].joint]];
+    mlo = q - leg->jnt_lo[j];
+    mhi = leg->jnt_hi[j] - q;
+    if (mlo >= zone && mhi >= zone) continue;
+    side[j] = mlo <= mhi ? 1 : -1;
+    margin[j] = fmin(mlo, mhi);
+    cand[ncand++] = j;
+  }
+  // the nearest first (insertion sort of at most 7)
+  for (int a = 1; a < ncand; a++)
+    for (int b = a; b > 0 && margin[cand[b]] < margin[cand[b - 1]]; b--) {
+      int t = cand[b];
+      cand[b] = cand[b - 1];
+      cand[b - 1] = t;
+    }
+  for (int a = 0; a < ncand && n < max_rows; a++) {
+    int j = cand[a];
+    ct_con* row = &rows[n++];
+    row->kind = CT_CON_INEQ;
+    row->ineq = ct_default_ineq_def();
+    row->ineq.side = side[j];
+    row->ineq.ti = side[j] > 0 ? leg->jnt_lo[j] : leg->jnt_hi[j];
+    row->ineq.thickness = zone;
+    row->ineq.tol = w->def.limit_tol;
+    row->eq = ct_default_eq_def();
+    row->measure = ct_measure_joint(&leg->jnt[j]);
+    if (j == LEG_TOE_JOINT) *need_toe = 1;
+  }
+  return n;
+}
+
+// 1 if a leg joint of state d is beyond its range by more than limit_tol
+static int limits_violated(const ct_walk* w, const mjData* d) {
+  for (int side = 0; side < 2; side++) {
+    const ct_walk_leg* leg = &w->leg[side];
+    for (int j = 0; j < 7; j++) {
+      double q;
+      if (!leg->jnt_limited[j]) continue;
+      q = d->qpos[w->m->jnt_qposadr[leg->jnt[j].joint]];
+      if (!(q >= leg->jnt_lo[j] - w->def.limit_tol && q <= leg->jnt_hi[j] + w->def.limit_tol))
+        return 1;
+    }
+  }
+  return 0;
+}
+
 // one attempt of a step of length h from the accepted state; fills cand_d and per-leg results
-static ct_status attempt(ct_walk* w, double h, int active[2], ct_transition tr[2],
+// (nlim: the joint-limit rows of each leg)
+static ct_status attempt(ct_walk* w, double h, int active[2], ct_transition tr[2], int nlim[2],
                          int* violated) {
   const mjModel* m = w->m;
   ct_status s;
@@ -239,12 +320,18 @@ static ct_status attempt(ct_walk* w, double h, int active[2], ct_transition tr[2
   // 2-4. per leg: the lowest point drives the correction of its chain
   for (int side = 0; side < 2; side++) {
     ct_walk_leg* leg = &w->leg[side];
-    ct_con row;
-    int k = lowest_point(w, w->trainee_d, side);
-    const ct_chain* chain = leg->pt_toes[k] ? &leg->chain_toe : &leg->chain_ankle;
-    floor_row(w, leg, k, leg_thickness(w, leg), &row);
-    s = ct_correct_chain(&w->cws, &w->def.correct, m, w->coach_d, w->trainee_d, chain, &row, 1,
-                         NULL, w->qvel, &cd);
+    ct_con rows[CT_CORRECT_MAX_ROWS];
+    int k = lowest_point(w, w->trainee_d, side), nrows = 1, need_toe = 0;
+    const ct_chain* chain;
+    floor_row(w, leg, k, leg_thickness(w, leg), &rows[0]);
+    // the joint limits join the floor row (the vectorial solution of section 4); a toe row
+    // puts the toe dof in the chain (its column is zero in the heel's floor row)
+    if (w->def.joint_limits)
+      nrows += limit_rows(w, leg, w->trainee_d, rows + 1, CT_CORRECT_MAX_ROWS - 1, &need_toe);
+    nlim[side] = nrows - 1;
+    chain = leg->pt_toes[k] || need_toe ? &leg->chain_toe : &leg->chain_ankle;
+    s = ct_correct_chain(&w->cws, &w->def.correct, m, w->coach_d, w->trainee_d, chain, rows,
+                         nrows, NULL, w->qvel, &cd);
     if (s == CT_ERR_NUMERIC) {
       w->diag.numeric_errors++;
     } else if (s != CT_OK) {
@@ -267,11 +354,17 @@ static ct_status attempt(ct_walk* w, double h, int active[2], ct_transition tr[2
     int k = lowest_point(w, w->cand_d, side);
     if (point_z(w, w->cand_d, side, k) < w->def.floor_z - w->def.tol) *violated = 1;
   }
+  // and, with the joint limits, a leg joint still beyond its range
+  if (w->def.joint_limits && limits_violated(w, w->cand_d)) {
+    if (!*violated) w->diag.limit_rejections++;
+    *violated = 1;
+  }
   return CT_OK;
 }
 
 // accept the candidate: swap states, advance the automata
-static void accept(ct_walk* w, double h, const int active[2], const ct_transition tr[2]) {
+static void accept(ct_walk* w, double h, const int active[2], const ct_transition tr[2],
+                   const int nlim[2]) {
   mjData* tmp = w->trainee_d;
   w->trainee_d = w->cand_d;
   w->cand_d = tmp;
@@ -281,6 +374,8 @@ static void accept(ct_walk* w, double h, const int active[2], const ct_transitio
   for (int side = 0; side < 2; side++) {
     ct_walk_leg* leg = &w->leg[side];
     leg->active = active[side];
+    leg->nlimit = nlim[side];
+    w->diag.limit_rows += nlim[side];
     leg->tr = tr[side];
     leg->f = tr[side].f;
     if (w->def.mode != CT_WALK_DISSYMMETRIC) {
@@ -369,12 +464,12 @@ ct_status ct_walk_advance(ct_walk* w, double t_frame) {
   while (w->t < t_frame) {
     double h = w->dt;
     int shortened = 0;
-    int active[2];
+    int active[2], nlim[2];
     ct_transition tr[2];
     int violated;
     if (w->t + h >= t_frame - 1e-9) h = t_frame - w->t;
     for (;;) {
-      if ((s = attempt(w, h, active, tr, &violated)) != CT_OK) return s;
+      if ((s = attempt(w, h, active, tr, nlim, &violated)) != CT_OK) return s;
       if (!violated) break;
       if (h <= w->def.dt_min) {
         w->diag.unresolved++;
@@ -385,7 +480,7 @@ ct_status ct_walk_advance(ct_walk* w, double t_frame) {
       w->diag.shortenings++;
       shortened = 1;
     }
-    accept(w, h, active, tr);
+    accept(w, h, active, tr, nlim);
     if (t_frame - w->t < 1e-9) w->t = t_frame;  // frame time synchronisation
     w->dt = fmin((shortened ? h : w->dt) * w->def.lengthen, w->def.dt_max);
   }

@@ -149,6 +149,12 @@ int ct_walkexp_read(ct_cfg* c, ct_cfg_obj* root, ct_walkexp_def* def) {
     ct_cfg_choice(c, &corr, "points", points_names, &pts);
     def->walk.points = (ct_walk_points)pts;
   }
+  ct_cfg_bool(c, &corr, "joint_limits", &def->walk.joint_limits);
+  {
+    double zone_deg = def->walk.limit_zone * 180 / CT_PI;
+    ct_cfg_number(c, &corr, "limit_zone_deg", &zone_deg, 0, 45);
+    def->walk.limit_zone = zone_deg * CT_PI / 180;
+  }
   ct_cfg_number(c, &corr, "gap_rate", &def->walk.secondary.gap_rate, 0, 100);
   ct_cfg_number(c, &corr, "dt_max", &def->walk.dt_max, 1e-5, 0.1);
   ct_cfg_number(c, &corr, "dt_min", &def->walk.dt_min, 1e-6, 0.1);
@@ -212,6 +218,8 @@ cJSON* ct_walkexp_config_json(const ct_walkexp_def* d) {
   cJSON_AddNumberToObject(corr, "tol", d->walk.tol);
   cJSON_AddStringToObject(corr, "strict_switch", strict_names[d->walk.coach_hold ? 1 : 0]);
   cJSON_AddStringToObject(corr, "points", points_names[d->walk.points]);
+  cJSON_AddBoolToObject(corr, "joint_limits", d->walk.joint_limits);
+  cJSON_AddNumberToObject(corr, "limit_zone_deg", d->walk.limit_zone * 180 / CT_PI);
   cJSON_AddNumberToObject(corr, "gap_rate", d->walk.secondary.gap_rate);
   cJSON_AddNumberToObject(corr, "dt_max", d->walk.dt_max);
   cJSON_AddNumberToObject(corr, "dt_min", d->walk.dt_min);
@@ -359,6 +367,8 @@ static cJSON* diag_json(const ct_walk_diag* dg, double pelvis_z, double cycle, i
   cJSON_AddNumberToObject(o, "loop_nonconverged", (double)dg->loop_nonconverged);
   cJSON_AddNumberToObject(o, "singular_steps", (double)dg->singular_steps);
   cJSON_AddNumberToObject(o, "numeric_errors", (double)dg->numeric_errors);
+  cJSON_AddNumberToObject(o, "limit_rows", (double)dg->limit_rows);
+  cJSON_AddNumberToObject(o, "limit_rejections", (double)dg->limit_rejections);
   for (int s = 0; s < 2; s++) {
     cJSON* leg = cJSON_CreateObject();
     cJSON_AddStringToObject(leg, "leg", s == 0 ? "right" : "left");

@@ -43,6 +43,16 @@ void ct_body_point_pos(const mjData* d, const ct_body_point* bp, double pos[3]);
 // Measure of a world coordinate of a body point (Jacobian through mj_jac at the point).
 ct_measure ct_measure_body_point(const ct_body_point* bp);
 
+// Parameters of the built-in joint measure: the coordinate of a hinge or slide joint.
+typedef struct ct_joint_coord_ {
+  int joint;   // joint id (hinge or slide; another type gives a NaN value)
+} ct_joint_coord;
+
+// Measure of a joint's coordinate, qpos[jnt_qposadr] (rad for a hinge, m for a slide), with
+// the Jacobian row the unit vector of its dof (jnt_dofadr). The joint limits of the walking
+// case study are inequality rows on it (docs/walking.md).
+ct_measure ct_measure_joint(const ct_joint_coord* jc);
+
 // ---------------------------------------------------------------- constraint rows
 typedef enum ct_con_kind_ { CT_CON_INEQ = 0, CT_CON_EQ = 1 } ct_con_kind;
 

@@ -13,6 +13,10 @@
 //   5. verification: if a leg's lowest point is still below floor_z - tol (re-evaluated f = 1),
 //      h is shortened and the step redone for BOTH legs; else it is accepted, the automata
 //      advance, and the next step is lengthened.
+// With joint_limits, step 3 adds per leg one inequality row per limited leg joint whose
+// trainee value is within limit_zone of a limit (or beyond it), solved with the floor row by
+// the vectorial general solution, and step 5 also rejects a leg joint beyond its range by
+// more than limit_tol (modes none, symmetric, dissymmetric; coach and loop ignore it).
 //
 // Dissymmetric automaton, per leg (mode CT_WALK_DISSYMMETRIC):
 //   DIRECT  --(f = 1 at this step: the strict, zero-thickness test hits the floor)--> INVERSE
@@ -64,6 +68,14 @@ typedef struct ct_walk_def_ {
   double dt_min;                // smallest internal step, s; default 1e-4
   double shorten;               // factor applied to a rejected step, (0,1); default 0.5
   double lengthen;              // factor applied after an accepted step, >= 1; default 1.5
+  int joint_limits;             // 1: the leg joints' ranges (jnt_range of limited joints) are
+                                // inequality rows of each leg's correction, checked by the
+                                // verification of step 5 (docs/walking.md); default 0
+  double limit_zone;            // transition-zone thickness of a joint limit, rad, [0, pi/4];
+                                // a joint gets a row when the trainee is within it of a limit;
+                                // default 5 deg
+  double limit_tol;             // tolerance of a joint limit (violated beyond it), rad (>= 0);
+                                // default 1e-3
   ct_secondary_def secondary;   // gap saturation (rad/s)
   ct_correct_def correct;       // pseudo-inverse damping
   ct_loop_def loop;             // the baseline loop (mode CT_WALK_LOOP)
@@ -83,6 +95,9 @@ typedef struct ct_walk_diag_ {
   long transitions[2][2];     // [leg][0: DIRECT->INVERSE, 1: INVERSE->DIRECT]
   long singular_steps;        // steps whose chain Jacobian was damped or rank-deficient
   long numeric_errors;        // steps where the solver reported a non-finite value
+  long limit_rows;            // joint-limit rows of the accepted steps (both legs)
+  long limit_rejections;      // attempts rejected by a leg joint beyond its range alone (the
+                              // points on the floor), including those accepted at dt_min
 } ct_walk_diag;
 
 // ---------------------------------------------------------------- per-leg state
@@ -97,6 +112,10 @@ typedef struct ct_walk_leg_ {
                               // 4-11 foot box vertices, 12-19 toe box vertices)
   double f;                   // transition value of the last accepted step
   ct_transition tr;           // every transition variable of the last accepted step
+  ct_joint_coord jnt[7];      // the leg's joints, hip to toe (measures of the limit rows)
+  int jnt_limited[7];         // 1 if the joint has a range (jnt_limited, hinge or slide)
+  double jnt_lo[7], jnt_hi[7];   // its range, rad
+  int nlimit;                 // joint-limit rows of the last accepted step
 } ct_walk_leg;
 
 // ---------------------------------------------------------------- the run state
