@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # cli_sweep.sh BUILD_DIR: `ct sweep` on the selftest experiment: a 3x4 product on 2 workers,
-# resume after SIGINT (byte-identical metrics.json), a bad list value caught before any run.
+# resume after SIGINT (byte-identical metrics.json), a bad list value caught before any run,
+# shards sharing one directory (--shard K/N, --merge, scripts/sweep-shards).
 set -uo pipefail
 CT="$1/ct"
 T=$(mktemp -d)
@@ -96,7 +97,75 @@ printf '{"base": {"experiment": "selftest"},\n "sweep": {"a": [1, 2}}' > "$T/syn
 grep -qF 'syntax.json: line 2, column' "$T/syntax.err" || fail "syntax error: $(cat "$T/syntax.err")"
 [ ! -e "$T/syntax" ] && [ ! -e "$T/empty" ] || fail "an output directory was written on a config error"
 
+# ---------------------------------------------------------------- shards sharing one directory
+# one after the other: no metrics.json before the last, --merge names the missing runs
+"$CT" sweep "$T/exp.json" -o "$T/sh" --shard 1/3 -j 1 -q > "$T/sh1.out" || fail "shard 1/3: exit $?"
+"$CT" sweep "$T/exp.json" -o "$T/sh" --shard 2/3 -j 2 -q > "$T/sh2.out" || fail "shard 2/3: exit $?"
+grep -qF "shard 1/3 (runs i % 3 == 0): 4 of 12 runs: 4 done, 0 skipped, 0 failed" "$T/sh1.out" ||
+  fail "shard 1/3 summary: $(cat "$T/sh1.out")"
+grep -qF "8 of 12 runs remain" "$T/sh1.out" || fail "shard 1/3 remaining: $(cat "$T/sh1.out")"
+grep -qF "4 of 12 runs remain: metrics.json not written" "$T/sh2.out" || fail "shard 2/3: $(cat "$T/sh2.out")"
+[ ! -e "$T/sh/metrics.json" ] && [ ! -e "$T/sh/summary.csv" ] || fail "2 of 3 shards wrote the results"
+[ -e "$T/sh/runs/0001-a=1-b=20/run.json" ] && [ ! -e "$T/sh/runs/0002-a=1-b=30" ] ||
+  fail "shards 1/3 and 2/3 did not run exactly runs i % 3 == 0 and 1"
+"$CT" sweep "$T/exp.json" -o "$T/sh" --merge > /dev/null 2> "$T/merge1.err"
+rc=$?
+[ $rc -eq 1 ] || fail "--merge of an unfinished sweep: exit $rc, expected 1"
+grep -qF "4 of 12 runs not finished: 0002-a=1-b=30, 0005-a=2.5-b=20, 0008-a=-3-b=10," "$T/merge1.err" ||
+  fail "--merge message: $(cat "$T/merge1.err")"
+[ ! -e "$T/sh/metrics.json" ] || fail "--merge of an unfinished sweep wrote metrics.json"
+"$CT" sweep "$T/exp.json" -o "$T/sh" --shard 3/3 -q > "$T/sh3.out" || fail "shard 3/3: exit $?"
+grep -qF "all 12 runs finished: metrics.json and summary.csv written" "$T/sh3.out" ||
+  fail "last shard: $(cat "$T/sh3.out")"
+cmp -s "$T/grid/metrics.json" "$T/sh/metrics.json" || fail "sharded metrics.json differs from the unsharded one"
+cmp -s "$T/grid/summary.csv" "$T/sh/summary.csv" || fail "sharded summary.csv differs"
+rm "$T/sh/metrics.json" "$T/sh/summary.csv"
+"$CT" sweep "$T/exp.json" -o "$T/sh" --merge > "$T/merge2.out" || fail "--merge of a finished sweep: exit $?"
+cmp -s "$T/grid/metrics.json" "$T/sh/metrics.json" || fail "merged metrics.json differs"
+cmp -s "$T/grid/summary.csv" "$T/sh/summary.csv" || fail "merged summary.csv differs"
+# two writers of metrics.json at the same moment: the same complete bytes, no temporary file left
+for _ in 1 2 3; do
+  "$CT" sweep "$T/exp.json" -o "$T/sh" --merge > /dev/null & p1=$!
+  "$CT" sweep "$T/exp.json" -o "$T/sh" --merge > /dev/null & p2=$!
+  wait $p1 || fail "concurrent --merge: exit $?"
+  wait $p2 || fail "concurrent --merge: exit $?"
+  cmp -s "$T/grid/metrics.json" "$T/sh/metrics.json" || fail "concurrent --merge: metrics.json differs"
+done
+[ "$(find "$T/sh" -name '*.tmp.*' | wc -l)" -eq 0 ] || fail "temporary files left by the shards"
+# two shards at the same time (each run 0.25 s), then the third
+"$CT" sweep "$T/slow.json" -o "$T/csh" --shard 2/3 -j 1 -q > "$T/c2.out" & p2=$!
+"$CT" sweep "$T/slow.json" -o "$T/csh" --shard 1/3 -j 1 -q > "$T/c1.out" & p1=$!
+pids+=("$p1" "$p2")
+wait $p1 || fail "concurrent shard 1/3: exit $?"
+wait $p2 || fail "concurrent shard 2/3: exit $?"
+[ ! -e "$T/csh/metrics.json" ] || fail "2 concurrent shards of 3 wrote metrics.json"
+"$CT" sweep "$T/slow.json" -o "$T/csh" --shard 3/3 -j 2 -q > /dev/null || fail "shard 3/3 after the concurrent ones: exit $?"
+cmp -s "$T/ref/metrics.json" "$T/csh/metrics.json" || fail "concurrent shards: metrics.json differs"
+cmp -s "$T/ref/summary.csv" "$T/csh/summary.csv" || fail "concurrent shards: summary.csv differs"
+# scripts/sweep-shards: the commands for a job array, and all three shards at once here
+SS="$(dirname "$0")/../scripts/sweep-shards"
+ss() { env -u CT bash "$SS" "$@"; }
+ss "$T/exp.json" "$T/ss" 3 --print > "$T/ss.print" || fail "sweep-shards --print: exit $?"
+[ "$(wc -l < "$T/ss.print")" -eq 3 ] && grep -qF "build/ct sweep $T/exp.json -o $T/ss --shard 2/3" "$T/ss.print" ||
+  fail "sweep-shards --print: $(cat "$T/ss.print")"
+ss "$T/exp.json" "$T/ss" 3 --ct "$CT" -j 1 -q > "$T/ss.out" || fail "sweep-shards: exit $?"
+[ "$(grep -c "all 12 runs finished" "$T/ss.out")" -ge 1 ] || fail "sweep-shards: no shard completed the sweep"
+cmp -s "$T/grid/metrics.json" "$T/ss/metrics.json" || fail "sweep-shards: metrics.json differs"
+# --dry-run lists the shard's runs
+[ "$("$CT" sweep "$T/exp.json" --dry-run --shard 2/3 | tr '\n' ' ')" = \
+  "0001-a=1-b=20 0004-a=2.5-b=10 0007-a=2.5-b=0.125 0010-a=-3-b=30 " ] || fail "--dry-run --shard 2/3"
+
 # ---------------------------------------------------------------- usage
+for s in 0/3 4/3 1/0 3 x/3 1/3x -1/3 ""; do
+  "$CT" sweep "$T/exp.json" -o "$T/x" --shard "$s" 2> "$T/shard.err"
+  rc=$?
+  [ $rc -eq 2 ] || fail "--shard '$s': exit $rc, expected 2"
+  grep -qF -- "--shard needs K/N with 1 <= K <= N (got '$s')" "$T/shard.err" || fail "--shard '$s': $(cat "$T/shard.err")"
+done
+"$CT" sweep "$T/exp.json" -o "$T/x" --shard 2> /dev/null; [ $? -eq 2 ] || fail "--shard alone: expected exit 2"
+"$CT" sweep "$T/exp.json" -o "$T/x" --merge --shard 1/2 2> /dev/null; [ $? -eq 2 ] || fail "--merge --shard: expected exit 2"
+"$CT" sweep "$T/exp.json" --merge 2> /dev/null; [ $? -eq 2 ] || fail "--merge without -o: expected exit 2"
+[ ! -e "$T/x" ] || fail "a usage error wrote the output directory"
 "$CT" sweep "$T/exp.json" -o "$T/x" -j 0 2> /dev/null; [ $? -eq 2 ] || fail "-j 0: expected exit 2"
 "$CT" sweep "$T/exp.json" 2> /dev/null; [ $? -eq 2 ] || fail "no -o: expected exit 2"
 [ "$("$CT" sweep "$T/exp.json" --dry-run | wc -l)" -eq 12 ] || fail "--dry-run does not list 12 runs"

@@ -316,6 +316,79 @@ static void test_execute(const char* dir) {
   ct_sweep_free(&sw);
 }
 
+// ---------------------------------------------------------------- shards and merge
+static void test_shards(const char* dir) {
+  char err[1024], out[512], ref[512], path[600];
+  ct_sweep sw;
+  ct_sweep_stats stats;
+  ct_sweep_exec_opts o = ct_default_sweep_exec_opts();
+  int missing[8], nmissing = -1;
+  char *a, *b;
+  const char* text = "{\"name\": \"sh\", \"base\": {\"experiment\": \"selftest\"},"
+                     " \"sweep\": {\"a\": [1, 2, 3], \"b\": [4, 5]}}";
+  // round-robin: every run in exactly one shard
+  for (int n = 1; n <= 4; n++)
+    for (int i = 0; i < 9; i++) {
+      int in = 0;
+      for (int k = 1; k <= n; k++) in += ct_sweep_in_shard(i, k, n);
+      CT_CHECK(in == 1);
+    }
+  CT_CHECK(ct_sweep_in_shard(4, 2, 3) && !ct_sweep_in_shard(4, 1, 3));
+  CT_CHECK(o.shard == 0 && o.nshards == 1);
+  o.jobs = 2;
+  o.handle_signals = 0;
+  snprintf(out, sizeof(out), "%s/shards", dir);
+  snprintf(ref, sizeof(ref), "%s/whole", dir);
+  CT_CHECK(parse_text(&sw, text, err, (int)sizeof(err)) == CT_OK);
+  CT_CHECK(ct_sweep_execute(&sw, &o, ref, &stats, err, (int)sizeof(err)) == CT_OK);
+  CT_CHECK(stats.wrote_results == 1 && stats.nremaining == 0 && stats.nruns == 6);
+  // bad shard numbers
+  o.shard = 3;
+  o.nshards = 2;
+  CT_CHECK(ct_sweep_execute(&sw, &o, out, &stats, err, (int)sizeof(err)) == CT_ERR_ARG);
+  // shard 2 of 2: runs 1, 3, 5; nothing written yet
+  o.shard = 2;
+  CT_CHECK(ct_sweep_execute(&sw, &o, out, &stats, err, (int)sizeof(err)) == CT_OK);
+  CT_CHECK(stats.nruns == 3 && stats.ndone == 3 && stats.nremaining == 3);
+  CT_CHECK(stats.wrote_results == 0);
+  snprintf(path, sizeof(path), "%s/metrics.json", out);
+  CT_CHECK(access(path, F_OK) != 0);
+  snprintf(path, sizeof(path), "%s/runs/0002-a=2-b=4", out);
+  CT_CHECK(access(path, F_OK) != 0);
+  CT_CHECK(ct_sweep_merge(&sw, out, missing, 8, &nmissing, err, (int)sizeof(err)) == CT_ERR_IO);
+  CT_CHECK(nmissing == 3 && missing[0] == 0 && missing[1] == 2 && missing[2] == 4);
+  CT_CHECK(strstr(err, "3 of 6 runs not finished: 0000-a=1-b=4, 0002-a=2-b=4, 0004-a=3-b=4") !=
+           NULL);
+  // shard 1 of 2 completes the sweep: the same bytes as the whole sweep
+  o.shard = 1;
+  CT_CHECK(ct_sweep_execute(&sw, &o, out, &stats, err, (int)sizeof(err)) == CT_OK);
+  CT_CHECK(stats.ndone == 3 && stats.nremaining == 0 && stats.wrote_results == 1);
+  snprintf(path, sizeof(path), "%s/metrics.json", out);
+  a = ct_read_file(path, NULL, err, (int)sizeof(err));
+  snprintf(path, sizeof(path), "%s/metrics.json", ref);
+  b = ct_read_file(path, NULL, err, (int)sizeof(err));
+  CT_CHECK(a && b && !strcmp(a, b));
+  free(a);
+  // merge writes them again, identical
+  snprintf(path, sizeof(path), "%s/metrics.json", out);
+  CT_CHECK(remove(path) == 0);
+  CT_CHECK(ct_sweep_merge(&sw, out, NULL, 0, &nmissing, err, (int)sizeof(err)) == CT_OK);
+  CT_CHECK(nmissing == 0);
+  a = ct_read_file(path, NULL, err, (int)sizeof(err));
+  CT_CHECK(a && b && !strcmp(a, b));
+  free(a);
+  free(b);
+  ct_sweep_free(&sw);
+  // a changed list: its runs are no longer finished
+  CT_CHECK(parse_text(&sw,
+                      "{\"name\": \"sh\", \"base\": {\"experiment\": \"selftest\"},"
+                      " \"sweep\": {\"a\": [1, 2, 7], \"b\": [4, 5]}}",
+                      err, (int)sizeof(err)) == CT_OK);
+  CT_CHECK(ct_sweep_merge(&sw, out, NULL, 0, &nmissing, err, (int)sizeof(err)) == CT_ERR_IO);
+  CT_CHECK(nmissing == 2);
+  ct_sweep_free(&sw);
+}
+
 int main(void) {
   char tmpl[] = "/tmp/ct_test_sweep.XXXXXX";
   char cmd[128];
@@ -327,6 +400,7 @@ int main(void) {
   if (dir) {
     test_json_load(dir);
     test_execute(dir);
+    test_shards(dir);
     snprintf(cmd, sizeof(cmd), "rm -rf '%s'", dir);
     CT_CHECK(system(cmd) == 0);
   }

@@ -12,7 +12,8 @@
 
 static void usage(FILE* out) {
   fprintf(out,
-          "usage: ct sweep CONFIG -o DIR [-j N] [--quiet] [--dry-run]\n"
+          "usage: ct sweep CONFIG -o DIR [-j N] [--shard K/N] [--quiet] [--dry-run]\n"
+          "       ct sweep CONFIG -o DIR --merge\n"
           "\n"
           "Run every combination of the sweep config CONFIG ({\"name\", \"base\": run config,\n"
           "\"sweep\": {\"dotted.key\": [values...], ...}}; first key outermost) on N worker\n"
@@ -29,7 +30,14 @@ static void usage(FILE* out) {
           "  -o, --out DIR   output directory (required)\n"
           "  -j, --jobs N    worker processes (default: online cores, %ld here)\n"
           "  -q, --quiet     no progress on stderr (failures and the summary are still printed)\n"
-          "  -n, --dry-run   check the config and list the run ids, run nothing\n"
+          "  -n, --dry-run   check the config and list the run ids (of the shard), run nothing\n"
+          "  --shard K/N     run only shard K of N (1 <= K <= N): the runs whose index i has\n"
+          "                  i %% N == K - 1. Shards may share DIR, from several machines; the\n"
+          "                  results are written only once every run of the sweep is finished\n"
+          "                  in DIR, so the last shard to finish completes the sweep\n"
+          "  --merge         run nothing: check that every run is finished in DIR, then write\n"
+          "                  DIR/metrics.json and DIR/summary.csv (else exit 1 naming the\n"
+          "                  missing runs)\n"
           "  -h, --help      this help\n"
           "\n"
           "Progress goes to stderr: one updated line on a terminal, plain lines otherwise. The\n"
@@ -135,6 +143,21 @@ static int option_value(int argc, char** argv, int* i, const char* shrt, const c
   return 0;
 }
 
+// "K/N" with 1 <= K <= N <= CT_SWEEP_MAX_RUNS, digits only
+static int parse_shard(const char* s, int* k, int* n) {
+  char* end;
+  long a, b;
+  if (!s || *s < '0' || *s > '9') return 0;
+  errno = 0;
+  a = strtol(s, &end, 10);
+  if (errno || *end != '/' || end[1] < '0' || end[1] > '9') return 0;
+  b = strtol(end + 1, &end, 10);
+  if (errno || *end || b < 1 || b > CT_SWEEP_MAX_RUNS || a < 1 || a > b) return 0;
+  *k = (int)a;
+  *n = (int)b;
+  return 1;
+}
+
 // a whole positive integer
 static int parse_jobs(const char* s, int* out) {
   char* end;
@@ -149,7 +172,7 @@ static int parse_jobs(const char* s, int* out) {
 int ct_cli_sweep(int argc, char** argv) {
   const char* config_path = NULL;
   const char* outdir = NULL;
-  int quiet = 0, dry = 0;
+  int quiet = 0, dry = 0, merge = 0;
   char err[2048];
   ct_sweep sw;
   ct_sweep_stats stats;
@@ -174,6 +197,15 @@ int ct_cli_sweep(int argc, char** argv) {
       quiet = 1;
     } else if (!strcmp(a, "-n") || !strcmp(a, "--dry-run")) {
       dry = 1;
+    } else if (!strcmp(a, "--merge")) {
+      merge = 1;
+    } else if (!strcmp(a, "--shard") || !strncmp(a, "--shard=", 8)) {
+      v = a[7] == '=' ? a + 8 : (i + 1 < argc ? argv[++i] : NULL);
+      if (!v || !parse_shard(v, &opts.shard, &opts.nshards)) {
+        fprintf(stderr, "ct sweep: --shard needs K/N with 1 <= K <= N (got '%s')\n",
+                v ? v : "nothing");
+        return usage_error(NULL);
+      }
     } else if (a[0] == '-' && a[1]) {
       fprintf(stderr, "ct sweep: unknown option '%s'\n", a);
       return usage_error(NULL);
@@ -186,6 +218,8 @@ int ct_cli_sweep(int argc, char** argv) {
   }
   if (!config_path) return usage_error("no CONFIG given");
   if (!dry && (!outdir || !outdir[0])) return usage_error("no output directory (-o DIR)");
+  if (merge && (dry || opts.shard > 0))
+    return usage_error("--merge runs nothing: it takes neither --shard nor --dry-run");
 
   // read and check every run before anything is written
   if (ct_sweep_load(&sw, config_path, err, (int)sizeof(err)) != CT_OK ||
@@ -197,11 +231,27 @@ int ct_cli_sweep(int argc, char** argv) {
   if (dry) {
     char id[CT_SWEEP_ID_SZ];
     for (int i = 0; i < sw.nruns; i++) {
+      if (opts.shard > 0 && !ct_sweep_in_shard(i, opts.shard, opts.nshards)) continue;
       ct_sweep_run_id(&sw, i, id, (int)sizeof(id));
       printf("%s\n", id);
     }
     ct_sweep_free(&sw);
     return 0;
+  }
+  if (merge) {
+    int nmissing = 0;
+    st = ct_sweep_merge(&sw, outdir, NULL, 0, &nmissing, err, (int)sizeof(err));
+    if (st != CT_OK) {
+      fprintf(stderr, "ct sweep: %s\n", err);
+      if (nmissing > 0)
+        fprintf(stderr, "ct sweep: metrics.json not written; run the missing shards (same "
+                        "command with --shard K/N), then --merge again\n");
+    } else {
+      printf("sweep %s: %d runs finished in %s: metrics.json and summary.csv written\n",
+             sw.name, sw.nruns, outdir);
+    }
+    ct_sweep_free(&sw);
+    return st == CT_OK ? 0 : 1;
   }
 
   // run
@@ -232,9 +282,25 @@ int ct_cli_sweep(int argc, char** argv) {
     raise(sig);
     return 128 + sig;
   }
-  printf("sweep %s: %d runs: %d done, %d skipped, %d failed, wall %.2f s (-j %d) -> %s\n",
-         sw.name, stats.nruns, stats.ndone, stats.nskipped, stats.nfailed, stats.wall_s,
-         opts.jobs, outdir);
+  if (opts.shard > 0) {
+    // the shard's runs, then where the whole sweep stands
+    printf("sweep %s: shard %d/%d (runs i %% %d == %d): %d of %d runs: %d done, %d skipped, "
+           "%d failed, wall %.2f s (-j %d) -> %s\n",
+           sw.name, opts.shard, opts.nshards, opts.nshards, opts.shard - 1, stats.nruns,
+           sw.nruns, stats.ndone, stats.nskipped, stats.nfailed, stats.wall_s, opts.jobs,
+           outdir);
+    if (stats.wrote_results)
+      printf("sweep %s: all %d runs finished: metrics.json and summary.csv written\n", sw.name,
+             sw.nruns);
+    else
+      printf("sweep %s: %d of %d runs remain: metrics.json not written (the last shard to "
+             "finish writes it; --merge checks)\n",
+             sw.name, stats.nremaining, sw.nruns);
+  } else {
+    printf("sweep %s: %d runs: %d done, %d skipped, %d failed, wall %.2f s (-j %d) -> %s\n",
+           sw.name, stats.nruns, stats.ndone, stats.nskipped, stats.nfailed, stats.wall_s,
+           opts.jobs, outdir);
+  }
   ct_sweep_free(&sw);
   return stats.nfailed ? 1 : 0;
 }

@@ -3,6 +3,7 @@
 
 #include <dirent.h>
 #include <errno.h>
+#include <fcntl.h>
 #include <signal.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -481,10 +482,15 @@ ct_sweep_exec_opts ct_default_sweep_exec_opts(void) {
   o.tick_s = 0.5;
   o.progress = NULL;
   o.user = NULL;
+  o.shard = 0;
+  o.nshards = 1;
   return o;
 }
 
-enum { RUN_PENDING = 0, RUN_RUNNING, RUN_SKIPPED, RUN_DONE, RUN_FAILED };
+int ct_sweep_in_shard(int i, int k, int n) { return n >= 1 && i % n == k - 1; }
+
+// RUN_OTHER: a run of another shard, not touched; RUN_OTHER_DONE: one found finished
+enum { RUN_PENDING = 0, RUN_RUNNING, RUN_SKIPPED, RUN_DONE, RUN_FAILED, RUN_OTHER, RUN_OTHER_DONE };
 
 typedef struct {
   pid_t pid;   // 0: free slot
@@ -496,6 +502,7 @@ typedef struct {
   const ct_sweep* sw;
   const ct_sweep_exec_opts* opts;
   const char* outdir;
+  int ncall;         // runs of this call (the whole sweep or the shard's)
   int* state;        // (nruns) RUN_*
   char** error;      // (nruns) error message of failed runs (malloc'd) or NULL
   int nfinished, nskipped, nfailed, ndone, nrunning;
@@ -517,14 +524,14 @@ static void emit(exec_ctx* x, ct_sweep_event_kind kind, int index, const char* e
     ev.id = id;
   }
   ev.error = error;
-  ev.nruns = x->sw->nruns;
+  ev.nruns = x->ncall;
   ev.nfinished = x->nfinished;
   ev.nskipped = x->nskipped;
   ev.nfailed = x->nfailed;
   ev.nrunning = x->nrunning;
   ev.elapsed_s = t - x->t0;
   // executed runs so far give the rate (wall time per run, workers included)
-  remaining = x->sw->nruns - x->nfinished;
+  remaining = x->ncall - x->nfinished;
   if (remaining == 0)
     ev.eta_s = 0;
   else if (x->ndone + x->nfailed > 0)
@@ -590,8 +597,52 @@ static void remove_tmp_files(const char* dir, pid_t pid) {
   closedir(d);
 }
 
-// write json (formatted, newline-terminated) atomically
-static ct_status write_json(const char* path, const cJSON* json, char* err, int err_sz) {
+// write a file of the sweep's directory (sweep.json, metrics.json, summary.csv) atomically.
+// Shards on several machines may write the same file at the same moment, and two machines
+// (or containers) may run processes of the same pid, so the temporary file is named after the
+// host, the pid and a counter and created exclusively, unlike ct_write_atomic's "<name>.tmp.<pid>";
+// the last rename wins, and every writer writes the same bytes.
+static ct_status write_shared(const char* path, const char* data, size_t len, char* err,
+                              int err_sz) {
+  static unsigned counter = 0;
+  char tmp[4400], host[64];
+  int fd = -1;
+  size_t off = 0;
+  if (gethostname(host, sizeof(host)) != 0) snprintf(host, sizeof(host), "host");
+  host[sizeof(host) - 1] = 0;
+  sanitize(host, (int)sizeof(host), host);
+  for (int attempt = 0; attempt < 100 && fd < 0; attempt++) {
+    snprintf(tmp, sizeof(tmp), "%s.tmp.%s.%ld.%u", path, host, (long)getpid(), counter++);
+    fd = open(tmp, O_WRONLY | O_CREAT | O_EXCL, 0666);
+    if (fd < 0 && errno != EEXIST) break;
+  }
+  if (fd < 0) {
+    snprintf(err, (size_t)err_sz, "%s: cannot write: %s", path, strerror(errno));
+    return CT_ERR_IO;
+  }
+  while (off < len) {
+    ssize_t n = write(fd, data + off, len - off);
+    if (n < 0 && errno == EINTR) continue;
+    if (n <= 0) break;
+    off += (size_t)n;
+  }
+  if (close(fd) != 0 || off != len) {
+    snprintf(err, (size_t)err_sz, "%s: write failed: %s", path, strerror(errno));
+    unlink(tmp);
+    return CT_ERR_IO;
+  }
+  if (rename(tmp, path) != 0) {
+    snprintf(err, (size_t)err_sz, "%s: cannot rename the temporary file: %s", path,
+             strerror(errno));
+    unlink(tmp);
+    return CT_ERR_IO;
+  }
+  return CT_OK;
+}
+
+// write json (formatted, newline-terminated) atomically; shared: with write_shared
+static ct_status write_json(const char* path, const cJSON* json, int shared, char* err,
+                            int err_sz) {
   ct_status st;
   strbuf b = {0};
   char* text = cJSON_Print(json);
@@ -607,7 +658,8 @@ static ct_status write_json(const char* path, const cJSON* json, char* err, int 
     snprintf(err, (size_t)err_sz, "%s: out of memory", path);
     return CT_ERR_NOMEM;
   }
-  st = ct_write_atomic(path, b.p, b.n, err, err_sz);
+  st = shared ? write_shared(path, b.p, b.n, err, err_sz)
+              : ct_write_atomic(path, b.p, b.n, err, err_sz);
   free(b.p);
   return st;
 }
@@ -671,7 +723,7 @@ static void start_run(exec_ctx* x, int i, worker* slots, int s, const sigset_t* 
   }
   cfg = ct_sweep_run_config(x->sw, i);
   snprintf(path, sizeof(path), "%s/request.json", dir);
-  st = cfg ? write_json(path, cfg, msg, (int)sizeof(msg)) : CT_ERR_NOMEM;
+  st = cfg ? write_json(path, cfg, 0, msg, (int)sizeof(msg)) : CT_ERR_NOMEM;
   cJSON_Delete(cfg);
   if (st != CT_OK) {
     set_failed(x, i, cfg ? msg : "out of memory");
@@ -925,13 +977,14 @@ static ct_status write_summary(const exec_ctx* x, const cJSON* runs, const char*
     snprintf(err, (size_t)err_sz, "%s: out of memory", path);
     return CT_ERR_NOMEM;
   }
-  st = ct_write_atomic(path, b.p ? b.p : "", b.n, err, err_sz);
+  st = write_shared(path, b.p ? b.p : "", b.n, err, err_sz);
   free(b.p);
   return st;
 }
 
-// DIR/metrics.json and DIR/summary.csv
-static ct_status write_results(exec_ctx* x, char* err, int err_sz) {
+// DIR/metrics.json and DIR/summary.csv; strict: every run must have its result (a run.json
+// that cannot be read then writes nothing and returns CT_ERR_IO)
+static ct_status write_results(exec_ctx* x, int strict, char* err, int err_sz) {
   const ct_sweep* sw = x->sw;
   char path[4200], dir[4096], id[CT_SWEEP_ID_SZ];
   ct_status st;
@@ -945,9 +998,16 @@ static ct_status write_results(exec_ctx* x, char* err, int err_sz) {
     ct_sweep_run_id(sw, i, id, (int)sizeof(id));
     cJSON_AddStringToObject(entry, "id", id);
     cJSON_AddItemToObject(entry, "params", ct_sweep_run_params(sw, i));
-    if (x->state[i] == RUN_DONE || x->state[i] == RUN_SKIPPED) {
+    if (x->state[i] == RUN_DONE || x->state[i] == RUN_SKIPPED || x->state[i] == RUN_OTHER_DONE) {
       run_dir(x, i, dir, sizeof(dir));
       result = load_quiet(dir, "run.json");
+      if (!cJSON_IsObject(result) && (strict || x->state[i] == RUN_OTHER_DONE)) {
+        snprintf(err, (size_t)err_sz, "%s/run.json: cannot read the result", dir);
+        cJSON_Delete(result);
+        cJSON_Delete(entry);
+        cJSON_Delete(root);
+        return CT_ERR_IO;
+      }
       if (!cJSON_IsObject(result)) {
         char msg[4300];
         snprintf(msg, sizeof(msg), "%s/run.json: cannot read the result", dir);
@@ -967,7 +1027,7 @@ static ct_status write_results(exec_ctx* x, char* err, int err_sz) {
     cJSON_AddItemToArray(runs, entry);
   }
   snprintf(path, sizeof(path), "%s/metrics.json", x->outdir);
-  st = write_json(path, root, err, err_sz);
+  st = write_json(path, root, 1, err, err_sz);
   if (st == CT_OK) {
     snprintf(path, sizeof(path), "%s/summary.csv", x->outdir);
     st = write_summary(x, runs, path, err, err_sz);
@@ -977,6 +1037,20 @@ static ct_status write_results(exec_ctx* x, char* err, int err_sz) {
 }
 
 // ---------------------------------------------------------------- the sweep
+// number of runs of the whole sweep not finished in outdir; runs of other shards are checked
+// on disk now (RUN_OTHER_DONE when finished); the first missing_sz indices go to missing
+static int find_missing(exec_ctx* x, int* missing, int missing_sz) {
+  int n = 0;
+  for (int i = 0; i < x->sw->nruns; i++) {
+    int s = x->state[i];
+    if (s == RUN_OTHER && run_finished(x, i)) s = x->state[i] = RUN_OTHER_DONE;
+    if (s == RUN_DONE || s == RUN_SKIPPED || s == RUN_OTHER_DONE) continue;
+    if (missing && n < missing_sz) missing[n] = i;
+    n++;
+  }
+  return n;
+}
+
 ct_status ct_sweep_execute(const ct_sweep* sw, const ct_sweep_exec_opts* opts,
                            const char* outdir, ct_sweep_stats* stats, char* err, int err_sz) {
   ct_sweep_exec_opts o = opts ? *opts : ct_default_sweep_exec_opts();
@@ -989,8 +1063,12 @@ ct_status ct_sweep_execute(const ct_sweep* sw, const ct_sweep_exec_opts* opts,
   int stop;
   memset(&x, 0, sizeof(x));
   memset(stats, 0, sizeof(*stats));
-  stats->nruns = sw->nruns;
   if (o.jobs < 1) o.jobs = 1;
+  if (o.shard < 0 || (o.shard > 0 && (o.nshards < 1 || o.shard > o.nshards))) {
+    snprintf(err, (size_t)err_sz, "shard %d of %d: expected 1 <= shard <= nshards", o.shard,
+             o.nshards);
+    return CT_ERR_ARG;
+  }
   x.sw = sw;
   x.opts = &o;
   x.outdir = outdir;
@@ -1009,17 +1087,23 @@ ct_status ct_sweep_execute(const ct_sweep* sw, const ct_sweep_exec_opts* opts,
   if ((st = ct_mkdir_p(path, err, err_sz)) != CT_OK) goto end;
   snprintf(path, sizeof(path), "%s/sweep.json", outdir);
   if (sw->text)
-    st = ct_write_atomic(path, sw->text, strlen(sw->text), err, err_sz);
+    st = write_shared(path, sw->text, strlen(sw->text), err, err_sz);
   else
-    st = write_json(path, sw->json, err, err_sz);
+    st = write_json(path, sw->json, 1, err, err_sz);
   if (st != CT_OK) goto end;
   snprintf(path, sizeof(path), "%s/metrics.json", outdir);
   unlink(path);
   snprintf(path, sizeof(path), "%s/summary.csv", outdir);
   unlink(path);
 
-  // runs finished by an earlier sweep with the same requested config
+  // runs of other shards are left alone; runs finished by an earlier sweep with the same
+  // requested config are skipped
   for (int i = 0; i < sw->nruns; i++) {
+    if (o.shard > 0 && !ct_sweep_in_shard(i, o.shard, o.nshards)) {
+      x.state[i] = RUN_OTHER;
+      continue;
+    }
+    x.ncall++;
     if (run_finished(&x, i)) {
       x.state[i] = RUN_SKIPPED;
       x.nskipped++;
@@ -1054,12 +1138,25 @@ ct_status ct_sweep_execute(const ct_sweep* sw, const ct_sweep_exec_opts* opts,
   }
   sigprocmask(SIG_SETMASK, &oldmask, NULL);
 
-  if (stop)
+  // the results: a whole sweep writes them (failed runs included); a shard only when every
+  // run of the sweep is finished, which the last shard to finish sees
+  if (stop) {
     stats->interrupted = stop;
-  else
-    st = write_results(&x, err, err_sz);
+    stats->nremaining = find_missing(&x, NULL, 0);
+  } else if (o.shard == 0) {
+    st = write_results(&x, 0, err, err_sz);
+    stats->wrote_results = st == CT_OK;
+    stats->nremaining = find_missing(&x, NULL, 0);
+  } else {
+    stats->nremaining = find_missing(&x, NULL, 0);
+    if (stats->nremaining == 0) {
+      st = write_results(&x, 1, err, err_sz);
+      stats->wrote_results = st == CT_OK;
+    }
+  }
 
 end:
+  stats->nruns = x.ncall;
   stats->ndone = x.ndone;
   stats->nskipped = x.nskipped;
   stats->nfailed = x.nfailed;
@@ -1069,5 +1166,56 @@ end:
   free(x.error);
   free(x.state);
   free(slots);
+  return st;
+}
+
+ct_status ct_sweep_merge(const ct_sweep* sw, const char* outdir, int* missing, int missing_sz,
+                         int* nmissing, char* err, int err_sz) {
+  exec_ctx x;
+  ct_sweep_exec_opts o = ct_default_sweep_exec_opts();
+  int first[5];
+  int n;
+  ct_status st;
+  if (nmissing) *nmissing = 0;
+  memset(&x, 0, sizeof(x));
+  o.progress = NULL;
+  x.sw = sw;
+  x.opts = &o;
+  x.outdir = outdir;
+  x.ncall = sw->nruns;
+  x.state = (int*)calloc((size_t)sw->nruns, sizeof(int));
+  x.error = (char**)calloc((size_t)sw->nruns, sizeof(char*));
+  if (!x.state || !x.error) {
+    free(x.state);
+    free((void*)x.error);
+    snprintf(err, (size_t)err_sz, "%s: out of memory", outdir);
+    return CT_ERR_NOMEM;
+  }
+  // every run as one of another shard: checked on disk, never run
+  for (int i = 0; i < sw->nruns; i++) x.state[i] = RUN_OTHER;
+  n = find_missing(&x, first, 5);
+  if (missing && missing_sz > 0) {
+    int m = 0;
+    for (int i = 0; i < sw->nruns && m < missing_sz; i++)
+      if (x.state[i] != RUN_OTHER_DONE) missing[m++] = i;
+  }
+  if (nmissing) *nmissing = n;
+  if (n > 0) {
+    // the count and the first ids
+    char id[CT_SWEEP_ID_SZ];
+    int len = snprintf(err, (size_t)err_sz, "%s: %d of %d runs not finished:", outdir, n,
+                       sw->nruns);
+    for (int j = 0; j < n && j < 5 && len >= 0 && len < err_sz; j++) {
+      ct_sweep_run_id(sw, first[j], id, (int)sizeof(id));
+      len += snprintf(err + len, (size_t)(err_sz - len), "%s %s", j ? "," : "", id);
+    }
+    if (n > 5 && len >= 0 && len < err_sz)
+      snprintf(err + len, (size_t)(err_sz - len), ", ... (%d more)", n - 5);
+    st = CT_ERR_IO;
+  } else {
+    st = write_results(&x, 1, err, err_sz);
+  }
+  free(x.state);
+  free((void*)x.error);
   return st;
 }

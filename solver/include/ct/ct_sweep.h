@@ -111,19 +111,30 @@ typedef struct ct_sweep_exec_opts_ {
   double tick_s;                  // period of TICK events (s); default 0.5
   ct_sweep_progress_fn progress;  // called in the parent on every event; default NULL
   void* user;                     // passed to progress
+  int shard;                      // 1..nshards: run only shard K of N (ct_sweep_in_shard),
+                                  // and write the results only when every run of the whole
+                                  // sweep is finished in outdir; 0: the whole sweep (default)
+  int nshards;                    // N, the number of shards (>= 1) when shard > 0; default 1
 } ct_sweep_exec_opts;
 
 // Default options.
 ct_sweep_exec_opts ct_default_sweep_exec_opts(void);
 
 typedef struct ct_sweep_stats_ {
-  int nruns;        // runs in the sweep
+  int nruns;        // runs of this call: the whole sweep, or the runs of the shard
   int ndone;        // runs executed successfully by this call
   int nskipped;     // runs skipped, finished by an earlier sweep with the same config
   int nfailed;      // runs that failed
   int interrupted;  // signal number that stopped the sweep, 0 when it ran to the end
+  int nremaining;   // runs of the whole sweep not finished in outdir at the end (failed, not
+                    // run, or runs of other shards still missing)
+  int wrote_results;  // 1: metrics.json and summary.csv were written
   double wall_s;    // wall time (s)
 } ct_sweep_stats;
+
+// Is run i in shard k of n (1 <= k <= n)? Runs are dealt round-robin: i % n == k - 1, so the
+// shards are disjoint, cover the sweep and differ in size by one run at most.
+int ct_sweep_in_shard(int i, int k, int n);
 
 // Run every run not already finished into outdir/runs/<id>/ (request.json, then run.json)
 // on opts->jobs forked workers, then write outdir/metrics.json, outdir/summary.csv and
@@ -132,7 +143,23 @@ typedef struct ct_sweep_stats_ {
 // temporary files are removed, metrics.json and summary.csv are not written and the call
 // returns CT_OK with stats->interrupted set. Errors of the sweep itself (directories, output
 // files, fork) return a status with a message. The sweep should have been validated.
+//
+// With opts->shard = K > 0 only the runs of shard K of opts->nshards are run (the others are
+// left alone, so shards of one sweep may share outdir, even from several machines); at the
+// end every run of the whole sweep is checked (as for resume) and metrics.json and
+// summary.csv are written only when all are finished, so the last shard to finish completes
+// the sweep (stats->wrote_results, stats->nremaining say which happened). Shards writing at
+// the same moment write the same bytes, each through its own temporary file.
 ct_status ct_sweep_execute(const ct_sweep* sw, const ct_sweep_exec_opts* opts,
                            const char* outdir, ct_sweep_stats* stats, char* err, int err_sz);
+
+// Run nothing: check that every run of the sweep is finished in outdir (run.json parses and
+// request.json equals the config this sweep gives the run), then write outdir/metrics.json
+// and outdir/summary.csv, the same bytes ct_sweep_execute writes. *nmissing (when not NULL)
+// receives the number of runs not finished, and the indices of the first missing_sz of them
+// go to missing (when not NULL). Runs missing: nothing is written, CT_ERR_IO with a message
+// giving their count and first ids ("out: 4 of 12 runs not finished: 0002-..., ...").
+ct_status ct_sweep_merge(const ct_sweep* sw, const char* outdir, int* missing, int missing_sz,
+                         int* nmissing, char* err, int err_sz);
 
 #endif
