@@ -19,7 +19,7 @@
 
 #define CT_PI 3.14159265358979323846
 
-static const char* const source_names[] = {"boulic", "gaitdata", "bvh", NULL};
+static const char* const source_names[] = {"boulic", "gaitdata", "bvh", "blend", NULL};
 static const char* const strict_names[] = {"limit", "coach", NULL};
 static const char* const svd_names[] = {"jacobi", "lapack", NULL};  // ctu_svd_kind order
 static const char* const points_names[] = {"paper", "corners", NULL};   // ct_walk_points order
@@ -39,6 +39,7 @@ ct_walkexp_def ct_default_walkexp_def(void) {
   snprintf(d.bvh, sizeof(d.bvh), "%s",
            CT_SOURCE_DIR "/../shared/data/mocap/cmu_131_01_start_walk_stop.bvh");
   d.bvh_start = 1.0 / 120.0;
+  d.blend = ct_default_blend_def();
   d.walk = ct_default_walk_def();
   d.metrics = ct_default_metrics_def();
   d.trajectory = 0;
@@ -46,6 +47,54 @@ ct_walkexp_def ct_default_walkexp_def(void) {
 }
 
 // ---------------------------------------------------------------- config
+
+// coach.blend (source "blend"): the two sources and the transition times, strictly
+static void read_blend(ct_cfg* c, ct_cfg_obj* coach, int src, const ct_walker_def* walker,
+                       ct_blend_def* bd) {
+  ct_cfg_obj blend, so;
+  char err[512];
+  ct_cfg_object(c, coach, "blend", &blend);
+  if (!c->failed && blend.node && src != CT_COACH_BLEND) {
+    ct_cfg_error(c, blend.path, "only read with coach.source \"blend\" (source is \"%s\")",
+                 source_names[src]);
+    return;
+  }
+  for (int i = 0; i < 2; i++) {
+    ct_blend_source_def* sd = &bd->src[i];
+    int kind = (int)sd->kind;
+    double speed = sd->kind == CT_BLEND_BOULIC ? sd->boulic.speed : sd->gaitdata.speed;
+    double hip = sd->boulic.hip_gain, knee = sd->boulic.knee_gain;
+    double ankle = sd->boulic.ankle_gain;
+    ct_cfg_object(c, &blend, i == 0 ? "a" : "b", &so);
+    ct_cfg_choice(c, &so, "source", ct_blend_kind_names, &kind);
+    ct_cfg_number(c, &so, "speed", &speed, -1e9, 1e9);  // range checked by the source
+    ct_cfg_number(c, &so, "hip_gain", &hip, 0, 2);
+    ct_cfg_number(c, &so, "knee_gain", &knee, 0, 2);
+    ct_cfg_number(c, &so, "ankle_gain", &ankle, 0, 2);
+    ct_cfg_number(c, &so, "step_gain", &sd->boulic.step_gain, 0.5, 2);
+    if (!c->failed && kind == CT_BLEND_GAITDATA && so.node &&
+        cJSON_GetObjectItemCaseSensitive(so.node, "step_gain"))
+      ct_cfg_error(c, so.path, "step_gain applies to source \"boulic\" only");
+    ct_cfg_finish(c, &so);
+    sd->kind = (ct_blend_kind)kind;
+    sd->boulic.speed = sd->gaitdata.speed = speed;
+    sd->boulic.hip_gain = sd->gaitdata.hip_gain = hip;
+    sd->boulic.knee_gain = sd->gaitdata.knee_gain = knee;
+    sd->boulic.ankle_gain = sd->gaitdata.ankle_gain = ankle;
+    sd->boulic.height = walker->height;
+    sd->gaitdata.leg_length = 0.491 * walker->height;
+  }
+  ct_cfg_number(c, &blend, "t0", &bd->t0, 0, 3600);
+  ct_cfg_number(c, &blend, "t1", &bd->t1, 0, 3600);
+  ct_cfg_finish(c, &blend);
+  if (!c->failed && src == CT_COACH_BLEND && ct_blend_check(bd, err, (int)sizeof(err)) != CT_OK) {
+    // the check's message starts with the field's path inside the blend ("b.speed: ...")
+    char path[320];
+    size_t n = strcspn(err, ":");
+    snprintf(path, sizeof(path), "%s.%.*s", blend.path, (int)(n < 32 ? n : 32), err);
+    ct_cfg_error(c, path, "%s", err[n] ? err + n + 2 : err);
+  }
+}
 
 int ct_walkexp_read(ct_cfg* c, ct_cfg_obj* root, ct_walkexp_def* def) {
   ct_cfg_obj walker, coach, corr, loop, metrics, output;
@@ -92,6 +141,7 @@ int ct_walkexp_read(ct_cfg* c, ct_cfg_obj* root, ct_walkexp_def* def) {
   ct_cfg_string(c, &coach, "data", def->gait_csv, (int)sizeof(def->gait_csv));
   ct_cfg_string(c, &coach, "bvh", def->bvh, (int)sizeof(def->bvh));
   ct_cfg_number(c, &coach, "bvh_start", &def->bvh_start, 0, 3600);
+  read_blend(c, &coach, src, &def->walker, &def->blend);
   ct_cfg_finish(c, &coach);
   if (!c->failed && src == CT_COACH_BVH) {
     // the clip must parse, and hold the whole run after its start (it is not periodic)
@@ -211,6 +261,23 @@ cJSON* ct_walkexp_config_json(const ct_walkexp_def* d) {
   cJSON_AddStringToObject(coach, "data", d->gait_csv);
   cJSON_AddStringToObject(coach, "bvh", d->bvh);
   cJSON_AddNumberToObject(coach, "bvh_start", d->bvh_start);
+  if (d->source == CT_COACH_BLEND) {
+    // only for this source, so the other sources' records are unchanged
+    cJSON* blend = cJSON_AddObjectToObject(coach, "blend");
+    for (int i = 0; i < 2; i++) {
+      const ct_blend_source_def* sd = &d->blend.src[i];
+      cJSON* so = cJSON_AddObjectToObject(blend, i == 0 ? "a" : "b");
+      cJSON_AddStringToObject(so, "source", ct_blend_kind_names[sd->kind]);
+      cJSON_AddNumberToObject(so, "speed", sd->boulic.speed);
+      cJSON_AddNumberToObject(so, "hip_gain", sd->boulic.hip_gain);
+      cJSON_AddNumberToObject(so, "knee_gain", sd->boulic.knee_gain);
+      cJSON_AddNumberToObject(so, "ankle_gain", sd->boulic.ankle_gain);
+      if (sd->kind == CT_BLEND_BOULIC)
+        cJSON_AddNumberToObject(so, "step_gain", sd->boulic.step_gain);
+    }
+    cJSON_AddNumberToObject(blend, "t0", d->blend.t0);
+    cJSON_AddNumberToObject(blend, "t1", d->blend.t1);
+  }
   corr = cJSON_AddObjectToObject(cfg, "correction");
   cJSON_AddStringToObject(corr, "mode", ct_walk_mode_names[d->walk.mode]);
   cJSON_AddNumberToObject(corr, "thickness", d->walk.thickness);
@@ -400,11 +467,12 @@ ct_status ct_walkexp_run(const ct_walkexp_def* def, const char* outdir, int quie
   ct_gaitdata_table* table = NULL;
   ct_bvh* bvh = NULL;
   ct_bvhcoach bvhcoach;
+  ct_blend* blend = NULL;
   ct_walkcoach wc;
   ct_walk w;
   ct_walk_frame* frames = NULL;
   ct_walk_metrics mt;
-  ct_pose_fn pose;
+  ct_pose_fn pose, pose_nominal = NULL;
   const void *src, *src_nominal;
   double pelvis_z = 0, cycle = 0, t0, elapsed, us_kin;
   int nframes = (int)llround(def->duration * def->fps);
@@ -479,6 +547,44 @@ ct_status ct_walkexp_run(const ct_walkexp_def* def, const char* outdir, int quie
     pose = ct_bvhcoach_pose_fn;
     src = src_nominal = &bvhcoach;
     cycle = bvhcoach.duration;  // the calibration spans the whole clip
+  } else if (def->source == CT_COACH_BLEND) {
+    // the blend; calibrated on source A's nominal cycle (w = 0 at t = 0), so the transition
+    // to B brings its own penetration or float that the correction must handle
+    const ct_blend_source_def* sa = &def->blend.src[0];
+    if (!(blend = (ct_blend*)calloc(1, sizeof(*blend)))) {
+      s = CT_ERR_NOMEM;
+      goto end;
+    }
+    if (sa->kind == CT_BLEND_GAITDATA || def->blend.src[1].kind == CT_BLEND_GAITDATA) {
+      if (!(table = (ct_gaitdata_table*)calloc(1, sizeof(*table)))) {
+        s = CT_ERR_NOMEM;
+        goto end;
+      }
+      if ((s = ct_gaitdata_load(table, def->gait_csv, err, err_sz)) != CT_OK) goto end;
+    }
+    {
+      char msg[512];
+      if ((s = ct_blend_init(blend, &def->blend, table, msg, (int)sizeof(msg))) != CT_OK) {
+        snprintf(err, (size_t)err_sz, "$.coach.blend.%s", msg);
+        goto end;
+      }
+    }
+    if (sa->kind == CT_BLEND_BOULIC) {
+      ct_boulic_def bn = sa->boulic;
+      bn.hip_gain = bn.knee_gain = bn.ankle_gain = bn.step_gain = 1.0;
+      if ((s = ct_boulic_init(&boulic_nominal, &bn, err, err_sz)) != CT_OK) goto end;
+      pose_nominal = ct_boulic_pose_fn;
+      src_nominal = &boulic_nominal;
+    } else {
+      ct_gaitdata_def gn = sa->gaitdata;
+      gn.hip_gain = gn.knee_gain = gn.ankle_gain = 1.0;
+      if ((s = ct_gaitdata_init(&gd_nominal, table, &gn, err, err_sz)) != CT_OK) goto end;
+      pose_nominal = gaitdata_pose_fn;
+      src_nominal = &gd_nominal;
+    }
+    pose = ct_blend_pose_fn;
+    src = blend;
+    cycle = blend->src[0].cycle;
   } else {
     ct_gaitdata_def gn = def->gaitdata;
     gn.hip_gain = gn.knee_gain = gn.ankle_gain = 1.0;
@@ -499,7 +605,8 @@ ct_status ct_walkexp_run(const ct_walkexp_def* def, const char* outdir, int quie
   {
     // a clip is sampled at its own frame rate (one cycle of a model at 200 phases)
     int nsamples = def->source == CT_COACH_BVH ? bvh->nframe : 200;
-    if ((s = ct_walkcoach_calibrate(nominal, pose, src_nominal, cycle, nsamples,
+    if (!pose_nominal) pose_nominal = pose;
+    if ((s = ct_walkcoach_calibrate(nominal, pose_nominal, src_nominal, cycle, nsamples,
                                     def->walk.floor_z, &pelvis_z, err, err_sz)) != CT_OK ||
         (s = ct_walkcoach_init(&wc, m, pose, src, pelvis_z, source_names[def->source], err,
                                err_sz)) != CT_OK)
@@ -592,6 +699,7 @@ end:
   }
   free(frames);
   free(table);
+  free(blend);
   if (bvh) ct_bvh_free(bvh);
   free(bvh);
   ct_walk_free(&w);

@@ -7,6 +7,7 @@
 #define CT_WALKEXP_H
 
 #include <cjson/cJSON.h>
+#include "ct/ct_blend.h"
 #include "ct/ct_boulic.h"
 #include "ct/ct_bvhcoach.h"
 #include "ct/ct_cfg.h"
@@ -15,7 +16,7 @@
 #include "ct/ct_walkmetrics.h"
 
 typedef enum ct_coach_source_ {
-  CT_COACH_BOULIC = 0, CT_COACH_GAITDATA = 1, CT_COACH_BVH = 2
+  CT_COACH_BOULIC = 0, CT_COACH_GAITDATA = 1, CT_COACH_BVH = 2, CT_COACH_BLEND = 3
 } ct_coach_source;
 
 typedef struct ct_walkexp_def_ {
@@ -29,6 +30,8 @@ typedef struct ct_walkexp_def_ {
   char gait_csv[1024];       // normative curves; default the shared data set
   char bvh[1024];            // BVH clip (source CT_COACH_BVH); default the shared CMU clip
   double bvh_start;          // s of clip skipped (a reference first frame); default 1/120
+  ct_blend_def blend;        // source CT_COACH_BLEND: sources A and B, t0, t1 (heights from
+                             // walker; docs/coach-blend.md); default Boulic 1.0 -> 1.8 m/s, 3-5 s
   ct_walk_def walk;          // the correction
   ct_metrics_def metrics;    // metric thresholds
   int trajectory;            // 1: write trajectory.csv; default 0
