@@ -293,6 +293,14 @@ class Sweep:
             self.dirs[run["id"]] = d
         return self.dirs[run["id"]]
 
+    def reference_traj(self, mode):
+        """(the reference run of a mode, its trajectory, None) or (run, None, why not)"""
+        run = self.reference(mode)
+        tr = self.traj(run)
+        if tr is None:
+            return run, None, "needs the `%s` run with a trajectory" % mode
+        return run, tr, None
+
     def traj(self, run):
         if run is None:
             return None
@@ -513,10 +521,9 @@ def coach_metric(sw, key, like):
 # ---------------------------------------------------------------- Fig. 2 and 3
 
 def fig2(sw, out):
-    run = sw.reference("symmetric")
-    tr = sw.traj(run)
+    run, tr, why = sw.reference_traj("symmetric")
     if tr is None:
-        return None, "needs the `symmetric` run with a trajectory"
+        return None, why
     s = "r"
     ti = getpath(run, "config.correction.floor", 0.0)
     w = getpath(run, "config.correction.thickness", 0.0)
@@ -588,10 +595,9 @@ def corner_note(run):
 
 
 def fig3(sw, out):
-    run = sw.reference("symmetric")
-    tr = sw.traj(run)
+    run, tr, why = sw.reference_traj("symmetric")
     if tr is None:
-        return None, "needs the `symmetric` run with a trajectory"
+        return None, why
     s = "r"
     ti = getpath(run, "config.correction.floor", 0.0)
     w = getpath(run, "config.correction.thickness", 0.0)
@@ -770,10 +776,9 @@ def fig4(sw, out, data_dir):
 # ---------------------------------------------------------------- Fig. 5
 
 def fig5(sw, out):
-    run = sw.reference("dissymmetric")
-    tr = sw.traj(run)
+    run, tr, why = sw.reference_traj("dissymmetric")
     if tr is None:
-        return None, "needs the `dissymmetric` run with a trajectory"
+        return None, why
     t0, t1 = cycle_window(sw, run, tr, 2)
     k = tr.window(t0, t1)
     t = tr.t[k]
@@ -861,10 +866,9 @@ def fig5(sw, out):
 # ---------------------------------------------------------------- Fig. 6
 
 def fig6_drawn(sw, out):
-    run = sw.reference("dissymmetric")
-    tr = sw.traj(run)
+    run, tr, why = sw.reference_traj("dissymmetric")
     if tr is None:
-        return None, "needs the `dissymmetric` run with a trajectory"
+        return None, why
     s = "r"
     ev, per = long_periods(run, tr, s, "t")
     t0, _ = cycle_window(sw, run, tr, 1)

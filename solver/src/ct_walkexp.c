@@ -48,6 +48,17 @@ ct_walkexp_def ct_default_walkexp_def(void) {
 
 // ---------------------------------------------------------------- config
 
+// the speed and personification gains of a coach object (shared by the coach and by each
+// source of a blend); the speed's range is checked by the source itself
+static void read_coach_gains(ct_cfg* c, ct_cfg_obj* o, double* speed, double* hip, double* knee,
+                             double* ankle, double* step_gain) {
+  ct_cfg_number(c, o, "speed", speed, -1e9, 1e9);
+  ct_cfg_number(c, o, "hip_gain", hip, 0, 2);
+  ct_cfg_number(c, o, "knee_gain", knee, 0, 2);
+  ct_cfg_number(c, o, "ankle_gain", ankle, 0, 2);
+  ct_cfg_number(c, o, "step_gain", step_gain, 0.5, 2);
+}
+
 // coach.blend (source "blend"): the two sources and the transition times, strictly
 static void read_blend(ct_cfg* c, ct_cfg_obj* coach, int src, const ct_walker_def* walker,
                        ct_blend_def* bd) {
@@ -67,11 +78,7 @@ static void read_blend(ct_cfg* c, ct_cfg_obj* coach, int src, const ct_walker_de
     double ankle = sd->boulic.ankle_gain;
     ct_cfg_object(c, &blend, i == 0 ? "a" : "b", &so);
     ct_cfg_choice(c, &so, "source", ct_blend_kind_names, &kind);
-    ct_cfg_number(c, &so, "speed", &speed, -1e9, 1e9);  // range checked by the source
-    ct_cfg_number(c, &so, "hip_gain", &hip, 0, 2);
-    ct_cfg_number(c, &so, "knee_gain", &knee, 0, 2);
-    ct_cfg_number(c, &so, "ankle_gain", &ankle, 0, 2);
-    ct_cfg_number(c, &so, "step_gain", &sd->boulic.step_gain, 0.5, 2);
+    read_coach_gains(c, &so, &speed, &hip, &knee, &ankle, &sd->boulic.step_gain);
     if (!c->failed && kind == CT_BLEND_GAITDATA && so.node &&
         cJSON_GetObjectItemCaseSensitive(so.node, "step_gain"))
       ct_cfg_error(c, so.path, "step_gain applies to source \"boulic\" only");
@@ -133,11 +140,7 @@ int ct_walkexp_read(ct_cfg* c, ct_cfg_obj* root, ct_walkexp_def* def) {
   // the coach
   ct_cfg_object(c, root, "coach", &coach);
   ct_cfg_choice(c, &coach, "source", source_names, &src);
-  ct_cfg_number(c, &coach, "speed", &speed, -1e9, 1e9);  // range checked per source below
-  ct_cfg_number(c, &coach, "hip_gain", &hip, 0, 2);
-  ct_cfg_number(c, &coach, "knee_gain", &knee, 0, 2);
-  ct_cfg_number(c, &coach, "ankle_gain", &ankle, 0, 2);
-  ct_cfg_number(c, &coach, "step_gain", &def->boulic.step_gain, 0.5, 2);
+  read_coach_gains(c, &coach, &speed, &hip, &knee, &ankle, &def->boulic.step_gain);
   ct_cfg_string(c, &coach, "data", def->gait_csv, (int)sizeof(def->gait_csv));
   ct_cfg_string(c, &coach, "bvh", def->bvh, (int)sizeof(def->bvh));
   ct_cfg_number(c, &coach, "bvh_start", &def->bvh_start, 0, 3600);
