@@ -5,8 +5,8 @@
 #include <stdlib.h>
 #include <string.h>
 
-const char* const ct_walk_mode_names[] = {"coach", "loop", "none", "symmetric", "dissymmetric",
-                                          NULL};
+const char* const ct_walk_mode_names[] = {"coach",        "loop",       "none", "symmetric",
+                                          "dissymmetric", "separating", NULL};
 
 ct_walk_def ct_default_walk_def(void) {
   ct_walk_def d;
@@ -14,7 +14,9 @@ ct_walk_def ct_default_walk_def(void) {
   d.thickness = 0.02;
   d.floor_z = 0.0;
   d.tol = 1e-4;
-  d.coach_hold = 0;
+  d.strict = CT_STRICT_COACH;
+  d.goal_time = CT_GOAL_STEP_START;
+  d.leave_inverse = CT_LEAVE_F_ZERO;
   d.points = CT_POINTS_PAPER;
   d.dt_max = 0.01;
   d.dt_min = 1e-4;
@@ -38,6 +40,7 @@ static const char* const leg_joints[2][7] = {
 void ct_walk_free(ct_walk* w) {
   if (!w) return;
   if (w->coach_d) mj_deleteData(w->coach_d);
+  if (w->coach_next_d) mj_deleteData(w->coach_next_d);
   if (w->trainee_d) mj_deleteData(w->trainee_d);
   if (w->cand_d) mj_deleteData(w->cand_d);
   free(w->q_coach);
@@ -46,14 +49,23 @@ void ct_walk_free(ct_walk* w) {
   free(w->inc);
   free(w->dz);
   free(w->qvel);
+  free(w->jrow);
+  free(w->jscratch);
   ct_correct_ws_free(&w->cws);
   ct_loop_ws_free(&w->lws);
   memset(w, 0, sizeof(*w));
 }
 
 static ct_status check_def(const ct_walk_def* d, char* err, int err_sz) {
-  if ((int)d->mode < 0 || d->mode > CT_WALK_DISSYMMETRIC) {
+  if ((int)d->mode < 0 || d->mode > CT_WALK_SEPARATING) {
     snprintf(err, (size_t)err_sz, "walk: invalid mode %d", (int)d->mode);
+    return CT_ERR_RANGE;
+  }
+  if ((int)d->goal_time < 0 || d->goal_time > CT_GOAL_STEP_START ||
+      (int)d->leave_inverse < 0 || d->leave_inverse > CT_LEAVE_F_BELOW_ONE ||
+      (int)d->strict < 0 || d->strict > CT_STRICT_COACH) {
+    snprintf(err, (size_t)err_sz, "walk: invalid goal_time %d, leave_inverse %d or strict %d",
+             (int)d->goal_time, (int)d->leave_inverse, (int)d->strict);
     return CT_ERR_RANGE;
   }
   if (!(d->thickness >= 0) || !isfinite(d->thickness) || !(d->tol >= 0) ||
@@ -90,6 +102,7 @@ ct_status ct_walk_init(ct_walk* w, const ct_walk_def* def, const mjModel* m,
 
   // the two structures are two states of one model, plus a candidate for each step
   w->coach_d = mj_makeData(m);
+  w->coach_next_d = mj_makeData(m);
   w->trainee_d = mj_makeData(m);
   w->cand_d = mj_makeData(m);
   w->q_coach = (mjtNum*)calloc((size_t)nq, sizeof(mjtNum));
@@ -98,8 +111,10 @@ ct_status ct_walk_init(ct_walk* w, const ct_walk_def* def, const mjModel* m,
   w->inc = (mjtNum*)calloc((size_t)nv, sizeof(mjtNum));
   w->dz = (mjtNum*)calloc((size_t)nv, sizeof(mjtNum));
   w->qvel = (mjtNum*)calloc((size_t)nv, sizeof(mjtNum));
-  if (!w->coach_d || !w->trainee_d || !w->cand_d || !w->q_coach || !w->q_next || !w->gap ||
-      !w->inc || !w->dz || !w->qvel || ct_correct_ws_init(&w->cws, nv) != CT_OK ||
+  w->jrow = (mjtNum*)calloc((size_t)nv, sizeof(mjtNum));
+  w->jscratch = (mjtNum*)calloc((size_t)(3 * nv), sizeof(mjtNum));
+  if (!w->coach_d || !w->coach_next_d || !w->trainee_d || !w->cand_d || !w->q_coach || !w->q_next || !w->gap ||
+      !w->inc || !w->dz || !w->qvel || !w->jrow || !w->jscratch || ct_correct_ws_init(&w->cws, nv) != CT_OK ||
       ct_loop_ws_init(&w->lws, nv) != CT_OK) {
     ct_walk_free(w);
     snprintf(err, (size_t)err_sz, "walk: out of memory");
@@ -230,7 +245,7 @@ static void floor_row(const ct_walk* w, const ct_walk_leg* leg, int point, doubl
   row->ineq.thickness = thickness;
   row->ineq.side = 1;
   row->ineq.tol = w->def.tol;
-  row->ineq.coach_hold = w->def.coach_hold;
+  row->ineq.coach_hold = w->def.strict == CT_STRICT_COACH;
   row->eq = ct_default_eq_def();
   row->measure = ct_measure_body_point(&leg->pt[point]);
 }
@@ -304,34 +319,50 @@ static int limits_violated(const ct_walk* w, const mjData* d) {
 static ct_status attempt(ct_walk* w, double h, int active[2], ct_transition tr[2], int nlim[2],
                          int* violated) {
   const mjModel* m = w->m;
+  const mjData* goal_coach;
   ct_status s;
   ct_correct_diag cd;
 
   // 1. the coach at t + h, and the secondary task
   if ((s = ct_coach_sample(w->coach, w->t + h, w->q_next)) != CT_OK) return s;
-  mju_copy(w->coach_d->qpos, w->q_next, m->nq);
-  ct_kin_forward(m, w->coach_d);
+  mju_copy(w->coach_next_d->qpos, w->q_next, m->nq);
+  ct_kin_forward(m, w->coach_next_d);
   w->diag.kin_evals++;
   ct_qpos_diff(m, w->gap, w->trainee_d->qpos, w->q_coach);
   ct_qpos_diff(m, w->inc, w->q_coach, w->q_next);
   ct_secondary_task(&w->def.secondary, w->dz, w->gap, w->inc, m->nv, h);
   mju_copy(w->qvel, w->dz, m->nv);
 
-  // 2-4. per leg: the lowest point drives the correction of its chain
+  // 2-4. per leg: the lowest point drives the correction of its chain, its goal set by the
+  // coach of the reading (goal_time)
+  goal_coach = w->def.goal_time == CT_GOAL_STEP_START ? w->coach_d : w->coach_next_d;
   for (int side = 0; side < 2; side++) {
     ct_walk_leg* leg = &w->leg[side];
     ct_con rows[CT_CORRECT_MAX_ROWS];
-    int k = lowest_point(w, w->trainee_d, side), nrows = 1, need_toe = 0;
+    double f_over[CT_CORRECT_MAX_ROWS];
+    int k = lowest_point(w, w->trainee_d, side), nrows = 1, need_toe = 0, over = 0;
     const ct_chain* chain;
-    floor_row(w, leg, k, leg_thickness(w, leg), &rows[0]);
+    double thick = leg_thickness(w, leg);
+    floor_row(w, leg, k, thick, &rows[0]);
+    // mode separating: the constraint holds (f = 1, goal the floor) when the secondary
+    // task's own motion of the point over the step, J dz, would end on or below the floor,
+    // and lets go (f = 0) when that motion ends above it
+    if (w->def.mode == CT_WALK_SEPARATING) {
+      double xt, jdz = 0;
+      rows[0].measure.fn(rows[0].measure.ctx, m, w->trainee_d, &xt, w->jrow, w->jscratch);
+      for (int v = 0; v < m->nv; v++) jdz += w->jrow[v] * w->qvel[v];
+      f_over[0] = xt + jdz < w->def.floor_z + w->def.tol ? 1.0 : 0.0;
+      for (int i = 1; i < CT_CORRECT_MAX_ROWS; i++) f_over[i] = -1;
+      over = 1;
+    }
     // the joint limits join the floor row (the vectorial solution of section 4); a toe row
     // puts the toe dof in the chain (its column is zero in the heel's floor row)
     if (w->def.joint_limits)
       nrows += limit_rows(w, leg, w->trainee_d, rows + 1, CT_CORRECT_MAX_ROWS - 1, &need_toe);
     nlim[side] = nrows - 1;
     chain = leg->pt_toes[k] || need_toe ? &leg->chain_toe : &leg->chain_ankle;
-    s = ct_correct_chain(&w->cws, &w->def.correct, m, w->coach_d, w->trainee_d, chain, rows,
-                         nrows, NULL, w->qvel, &cd);
+    s = ct_correct_chain(&w->cws, &w->def.correct, m, goal_coach, w->trainee_d, chain, rows,
+                         nrows, over ? f_over : NULL, w->qvel, &cd);
     if (s == CT_ERR_NUMERIC) {
       w->diag.numeric_errors++;
     } else if (s != CT_OK) {
@@ -340,6 +371,7 @@ static ct_status attempt(ct_walk* w, double h, int active[2], ct_transition tr[2
     if (cd.pinv.damped > 0 || cd.pinv.rank < 1) w->diag.singular_steps++;
     active[side] = k;
     tr[side] = cd.tr[0];
+    if (over) tr[side].f = cd.f[0];   // the automaton reads the f actually used
   }
 
   // the whole body integrated once
@@ -362,12 +394,47 @@ static ct_status attempt(ct_walk* w, double h, int active[2], ct_transition tr[2
   return CT_OK;
 }
 
+// the lowest of the four sites of a leg in state d (after forward kinematics)
+static double lowest_site_z(const ct_walk* w, const mjData* d, int side) {
+  double z = d->site_xpos[3 * w->map.site[side][0] + 2];
+  for (int k = 1; k < 4; k++) z = fmin(z, d->site_xpos[3 * w->map.site[side][k] + 2]);
+  return z;
+}
+
+// one entry of the step trace: the accepted trainee and the coach at w->t
+static void trace_record(ct_walk* w) {
+  ct_walk_trace* tr = w->trace;
+  int i;
+  if (!tr) return;
+  if (tr->n >= tr->cap) {
+    tr->truncated = 1;
+    return;
+  }
+  i = tr->n++;
+  tr->t[i] = w->t;
+  for (int side = 0; side < 2; side++) {
+    tr->z[4 * i + side] = lowest_site_z(w, w->trainee_d, side);
+    tr->z[4 * i + 2 + side] = lowest_site_z(w, w->coach_d, side);
+  }
+}
+
+void ct_walk_attach_trace(ct_walk* w, ct_walk_trace* trace) {
+  w->trace = trace;
+  if (!trace) return;
+  trace->n = 0;
+  trace->truncated = 0;
+  trace_record(w);
+}
+
 // accept the candidate: swap states, advance the automata
 static void accept(ct_walk* w, double h, const int active[2], const ct_transition tr[2],
                    const int nlim[2]) {
   mjData* tmp = w->trainee_d;
   w->trainee_d = w->cand_d;
   w->cand_d = tmp;
+  tmp = w->coach_d;
+  w->coach_d = w->coach_next_d;   // the coach at the accepted time
+  w->coach_next_d = tmp;
   mju_copy(w->q_coach, w->q_next, w->m->nq);
   w->t += h;
   w->diag.steps++;
@@ -384,11 +451,13 @@ static void accept(ct_walk* w, double h, const int active[2], const ct_transitio
     } else if (leg->state == CT_LEG_DIRECT && leg->f >= 1.0) {
       leg->state = CT_LEG_INVERSE;  // heel strike: strict switch
       w->diag.transitions[side][0]++;
-    } else if (leg->state == CT_LEG_INVERSE && leg->f <= 0.0) {
+    } else if (leg->state == CT_LEG_INVERSE &&
+               (w->def.leave_inverse == CT_LEAVE_F_BELOW_ONE ? leg->f < 1.0 : leg->f <= 0.0)) {
       leg->state = CT_LEG_DIRECT;   // toe-off completed through the zone
       w->diag.transitions[side][1]++;
     }
   }
+  trace_record(w);
 }
 
 // the baseline: the coach pose at w->t corrected by the loop, per leg
@@ -448,7 +517,11 @@ ct_status ct_walk_advance(ct_walk* w, double t_frame) {
     w->diag.kin_evals++;
     w->t = t_frame;
     w->diag.steps++;
-    if (w->def.mode == CT_WALK_LOOP) return loop_frame(w);
+    if (w->def.mode == CT_WALK_LOOP) {
+      s = loop_frame(w);
+      trace_record(w);
+      return s;
+    }
     mju_copy(w->trainee_d->qpos, w->q_coach, m->nq);
     ct_kin_forward(m, w->trainee_d);
     w->diag.kin_evals++;
@@ -457,6 +530,7 @@ ct_status ct_walk_advance(ct_walk* w, double t_frame) {
       w->leg[side].f = 0;
       w->leg[side].state = CT_LEG_DIRECT;
     }
+    trace_record(w);
     return CT_OK;
   }
 

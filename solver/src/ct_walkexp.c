@@ -20,9 +20,11 @@
 #define CT_PI 3.14159265358979323846
 
 static const char* const source_names[] = {"boulic", "gaitdata", "bvh", "blend", NULL};
-static const char* const strict_names[] = {"limit", "coach", NULL};
+static const char* const strict_names[] = {"limit", "coach", NULL};  // ct_strict_switch
 static const char* const svd_names[] = {"jacobi", "lapack", NULL};  // ctu_svd_kind order
 static const char* const points_names[] = {"paper", "corners", NULL};   // ct_walk_points order
+static const char* const goal_time_names[] = {"step_end", "step_start", NULL};  // ct_goal_time
+static const char* const leave_names[] = {"f_zero", "f_below_one", NULL};  // ct_leave_inverse
 
 ct_walkexp_def ct_default_walkexp_def(void) {
   ct_walkexp_def d;
@@ -196,11 +198,20 @@ int ct_walkexp_read(ct_cfg* c, ct_cfg_obj* root, ct_walkexp_def* def) {
   ct_cfg_number(c, &corr, "thickness", &def->walk.thickness, 0, 0.5);
   ct_cfg_number(c, &corr, "floor", &def->walk.floor_z, -1, 1);
   ct_cfg_number(c, &corr, "tol", &def->walk.tol, 0, 0.01);
-  ct_cfg_choice(c, &corr, "strict_switch", strict_names, &def->walk.coach_hold);
   {
-    int pts = (int)def->walk.points;
+    int st = (int)def->walk.strict;
+    ct_cfg_choice(c, &corr, "strict_switch", strict_names, &st);
+    def->walk.strict = (ct_strict_switch)st;
+  }
+  {
+    int pts = (int)def->walk.points, gt = (int)def->walk.goal_time;
+    int li = (int)def->walk.leave_inverse;
     ct_cfg_choice(c, &corr, "points", points_names, &pts);
     def->walk.points = (ct_walk_points)pts;
+    ct_cfg_choice(c, &corr, "goal_time", goal_time_names, &gt);
+    def->walk.goal_time = (ct_goal_time)gt;
+    ct_cfg_choice(c, &corr, "leave_inverse", leave_names, &li);
+    def->walk.leave_inverse = (ct_leave_inverse)li;
   }
   ct_cfg_bool(c, &corr, "joint_limits", &def->walk.joint_limits);
   {
@@ -232,8 +243,13 @@ int ct_walkexp_read(ct_cfg* c, ct_cfg_obj* root, ct_walkexp_def* def) {
   ct_cfg_number(c, &metrics, "contact_height", &def->metrics.contact_height, 0, 0.1);
   ct_cfg_number(c, &metrics, "skate_height", &def->metrics.skate_height, 0, 0.5);
   ct_cfg_number(c, &metrics, "skate_speed", &def->metrics.skate_speed, 0, 10);
-  ct_cfg_number(c, &metrics, "window", &def->metrics.window, 0, 1);
+  ct_cfg_number(c, &metrics, "window", &def->metrics.window, 1e-3, 1);
+  ct_cfg_number(c, &metrics, "band_top", &def->metrics.band_top, 0, 0.5);
+  ct_cfg_number(c, &metrics, "band_bottom", &def->metrics.band_bottom, 0, 0.5);
   ct_cfg_finish(c, &metrics);
+  if (!c->failed && !(def->metrics.band_bottom < def->metrics.band_top))
+    ct_cfg_error(c, "$.metrics.band_bottom", "%g m is not below band_top = %g m",
+                 def->metrics.band_bottom, def->metrics.band_top);
   def->metrics.margin = def->walker.margin;
   ct_cfg_object(c, root, "output", &output);
   ct_cfg_bool(c, &output, "trajectory", &def->trajectory);
@@ -286,8 +302,10 @@ cJSON* ct_walkexp_config_json(const ct_walkexp_def* d) {
   cJSON_AddNumberToObject(corr, "thickness", d->walk.thickness);
   cJSON_AddNumberToObject(corr, "floor", d->walk.floor_z);
   cJSON_AddNumberToObject(corr, "tol", d->walk.tol);
-  cJSON_AddStringToObject(corr, "strict_switch", strict_names[d->walk.coach_hold ? 1 : 0]);
+  cJSON_AddStringToObject(corr, "strict_switch", strict_names[d->walk.strict]);
   cJSON_AddStringToObject(corr, "points", points_names[d->walk.points]);
+  cJSON_AddStringToObject(corr, "goal_time", goal_time_names[d->walk.goal_time]);
+  cJSON_AddStringToObject(corr, "leave_inverse", leave_names[d->walk.leave_inverse]);
   cJSON_AddBoolToObject(corr, "joint_limits", d->walk.joint_limits);
   cJSON_AddNumberToObject(corr, "limit_zone_deg", d->walk.limit_zone * 180 / CT_PI);
   cJSON_AddNumberToObject(corr, "gap_rate", d->walk.secondary.gap_rate);
@@ -307,6 +325,8 @@ cJSON* ct_walkexp_config_json(const ct_walkexp_def* d) {
   cJSON_AddNumberToObject(metrics, "skate_height", d->metrics.skate_height);
   cJSON_AddNumberToObject(metrics, "skate_speed", d->metrics.skate_speed);
   cJSON_AddNumberToObject(metrics, "window", d->metrics.window);
+  cJSON_AddNumberToObject(metrics, "band_top", d->metrics.band_top);
+  cJSON_AddNumberToObject(metrics, "band_bottom", d->metrics.band_bottom);
   output = cJSON_AddObjectToObject(cfg, "output");
   cJSON_AddBoolToObject(output, "trajectory", d->trajectory);
   return cfg;
@@ -376,8 +396,8 @@ static void traj_row(FILE* fp, const ct_walk* w, const ct_walk_frame* fr) {
   fprintf(fp, "\n");
 }
 
-static cJSON* metrics_json(const ct_walk_metrics* mt, const ct_walk_diag* dg, double us_per_frame,
-                           double us_kin) {
+static cJSON* metrics_json(const ct_walk_metrics* mt, const ct_walk_artifacts* ar,
+                           const ct_walk_diag* dg, double us_per_frame, double us_kin) {
   cJSON* o = cJSON_CreateObject();
   double nf = mt->frames > 0 ? mt->frames : 1;
 #define ADD(name, value) cJSON_AddNumberToObject(o, name, value)
@@ -399,6 +419,12 @@ static cJSON* metrics_json(const ct_walk_metrics* mt, const ct_walk_diag* dg, do
   ADD("touchdown_lag_mm", mt->touchdown_lag_mm);
   ADD("liftoff_events", mt->liftoff_events);
   ADD("touchdown_events", mt->touchdown_events);
+  ADD("liftoff_delay_crossing_ms", ar->liftoff_delay_crossing_ms);
+  ADD("liftoff_snap_ratio", ar->liftoff_snap_ratio);
+  ADD("touchdown_slowdown_ratio", ar->touchdown_slowdown_ratio);
+  ADD("liftoff_crossing_events", ar->liftoff_events);
+  ADD("snap_events", ar->snap_events);
+  ADD("slowdown_events", ar->slowdown_events);
   ADD("joint_rms_deg", mt->joint_rms_deg);
   ADD("joint_max_deg", mt->joint_max_deg);
   ADD("joint_rms_direct_deg", mt->joint_rms_direct_deg);
@@ -425,9 +451,12 @@ static int mujoco_warnings(const mjData* d) {
   return n;
 }
 
-static cJSON* diag_json(const ct_walk_diag* dg, double pelvis_z, double cycle, int mj_warnings) {
+static cJSON* diag_json(const ct_walk_diag* dg, const ct_walk_trace* trace, double pelvis_z,
+                        double cycle, int mj_warnings) {
   cJSON* o = cJSON_CreateObject();
   cJSON_AddNumberToObject(o, "mujoco_warnings", mj_warnings);
+  cJSON_AddNumberToObject(o, "trace_states", trace->n);
+  cJSON_AddBoolToObject(o, "trace_truncated", trace->truncated);
   cJSON* tr = cJSON_CreateArray();
   cJSON_AddNumberToObject(o, "steps", (double)dg->steps);
   cJSON_AddNumberToObject(o, "shortenings", (double)dg->shortenings);
@@ -475,6 +504,8 @@ ct_status ct_walkexp_run(const ct_walkexp_def* def, const char* outdir, int quie
   ct_walk w;
   ct_walk_frame* frames = NULL;
   ct_walk_metrics mt;
+  ct_walk_artifacts ar;
+  ct_walk_trace trace;
   ct_pose_fn pose, pose_nominal = NULL;
   const void *src, *src_nominal;
   double pelvis_z = 0, cycle = 0, t0, elapsed, us_kin;
@@ -483,6 +514,7 @@ ct_status ct_walkexp_run(const ct_walkexp_def* def, const char* outdir, int quie
   char traj_tmp[4096] = "", traj_path[4096] = "";
 
   memset(&w, 0, sizeof(w));
+  memset(&trace, 0, sizeof(trace));
   *metrics_out = *diag_out = NULL;
   if (nframes < 2) {
     snprintf(err, (size_t)err_sz, "duration x fps gives %d frames (need at least 2)", nframes);
@@ -620,7 +652,12 @@ ct_status ct_walkexp_run(const ct_walkexp_def* def, const char* outdir, int quie
 
   // every buffer of the frame loop is allocated here, once
   frames = (ct_walk_frame*)calloc((size_t)nframes, sizeof(*frames));
-  if (!frames) {
+  // the step trace of the artifact measures: at most one accepted step per dt_min, plus the
+  // last step cut before each frame, plus the start (ct_walk.h)
+  trace.cap = (int)ceil(def->duration / def->walk.dt_min) + 2 * nframes + 1;
+  trace.t = (double*)malloc((size_t)trace.cap * sizeof(double));
+  trace.z = (double*)malloc((size_t)trace.cap * 4 * sizeof(double));
+  if (!frames || !trace.t || !trace.z) {
     s = CT_ERR_NOMEM;
     goto end;
   }
@@ -649,6 +686,7 @@ ct_status ct_walkexp_run(const ct_walkexp_def* def, const char* outdir, int quie
 
   // the frames: k / fps exactly, validated by MuJoCo
   us_kin = time_kinematics(m, w.cand_d);
+  ct_walk_attach_trace(&w, &trace);
   t0 = now_s();
   for (int k = 0; k < nframes; k++) {
     ct_walk_frame* fr = &frames[k];
@@ -677,8 +715,9 @@ ct_status ct_walkexp_run(const ct_walkexp_def* def, const char* outdir, int quie
   if (!quiet && isatty(2)) fprintf(stderr, "\n");
 
   ct_walk_metrics_compute(&def->metrics, frames, nframes, 1.0 / def->fps, &mt);
-  *metrics_out = metrics_json(&mt, &w.diag, 1e6 * elapsed / nframes, us_kin);
-  *diag_out = diag_json(&w.diag, pelvis_z, cycle,
+  ct_walk_artifacts_compute(&def->metrics, trace.t, trace.z, trace.n, &ar);
+  *metrics_out = metrics_json(&mt, &ar, &w.diag, 1e6 * elapsed / nframes, us_kin);
+  *diag_out = diag_json(&w.diag, &trace, pelvis_z, cycle,
                         mujoco_warnings(w.coach_d) + mujoco_warnings(w.trainee_d) +
                             mujoco_warnings(w.cand_d));
 
@@ -701,6 +740,8 @@ end:
     *metrics_out = *diag_out = NULL;
   }
   free(frames);
+  free(trace.t);
+  free(trace.z);
   free(table);
   free(blend);
   if (bvh) ct_bvh_free(bvh);

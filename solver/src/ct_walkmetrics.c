@@ -12,6 +12,8 @@ ct_metrics_def ct_default_metrics_def(void) {
   d.skate_height = 0.05;
   d.skate_speed = 0.5;
   d.window = 0.05;
+  d.band_top = 0.03;
+  d.band_bottom = 0.001;
   d.margin = 0.05;
   return d;
 }
@@ -301,4 +303,187 @@ void ct_walk_metrics_compute(const ct_metrics_def* def, const ct_walk_frame* fr,
     out->direct_fraction = (double)direct / (2.0 * n);
     out->joint_limit_violations = limits;
   }
+}
+
+// ---------------------------------------------------------------- artifact measures on a trace
+
+#define EV_MIN_STANCE_S 0.05   // shortest stance period kept
+#define EV_MIN_SWING_S 0.1     // shorter interruptions of a stance are merged
+#define EV_MATCH_S 0.25        // a trainee event is matched to the coach's within this span
+
+// one body-side series of a trace
+typedef struct series_ {
+  const double* t;
+  const double* z;   // z[4 i + col]
+  int col, n;
+} series;
+
+static double sz(const series* s, int i) { return s->z[4 * i + s->col]; }
+
+// the height at time x, linear between two states (held beyond the ends)
+static double interp(const series* s, double x) {
+  int lo = 0, hi = s->n - 1;
+  if (x <= s->t[0]) return sz(s, 0);
+  if (x >= s->t[hi]) return sz(s, hi);
+  while (hi - lo > 1) {
+    int mid = (lo + hi) / 2;
+    if (s->t[mid] <= x) lo = mid; else hi = mid;
+  }
+  {
+    double a = (x - s->t[lo]) / (s->t[hi] - s->t[lo]);
+    return sz(s, lo) + a * (sz(s, hi) - sz(s, lo));
+  }
+}
+
+// time at which the segment (i-1, i) crosses the level h
+static double cross_time(const series* s, int i, double h) {
+  double z0 = sz(s, i - 1), z1 = sz(s, i);
+  double a = z1 != z0 ? (h - z0) / (z1 - z0) : 0.5;
+  if (a < 0) a = 0;
+  if (a > 1) a = 1;
+  return s->t[i - 1] + a * (s->t[i] - s->t[i - 1]);
+}
+
+// stance periods: touchdown and lift-off times (crossings of h; -1 for a period that starts
+// at the first state or runs to the last), short interruptions merged, short periods dropped
+static int trace_stances(const series* s, double h, double* td, double* lo, int* td_i,
+                         double* rise) {
+  int np = 0, i = 0;
+  double start[MAX_EVENTS], end[MAX_EVENTS];
+  int starti[MAX_EVENTS];
+  while (i < s->n && np < MAX_EVENTS) {
+    double a, e;
+    int ai;
+    while (i < s->n && sz(s, i) > h) i++;
+    if (i >= s->n) break;
+    ai = i;
+    a = i > 0 ? cross_time(s, i, h) : -1;
+    while (i < s->n && sz(s, i) <= h) i++;
+    e = i < s->n ? cross_time(s, i, h) : -1;
+    if (np > 0 && end[np - 1] >= 0 && a >= 0 && a - end[np - 1] < EV_MIN_SWING_S) {
+      end[np - 1] = e;
+    } else {
+      start[np] = a;
+      starti[np] = ai;
+      end[np] = e;
+      np++;
+    }
+  }
+  {
+    int j = 0;
+    for (int k = 0; k < np; k++) {
+      double a = start[k] >= 0 ? start[k] : s->t[0];
+      double e = end[k] >= 0 ? end[k] : s->t[s->n - 1];
+      if (e - a < EV_MIN_STANCE_S) continue;
+      td[j] = start[k];
+      lo[j] = end[k];
+      td_i[j] = starti[k];
+      // start of rise: the last lowest state of the period before its lift-off
+      {
+        int i0 = starti[k], kmin = i0;
+        for (int i = i0; i < s->n && (end[k] < 0 || s->t[i] <= end[k]); i++)
+          if (sz(s, i) <= sz(s, kmin)) kmin = i;
+        rise[j] = s->t[kmin];
+      }
+      j++;
+    }
+    return j;
+  }
+}
+
+// the coach event nearest to x within EV_MATCH_S (-1 if none)
+static int match(const double* ev, int nev, double x) {
+  int best = -1;
+  for (int k = 0; k < nev; k++)
+    if (ev[k] >= 0 && fabs(ev[k] - x) <= EV_MATCH_S &&
+        (best < 0 || fabs(ev[k] - x) < fabs(ev[best] - x)))
+      best = k;
+  return best;
+}
+
+// velocity jump across x: mean velocity over [x, x + w] minus that over [x - w, x]
+static double vel_jump(const series* s, double x, double w) {
+  double z0 = interp(s, x - w), z1 = interp(s, x), z2 = interp(s, x + w);
+  return (z2 - z1) / w - (z1 - z0) / w;
+}
+
+// the largest upward velocity jump at an instant of [a, b] (sampled every w / 20)
+static double peak_jump(const series* s, double a, double b, double w) {
+  double best = -INFINITY, step = w / 20;
+  for (double x = a; x <= b + 1e-12; x += step) best = fmax(best, vel_jump(s, x, w));
+  return best;
+}
+
+// descent time through the band [bot, top] ending at the touchdown whose first state at or
+// below h is index i: from the last downward crossing of top to the first crossing of bot;
+// -1 if the trace does not hold the whole band
+static double descent_time(const series* s, int i, double top, double bot, double h) {
+  int k = i, j;
+  double t_bot, t_top;
+  // first crossing of bot from above, at or after the touchdown's first state in contact and
+  // before the point leaves the contact again
+  while (k < s->n && sz(s, k) > bot) {
+    if (sz(s, k) > h) return -1;
+    k++;
+  }
+  if (k >= s->n || k < 1) return -1;
+  t_bot = cross_time(s, k, bot);
+  // the last state above top before it
+  j = k - 1;
+  while (j >= 0 && sz(s, j) <= top) j--;
+  if (j < 0) return -1;
+  t_top = cross_time(s, j + 1, top);
+  return t_bot - t_top;
+}
+
+void ct_walk_artifacts_compute(const ct_metrics_def* def, const double* t, const double* z,
+                               int n, ct_walk_artifacts* out) {
+  double delay = 0, snap = 0, slow = 0;
+  memset(out, 0, sizeof(*out));
+  if (n < 3) return;
+  for (int side = 0; side < 2; side++) {
+    series s[2];
+    double td[2][MAX_EVENTS], lo[2][MAX_EVENTS], rise[2][MAX_EVENTS];
+    int tdi[2][MAX_EVENTS], np[2];
+    for (int b = 0; b < 2; b++) {
+      s[b].t = t;
+      s[b].z = z;
+      s[b].n = n;
+      s[b].col = 2 * b + side;
+      np[b] = trace_stances(&s[b], def->contact_height, td[b], lo[b], tdi[b], rise[b]);
+    }
+    for (int k = 0; k < np[0]; k++) {
+      // lift-off: delay from the coach's crossing, and the velocity jumps
+      int c = lo[0][k] >= 0 ? match(lo[1], np[1], lo[0][k]) : -1;
+      if (c >= 0) {
+        // the coach's lift-off spans its rise from its lowest state to its crossing; the
+        // trainee's the same span before its own crossing (a trainee may leave the floor as
+        // early as the coach starts to rise); each to its crossing + window
+        double span = lo[1][c] - rise[1][c];
+        double dvc = peak_jump(&s[1], rise[1][c], lo[1][c] + def->window, def->window);
+        double dvt = peak_jump(&s[0], lo[0][k] - span, lo[0][k] + def->window, def->window);
+        delay += lo[0][k] - lo[1][c];
+        out->liftoff_events++;
+        if (dvc > 1e-3) {
+          snap += dvt / dvc;
+          out->snap_events++;
+        }
+      }
+      // touchdown: the descent through the band
+      c = td[0][k] >= 0 ? match(td[1], np[1], td[0][k]) : -1;
+      if (c >= 0) {
+        double tt = descent_time(&s[0], tdi[0][k], def->band_top, def->band_bottom,
+                                 def->contact_height);
+        double tc = descent_time(&s[1], tdi[1][c], def->band_top, def->band_bottom,
+                                 def->contact_height);
+        if (tt > 0 && tc > 0) {
+          slow += tc / tt;
+          out->slowdown_events++;
+        }
+      }
+    }
+  }
+  out->liftoff_delay_crossing_ms = out->liftoff_events ? 1e3 * delay / out->liftoff_events : 0;
+  out->liftoff_snap_ratio = out->snap_events ? snap / out->snap_events : 0;
+  out->touchdown_slowdown_ratio = out->slowdown_events ? slow / out->slowdown_events : 0;
 }

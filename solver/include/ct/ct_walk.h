@@ -38,10 +38,22 @@ typedef enum ct_walk_mode_ {
   CT_WALK_LOOP = 1,          // the Fig. 1a baseline: each frame's coach pose corrected by iterations
   CT_WALK_NONE = 2,          // zero-thickness zone: strict switch (magnetic shoes)
   CT_WALK_SYMMETRIC = 3,     // the zone at heel strike and at toe-off (mattress)
-  CT_WALK_DISSYMMETRIC = 4   // the paper's automaton
+  CT_WALK_DISSYMMETRIC = 4,  // the paper's automaton
+  CT_WALK_SEPARATING = 5     // beyond the paper: the strict switch that holds the point while
+                             // its free motion goes into the floor (see below)
 } ct_walk_mode;
 
-// Name of a mode ("coach", "loop", "none", "symmetric", "dissymmetric"); NULL-terminated list.
+// Name of a mode ("coach", "loop", "none", "symmetric", "dissymmetric", "separating");
+// NULL-terminated list.
+//
+// Mode separating (a project variant, not in the paper): a zero-thickness zone whose f is
+// decided by the motion, not the position: f = 1 (goal the floor) when the secondary task's
+// own motion of the driving point over the step would end on or below the floor
+// (xt + J dz < TI + tol, J the point's full-body Jacobian row, dz the secondary task), else
+// f = 0. Held while the free motion goes into the floor, let go as soon as it leaves it (the
+// complementarity of a unilateral contact): at heel strike the point lands on the floor in
+// the step that would cross it, at toe-off it rises as soon as the coach's rise outruns the
+// gap closing, without a shortened step.
 extern const char* const ct_walk_mode_names[];
 
 enum { CT_LEG_DIRECT = 0, CT_LEG_INVERSE = 1 };
@@ -55,6 +67,49 @@ typedef enum ct_walk_points_ {
 
 #define CT_WALK_MAX_POINTS 20
 
+// What the strict switch (a zero-thickness zone: mode none, and the DIRECT state of the
+// dissymmetric automaton) does with a trainee on the floor (docs/transition.md, "Readings").
+typedef enum ct_strict_switch_ {
+  CT_STRICT_LIMIT = 0,      // the limit of the transition function as the zone thins: a
+                            // trainee above TI + tol is released (ct_ineq_def.coach_hold = 0)
+  CT_STRICT_COACH = 1       // held (f = 1, goal TI) while the COACH is on or below TI: the
+                            // classic switch of the earlier walking studies (coach_hold = 1)
+} ct_strict_switch;
+
+// Which COACH sets the trainee's goal in a step from t to t + h, a reading the paper leaves
+// open (docs/transition.md, "Readings of the paper"). The goal is TI + Tg (TD - TI) with Tg
+// from the coach's value xc; the trainee's value xt is always that of the previous corrected
+// configuration (time t), and dz always holds the coach's increment from t to t + h.
+typedef enum ct_goal_time_ {
+  CT_GOAL_STEP_END = 0,    // xc of the coach at t + h: the goal "integrate[s] the current COACH
+                           // configuration" (section 2); the coach's motion over the step is
+                           // in both dx and dz
+  CT_GOAL_STEP_START = 1   // xc of the coach at t: "the constraints are applied to the previous
+                           // corrected configuration" (section 2), the nominal task is "the
+                           // TRAINEE deviation" (section 5, step 2) and the coach's motion over
+                           // the step reaches the trainee only through dz (step 3)
+} ct_goal_time;
+
+// What ends a leg's INVERSE state in the dissymmetric automaton (mode dissymmetric), a reading
+// of the missing Fig. 5: "evaluates the next Kinematic method with respect to the current one
+// and to the current transition function value" (section 5).
+typedef enum ct_leave_inverse_ {
+  CT_LEAVE_F_ZERO = 0,     // this step's f is 0: the trainee has left the zone (above TD)
+  CT_LEAVE_F_BELOW_ONE = 1 // this step's f is below 1: the strict constraint no longer holds
+                           // the leg (it has started to leave the floor)
+} ct_leave_inverse;
+
+// The trace of every accepted internal step (caller-owned, optional): the artifact measures
+// are taken on it rather than on the output frames alone (docs/metrics.md).
+typedef struct ct_walk_trace_ {
+  int cap;          // capacity in entries
+  int n;            // entries recorded
+  int truncated;    // 1 if an accepted step found the trace full (later steps not recorded)
+  double* t;        // (cap) time of the accepted state, s
+  double* z;        // (4 cap) lowest of the four points per entry: [body * 2 + side], m
+                    // (body CT_BODY_TRAINEE = 0, CT_BODY_COACH = 1; side 0 right, 1 left)
+} ct_walk_trace;
+
 // ---------------------------------------------------------------- definition
 typedef struct ct_walk_def_ {
   ct_walk_mode mode;            // default CT_WALK_DISSYMMETRIC
@@ -62,8 +117,11 @@ typedef struct ct_walk_def_ {
   double floor_z;               // TI: floor height, m; default 0
   double tol;                   // constraint tolerance, m; default 1e-4
   ct_walk_points points;        // candidate points per foot; default CT_POINTS_PAPER
-  int coach_hold;               // strict switch (zero-thickness zone) held while the coach is
-                                // below the floor (ct_ineq_def.coach_hold); default 0
+  ct_strict_switch strict;      // what a zero-thickness zone (the strict switch) means;
+                                // default CT_STRICT_COACH
+  ct_goal_time goal_time;       // which coach sets the goal; default CT_GOAL_STEP_START
+  ct_leave_inverse leave_inverse;  // the automaton's test for leaving INVERSE; default
+                                // CT_LEAVE_F_ZERO
   double dt_max;                // largest internal step, s; default 0.01
   double dt_min;                // smallest internal step, s; default 1e-4
   double shorten;               // factor applied to a rejected step, (0,1); default 0.5
@@ -124,22 +182,30 @@ typedef struct ct_walk_ {
   const mjModel* m;
   ct_walker_map map;
   const ct_coach* coach;
-  mjData* coach_d;            // coach at the current time
+  mjData* coach_d;            // coach at the current (accepted) time
+  mjData* coach_next_d;       // coach at the end of the step being attempted
   mjData* trainee_d;          // accepted trainee state
   mjData* cand_d;             // candidate state of a step
   mjtNum *q_coach, *q_next, *gap, *inc, *dz, *qvel;   // (nq or nv)
+  mjtNum *jrow, *jscratch;    // (nv, 3 nv) the driving point's Jacobian row (mode separating)
   ct_correct_ws cws;
   ct_loop_ws lws;
   double t;                   // time of the accepted state, s
   double dt;                  // next step length, s
   ct_walk_leg leg[2];
   ct_walk_diag diag;
+  ct_walk_trace* trace;       // optional, caller-owned (ct_walk_attach_trace); NULL: none
 } ct_walk;
 
 // Build the run state for model m (with the walker's names) driven by coach, and place the
 // trainee on the coach at t = 0 (corrected in the loop mode). err names what is wrong.
 ct_status ct_walk_init(ct_walk* w, const ct_walk_def* def, const mjModel* m,
                        const ct_coach* coach, char* err, int err_sz);
+
+// Record every accepted state from now on into trace (caller-owned, trace->n reset to 0; the
+// current state is its first entry). A full trace sets trace->truncated and records no more.
+// An upper bound of the entries a run needs: ceil(duration / dt_min) + 2 frames + 1.
+void ct_walk_attach_trace(ct_walk* w, ct_walk_trace* trace);
 
 // Free the run state.
 void ct_walk_free(ct_walk* w);

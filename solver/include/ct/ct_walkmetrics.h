@@ -34,7 +34,11 @@ typedef struct ct_metrics_def_ {
   double contact_height;   // m, a point is in contact below this height; default 0.005
   double skate_height;     // m, foot-skating ratio contact height (GMD); default 0.05
   double skate_speed;      // m/s, foot-skating speed threshold (GMD); default 0.5
-  double window;           // s, half-width of the lift-off acceleration window; default 0.05
+  double window;           // s, half-width of the lift-off acceleration window, and the
+                           // averaging span of the snap's velocities; default 0.05
+  double band_top;         // m, top of the touchdown band (slowdown ratio); default 0.03
+  double band_bottom;      // m, bottom of the touchdown band, > 0 so that a point held
+                           // within the constraint's tolerance counts as down; default 0.001
   double margin;           // m, the walker's contact margin (caps Float); default 0.05
 } ct_metrics_def;
 
@@ -70,6 +74,39 @@ typedef struct ct_walk_metrics_ {
   int joint_limit_violations;            // (frame, joint) pairs out of range
   int frames;
 } ct_walk_metrics;
+
+// The artifact measures, taken on a trace of states at arbitrary increasing times (the
+// accepted internal steps of a run, ct_walk_trace) with the height of each foot's lowest point
+// linear between two states (docs/metrics.md, "Artifact measures"). Events:
+//   stance: the point at or below contact_height, interrupted less than 0.1 s (merged), at
+//   least 0.05 s long; its lift-off and touchdown are the interpolated crossings of
+//   contact_height; a trainee event is matched to the coach's nearest within 0.25 s.
+// liftoff_delay_crossing_ms: mean t_liftoff(trainee) - t_liftoff(coach), both crossings of
+//   contact_height: for a coach below the floor, measured from its floor crossing, not its
+//   start of rise.
+// liftoff_snap_ratio: mean J(trainee) / J(coach), J = the largest velocity jump of a body's
+//   lift-off, jump(x) = the mean vertical velocity over [x, x + window] minus that over
+//   [x - window, x] (m/s: a jump over a fixed span, whatever the frame rate), its largest value
+//   for x from the coach's start of rise (its last lowest state in the stance) to its crossing
+//   + window, and for the trainee over the same span before its own crossing, to its crossing
+//   + window; 1 = as abrupt as the coach's own lift-off.
+// touchdown_slowdown_ratio: mean T(coach) / T(trainee), T = the time from the last downward
+//   crossing of band_top before touchdown to the first crossing of band_bottom; 1 = the
+//   coach's descent, below 1 = slowed before contact (mattress).
+typedef struct ct_walk_artifacts_ {
+  double liftoff_delay_crossing_ms;
+  double liftoff_snap_ratio;
+  double touchdown_slowdown_ratio;
+  int liftoff_events;             // matched lift-offs (delay and snap)
+  int snap_events;                // of which with a coach dv > 1e-3 m/s (the snap's mean)
+  int slowdown_events;            // matched touchdowns through the whole band
+} ct_walk_artifacts;
+
+// Compute the artifact measures of a trace of n states: t (n) increasing, z (4 n) as in
+// ct_walk_trace ([i * 4 + body * 2 + side], body 0 trainee, 1 coach). A measure without an
+// event is 0 (its count says so).
+void ct_walk_artifacts_compute(const ct_metrics_def* def, const double* t, const double* z,
+                               int n, ct_walk_artifacts* out);
 
 // Compute the metrics of n frames spaced by dt seconds.
 void ct_walk_metrics_compute(const ct_metrics_def* def, const ct_walk_frame* frames, int n,
