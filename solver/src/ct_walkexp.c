@@ -481,6 +481,21 @@ static cJSON* diag_json(const ct_walk_diag* dg, const ct_walk_trace* trace, doub
   return o;
 }
 
+// make room for cap entries in a step trace (its entries kept)
+static ct_status trace_reserve(ct_walk_trace* tr, int cap) {
+  double* t;
+  double* z;
+  if (cap <= tr->cap) return CT_OK;
+  t = (double*)realloc(tr->t, (size_t)cap * sizeof(double));
+  if (!t) return CT_ERR_NOMEM;
+  tr->t = t;
+  z = (double*)realloc(tr->z, (size_t)cap * 4 * sizeof(double));
+  if (!z) return CT_ERR_NOMEM;
+  tr->z = z;
+  tr->cap = cap;
+  return CT_OK;
+}
+
 // time of one mj_kinematics of the model, us (the cost baseline of the same run)
 static double time_kinematics(const mjModel* m, mjData* d) {
   int reps = 2000;
@@ -506,6 +521,7 @@ ct_status ct_walkexp_run(const ct_walkexp_def* def, const char* outdir, int quie
   ct_walk_metrics mt;
   ct_walk_artifacts ar;
   ct_walk_trace trace;
+  int trace_per_frame;
   ct_pose_fn pose, pose_nominal = NULL;
   const void *src, *src_nominal;
   double pelvis_z = 0, cycle = 0, t0, elapsed, us_kin;
@@ -652,12 +668,10 @@ ct_status ct_walkexp_run(const ct_walkexp_def* def, const char* outdir, int quie
 
   // every buffer of the frame loop is allocated here, once
   frames = (ct_walk_frame*)calloc((size_t)nframes, sizeof(*frames));
-  // the step trace of the artifact measures: at most one accepted step per dt_min, plus the
-  // last step cut before each frame, plus the start (ct_walk.h)
-  trace.cap = (int)ceil(def->duration / def->walk.dt_min) + 2 * nframes + 1;
-  trace.t = (double*)malloc((size_t)trace.cap * sizeof(double));
-  trace.z = (double*)malloc((size_t)trace.cap * 4 * sizeof(double));
-  if (!frames || !trace.t || !trace.z) {
+  // the step trace of the artifact measures: room for four steps a frame, grown between frames
+  // (trace_reserve) when a chattering run needs more
+  trace_per_frame = (int)ceil(1.0 / (def->fps * def->walk.dt_min)) + 2;
+  if (!frames || trace_reserve(&trace, 4 * nframes + trace_per_frame) != CT_OK) {
     s = CT_ERR_NOMEM;
     goto end;
   }
@@ -691,6 +705,12 @@ ct_status ct_walkexp_run(const ct_walkexp_def* def, const char* outdir, int quie
   for (int k = 0; k < nframes; k++) {
     ct_walk_frame* fr = &frames[k];
     double tk = (double)k / def->fps;
+    // an advance accepts at most one step per dt_min plus the one cut to the frame
+    if (k > 0 && trace.cap - trace.n < trace_per_frame &&
+        (s = trace_reserve(&trace, 2 * trace.cap + trace_per_frame)) != CT_OK) {
+      snprintf(err, (size_t)err_sz, "walk: out of memory for the step trace");
+      goto end;
+    }
     if (k > 0 && (s = ct_walk_advance(&w, tk)) != CT_OK) {
       snprintf(err, (size_t)err_sz, "walk: frame %d (t = %.3f s): %s", k, tk, ct_strerror(s));
       goto end;

@@ -204,7 +204,8 @@ ct_status ct_walk_init(ct_walk* w, const ct_walk_def* def, const mjModel* m,
 
 // Record every accepted state from now on into trace (caller-owned, trace->n reset to 0; the
 // current state is its first entry). A full trace sets trace->truncated and records no more.
-// An upper bound of the entries a run needs: ceil(duration / dt_min) + 2 frames + 1.
+// One ct_walk_advance records at most ceil((t_frame - t) / dt_min) + 1 entries: a caller may grow
+// the trace between two advances (ct_walkexp does).
 void ct_walk_attach_trace(ct_walk* w, ct_walk_trace* trace);
 
 // Free the run state.
