@@ -316,9 +316,13 @@ typedef struct series_ {
   const double* t;
   const double* z;   // z[4 i + col]
   int col, n;
+  int clip;          // 1: heights below the floor (z = 0) read as 0
 } series;
 
-static double sz(const series* s, int i) { return s->z[4 * i + s->col]; }
+static double sz(const series* s, int i) {
+  double z = s->z[4 * i + s->col];
+  return s->clip && z < 0 ? 0 : z;
+}
 
 // the height at time x, linear between two states (held beyond the ends)
 static double interp(const series* s, double x) {
@@ -442,16 +446,27 @@ void ct_walk_artifacts_compute(const ct_metrics_def* def, const double* t, const
   memset(out, 0, sizeof(*out));
   if (n < 3) return;
   for (int side = 0; side < 2; side++) {
-    series s[2];
-    double td[2][MAX_EVENTS], lo[2][MAX_EVENTS], rise[2][MAX_EVENTS];
-    int tdi[2][MAX_EVENTS], np[2];
-    for (int b = 0; b < 2; b++) {
+    // s[0], s[1]: trainee and coach; s[2], s[3]: the same clipped at the floor. The times
+    // (delay, descent) are taken on the clipped pair: the coach clipped is the motion of a
+    // follower that only respects the floor, sampled at the same states as the trainee, so the
+    // interpolation between a state on the floor and the next one above it does not count as
+    // a delay or a slowdown at coarse steps. The snap compares the unclipped pair. A clipped
+    // series has the stances of its own (z <= h for h >= 0); should the merging of short lifts
+    // make them differ, the unclipped pair is used.
+    series s[4];
+    int ct, cc;
+    double td[4][MAX_EVENTS], lo[4][MAX_EVENTS], rise[4][MAX_EVENTS];
+    int tdi[4][MAX_EVENTS], np[4];
+    for (int b = 0; b < 4; b++) {
       s[b].t = t;
       s[b].z = z;
       s[b].n = n;
-      s[b].col = 2 * b + side;
+      s[b].col = 2 * (b % 2) + side;
+      s[b].clip = b >= 2;
       np[b] = trace_stances(&s[b], def->contact_height, td[b], lo[b], tdi[b], rise[b]);
     }
+    ct = np[2] == np[0] && np[3] == np[1] ? 2 : 0;
+    cc = ct + 1;
     for (int k = 0; k < np[0]; k++) {
       // lift-off: delay from the coach's crossing, and the velocity jumps
       int c = lo[0][k] >= 0 ? match(lo[1], np[1], lo[0][k]) : -1;
@@ -462,7 +477,7 @@ void ct_walk_artifacts_compute(const ct_metrics_def* def, const double* t, const
         double span = lo[1][c] - rise[1][c];
         double dvc = peak_jump(&s[1], rise[1][c], lo[1][c] + def->window, def->window);
         double dvt = peak_jump(&s[0], lo[0][k] - span, lo[0][k] + def->window, def->window);
-        delay += lo[0][k] - lo[1][c];
+        delay += lo[ct][k] - lo[cc][c];
         out->liftoff_events++;
         if (dvc > 1e-3) {
           snap += dvt / dvc;
@@ -472,9 +487,9 @@ void ct_walk_artifacts_compute(const ct_metrics_def* def, const double* t, const
       // touchdown: the descent through the band
       c = td[0][k] >= 0 ? match(td[1], np[1], td[0][k]) : -1;
       if (c >= 0) {
-        double tt = descent_time(&s[0], tdi[0][k], def->band_top, def->band_bottom,
+        double tt = descent_time(&s[ct], tdi[ct][k], def->band_top, def->band_bottom,
                                  def->contact_height);
-        double tc = descent_time(&s[1], tdi[1][c], def->band_top, def->band_bottom,
+        double tc = descent_time(&s[cc], tdi[cc][c], def->band_top, def->band_bottom,
                                  def->contact_height);
         if (tt > 0 && tc > 0) {
           slow += tc / tt;

@@ -81,9 +81,13 @@ typedef struct ct_walk_metrics_ {
 //   stance: the point at or below contact_height, interrupted less than 0.1 s (merged), at
 //   least 0.05 s long; its lift-off and touchdown are the interpolated crossings of
 //   contact_height; a trainee event is matched to the coach's nearest within 0.25 s.
-// liftoff_delay_crossing_ms: mean t_liftoff(trainee) - t_liftoff(coach), both crossings of
-//   contact_height: for a coach below the floor, measured from its floor crossing, not its
-//   start of rise.
+// The times (delay, descent) are taken on both bodies clipped at the floor (z < 0 read as 0):
+// the coach clipped is the motion of a follower that only respects the floor, sampled at the
+// same states, so that a floor-respecting trainee sampled coarsely is not credited with a
+// delay or a slowdown by the interpolation between its state on the floor and the next one.
+// liftoff_delay_crossing_ms: mean t_liftoff(trainee) - t_liftoff(coach), both
+//   crossings of contact_height: for a coach below the floor, measured from its floor
+//   crossing, not its start of rise.
 // liftoff_snap_ratio: mean J(trainee) / J(coach), J = the largest velocity jump of a body's
 //   lift-off, jump(x) = the mean vertical velocity over [x, x + window] minus that over
 //   [x - window, x] (m/s: a jump over a fixed span, whatever the frame rate), its largest value
