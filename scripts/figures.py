@@ -16,6 +16,7 @@ import os
 import shutil
 import subprocess
 import sys
+import textwrap
 
 import numpy as np
 import matplotlib
@@ -23,16 +24,47 @@ import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 from matplotlib.colors import LogNorm  # noqa: E402
+from matplotlib.lines import Line2D  # noqa: E402
 from matplotlib.patches import Circle, FancyArrowPatch  # noqa: E402
 
 REPO = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 POINTS = ["heel", "foot_base", "toe_base", "toe_tip"]
-MODES = ["coach", "loop", "none", "symmetric", "dissymmetric"]
+MODES = ["coach", "loop", "none", "symmetric", "dissymmetric", "separating"]
+# how a mode is named in a figure; separating is the project's own variant
+MODE_TITLES = {"coach": "coach", "loop": "loop", "none": "none (zero-thickness zone)",
+               "symmetric": "symmetric zone", "dissymmetric": "dissymmetric automaton",
+               "separating": "separating (beyond the paper)"}
+MODE_COLORS = {"none": "C0", "symmetric": "C1", "dissymmetric": "C2", "separating": "C4"}
+MODE_MARKERS = {"none": "o", "symmetric": "s", "dissymmetric": "^", "separating": "D"}
+# the readings of the paper (docs/transition.md, "Readings of the paper") and their defaults
+READING_KEYS = ["correction.goal_time", "correction.strict_switch", "correction.leave_inverse"]
+READING_DEFAULTS = {"correction.goal_time": "step_start", "correction.strict_switch": "coach",
+                    "correction.leave_inverse": "f_zero"}
+# the reference value of a swept key when the sweep has it (else the middle of the list)
+PREFERRED_REF = dict(READING_DEFAULTS, **{"correction.thickness": 0.02})
+READING_MODES = ["none", "symmetric", "dissymmetric", "separating"]
+# the artifact measures of the reading figure: (metric, its event count, label, the coach's
+# own value by definition: a ratio of the coach to itself is 1, its delay to itself 0)
+READING_ROWS = [
+    ("liftoff_snap_ratio", "snap_events", "lift-off snap ratio, trainee / coach", 1.0),
+    ("touchdown_slowdown_ratio", "slowdown_events",
+     "touchdown slowdown ratio, coach / trainee", 1.0),
+    ("liftoff_delay_crossing_ms", "liftoff_crossing_events",
+     "lift-off delay from the floor crossing (ms)", 0.0)]
+# a measure is meaningless (0 by convention, docs/metrics.md) when its event count is 0
+EVENT_COUNTS = {k: c for k, c, _, _ in READING_ROWS}
+EVENT_COUNTS.update({"liftoff_delay_ms": "liftoff_events",
+                     "liftoff_accel_ratio": "liftoff_events",
+                     "touchdown_speed_ratio": "touchdown_events",
+                     "touchdown_lag_mm": "touchdown_events"})
+# the issue's thresholds on the slowdown ratio: below 0.7 a mattress, above 0.9 none
+SLOWDOWN_THRESHOLDS = [(0.7, "0.7: mattress below"), (0.9, "0.9: no mattress above")]
 SIDES = {"r": "right", "l": "left"}
 TIMINGS = ("us_per_frame", "frame_cost_vs_kinematics")  # the two non-deterministic metrics
 DPI = 110
 GRID = 41  # the grid of Fig. 4, as the issue asks: `ct transition --grid 41`
-FIGURES = ["artifacts", "fig1", "fig2", "fig3", "fig4", "fig5", "fig6", "maps"]
+FIGURES = ["artifacts", "fig1", "fig2", "fig3", "fig4", "fig5", "fig6", "maps", "readings",
+           "readings_closeups"]
 
 COLUMNS = [  # summary table: (metric key, header)
     ("penetration_max_mm", "pen max mm"),
@@ -43,6 +75,9 @@ COLUMNS = [  # summary table: (metric key, header)
     ("liftoff_delay_ms", "lift-off delay ms"),
     ("liftoff_accel_ratio", "lift-off accel ratio"),
     ("touchdown_speed_ratio", "touchdown speed ratio"),
+    ("liftoff_delay_crossing_ms", "delay from crossing ms"),
+    ("liftoff_snap_ratio", "snap ratio"),
+    ("touchdown_slowdown_ratio", "slowdown ratio"),
     ("joint_rms_deg", "joint rms deg"),
     ("joint_vel_jump_max_deg_s", "vel jump deg/s"),
     ("direct_fraction", "direct frac"),
@@ -57,10 +92,13 @@ MAPS = [
      [("penetration_max_mm", "geometry penetration, max (mm)", "magma_r", None),
       ("points_penetration_max_mm", "four-point penetration, max (mm)", "magma_r", None)]),
     ("sweep_liftoff.png", "Lift-off (toe-off): magnetic shoes",
-     [("liftoff_delay_ms", "lift-off delay, trainee - coach (ms)", "viridis", None),
+     [("liftoff_snap_ratio", "lift-off snap ratio, trainee / coach", "RdBu_r", 1.0),
+      ("liftoff_delay_crossing_ms", "lift-off delay from the crossing (ms)", "RdBu_r", 0.0),
+      ("liftoff_delay_ms", "lift-off delay, trainee - coach (ms)", "viridis", None),
       ("liftoff_accel_ratio", "lift-off acceleration ratio, trainee / coach", "RdBu_r", 1.0)]),
     ("sweep_touchdown.png", "Touchdown (heel strike): mattress",
-     [("touchdown_speed_ratio", "touchdown speed ratio, trainee / coach", "RdBu_r", 1.0),
+     [("touchdown_slowdown_ratio", "touchdown slowdown ratio, coach / trainee", "RdBu_r", 1.0),
+      ("touchdown_speed_ratio", "touchdown speed ratio, trainee / coach", "RdBu_r", 1.0),
       ("touchdown_lag_mm", "touchdown lag height (mm)", "viridis", None)]),
     ("sweep_fidelity.png", "Fidelity to the coach",
      [("joint_rms_deg", "joint RMS, trainee - coach (deg)", "viridis", None),
@@ -71,7 +109,8 @@ FILES = {  # the files of each figure in RESULTS_DIR/figures/
     "fig2": ["fig2_transition_zone.png"], "fig3": ["fig3_transition_variables.png"],
     "fig4": ["fig4_transition_surface.png"], "fig5": ["fig5_automaton.png"],
     "fig6": ["fig6_foot_points.png", "fig6_foot_points_render.png"],
-    "maps": [m[0] for m in MAPS]}
+    "maps": [m[0] for m in MAPS], "readings": ["readings.png"],
+    "readings_closeups": ["readings_closeups.png"]}
 
 
 # ---------------------------------------------------------------- small helpers
@@ -236,11 +275,16 @@ class Sweep:
                 if not any(same(v, u) for u in vals):
                     vals.append(v)
             self.values[k] = vals
-        # reference values of the swept keys other than the mode: the middle of each list
+        # reference values of the swept keys other than the mode: the default reading of a
+        # reading key and a 2 cm zone when the sweep has them, else the middle of each list
         self.ref = {}
         for k in self.keys:
             if k != "correction.mode":
-                self.ref[k] = self.values[k][len(self.values[k]) // 2]
+                if k in PREFERRED_REF and any(same(PREFERRED_REF[k], u)
+                                              for u in self.values[k]):
+                    self.ref[k] = PREFERRED_REF[k]
+                else:
+                    self.ref[k] = self.values[k][len(self.values[k]) // 2]
         for kv in selects:
             k, _, v = kv.partition("=")
             if k not in self.values:
@@ -262,11 +306,14 @@ class Sweep:
     def mode(run):
         return getpath(run, "config.correction.mode", "")
 
-    def reference(self, mode):
-        """the run of this mode at the reference values, or None"""
+    def reference(self, mode, over=None):
+        """the run of this mode at the reference values (those of over, a dict swept key ->
+        value, replacing them), or None"""
+        want = dict(self.ref)
+        want.update(over or {})
         for r in self.walk:
             if self.mode(r) == mode and all(same(r["params"].get(k), v)
-                                            for k, v in self.ref.items()):
+                                            for k, v in want.items()):
                 return r
         return None
 
@@ -1005,92 +1052,434 @@ def fig6_render(sw, out, data_dir, mode):
     return dst, cap, "rendered by `ct render`"
 
 
-# ---------------------------------------------------------------- the artifact figure
+# ---------------------------------------------------------------- close-ups of the artifacts
+
+LIFTOFF_WIN = (0.1, 0.06)  # the close-ups' windows, s before and after the coach's crossing
+TOUCHDOWN_WIN = (0.1, 0.04)
+
+
+def crossings(t, z, level, up):
+    """the times where z crosses level upwards (up) or downwards, linear between frames"""
+    if up:
+        idx = np.nonzero((z[:-1] <= level) & (z[1:] > level))[0]
+    else:
+        idx = np.nonzero((z[:-1] > level) & (z[1:] <= level))[0]
+    return [float(t[i] + (level - z[i]) / (z[i + 1] - z[i]) * (t[i + 1] - t[i])) for i in idx]
+
+
+def coach_centres(run, tr, s):
+    """the centres of the close-ups, from the coach (the same in every mode): the time its
+    lowest point comes up through the contact height at the end of its second long stance of
+    leg s (the first when there is only one), and the time it comes down through it at the
+    start of one; None when the run has neither"""
+    h = contact_height(run)
+    ev, per = long_periods(run, tr, s, "c")
+    los = [crossings(tr.t[e - 1:e + 1], ev.z[e - 1:e + 1], h, True) for _, e in per if e < tr.n]
+    tds = [crossings(tr.t[a - 1:a + 1], ev.z[a - 1:a + 1], h, False) for a, _ in per if a >= 1]
+    los, tds = [x[0] for x in los if x], [x[0] for x in tds if x]
+    if not los or not tds:
+        return None
+    return los[min(1, len(los) - 1)], tds[min(1, len(tds) - 1)]
+
+
+def reading_of(run):
+    """the run's readings of the paper (READING_KEYS), from its recorded config"""
+    return tuple(getpath(run, "config." + k, READING_DEFAULTS[k]) for k in READING_KEYS)
+
+
+def reading_label(rd, with_leave=False):
+    """e.g. 'goal_time step_start, strict_switch coach (default reading)'"""
+    gt, ss, li = rd
+    lab = "goal_time %s, strict_switch %s" % (gt, ss)
+    if with_leave or li != READING_DEFAULTS["correction.leave_inverse"]:
+        lab += ", leave_inverse %s" % li
+    alt = [v for k, v in zip(READING_KEYS, rd) if v != READING_DEFAULTS[k]]
+    return lab + (" (default reading)" if not alt else " (%s reading)" % " + ".join(alt))
+
+
+def closeup(a, run, tr, kind, tc, win, s="r", legend=None):
+    """one close-up: the lowest point of leg s of the coach (dashed) and the trainee over
+    [tc - win[0], tc + win[1]], the zone in effect shaded, and the marks of the artifact
+    measures of docs/metrics.md: for kind 'liftoff' the coach's start of rise and both bodies'
+    upward crossings of the contact height, for 'touchdown' the top of the slowdown band and both
+    bodies' downward crossings of its bottom"""
+    h = contact_height(run)
+    k = tr.window(tc - win[0], tc + win[1])
+    t = tr.t[k]
+    zc, zt = tr.lowest(s, "c")[k], tr.lowest(s, "t")[k]
+    zone = zone_in_effect(run, tr, s)[k]
+    if zone.max() > 0:
+        a.fill_between(t, 0, 1e3 * zone, step="mid", color="C1", alpha=0.2,
+                       label="transition zone in effect")
+    a.plot(t, 1e3 * zc, color="0.4", lw=1.4, ls="--", marker=".", ms=3.5, label="coach")
+    a.plot(t, 1e3 * zt, color="C0", lw=1.7, marker="o", ms=2.6, label="trainee")
+    a.axhline(0, color="k", lw=0.8)
+    if kind == "liftoff":
+        level, up = h, True
+        a.axhline(1e3 * h, color="0.5", lw=0.7, ls=":",
+                  label="contact height %s mm" % fnum(1e3 * h))
+        before = np.nonzero(t <= tc)[0]
+        if len(before):
+            kmin = before[np.nonzero(zc[before] == zc[before].min())[0][-1]]
+            a.axvline(t[kmin], color="0.55", lw=1.0, ls="--", label="coach starts to rise")
+        what = "crosses %s mm" % fnum(1e3 * h)
+    else:
+        top = getpath(run, "config.metrics.band_top", 0.03)
+        level, up = getpath(run, "config.metrics.band_bottom", 0.001), False
+        a.axhline(1e3 * top, color="0.5", lw=0.7, ls=":",
+                  label="slowdown band, %s mm down to %s mm" % (fnum(1e3 * top),
+                                                                 fnum(1e3 * level)))
+        what = "reaches %s mm" % fnum(1e3 * level)
+    for z, col, ls, lw, who in ((zc, "0.3", "-.", 1.8, "coach"), (zt, "C3", ":", 1.4, "trainee")):
+        for n, x in enumerate(crossings(t, z, level, up)):
+            a.axvline(x, color=col, lw=lw, ls=ls, alpha=0.8,
+                      label="%s %s" % (who, what) if n == 0 else None)
+    if kind == "touchdown":
+        lo = min(zc.min(), zt.min(), 0.0)
+        a.set_ylim(1e3 * lo - 3, 1e3 * getpath(run, "config.metrics.band_top", 0.03) * 1.45)
+    a.set_xlim(tc - win[0], tc + win[1])
+    a.tick_params(labelsize=7)
+    if legend:
+        a.legend(fontsize=6, loc=legend)
+
 
 def artifacts(sw, out):
-    modes = [m for m in ("none", "symmetric", "dissymmetric") if sw.reference(m)]
+    modes = [m for m in READING_MODES if sw.reference(m)]
     trs = {m: sw.traj(sw.reference(m)) for m in modes}
     modes = [m for m in modes if trs[m] is not None]
     if not modes:
-        return None, "needs the none, symmetric or dissymmetric runs with trajectories"
+        return None, "needs the none, symmetric, dissymmetric or separating runs with trajectories"
     s = "r"
-    refrun = sw.reference(modes[-1])
-    ref = trs[modes[-1]]
-    ev, per = long_periods(refrun, ref, s, "t")
-    los = [liftoff_frame(ev.z, a, e, contact_height(refrun)) for a, e in per]
-    los = [x for x in los if x is not None]
-    tds = [a for a, _ in per if a >= 1]
-    if not los or not tds:
-        return None, "no lift-off or touchdown of the trainee's right foot"
-    il, it = min(1, len(los) - 1), min(1, len(tds) - 1)
-    centers = [("toe-off", ref.t[los[il]]), ("heel strike", ref.t[tds[it]])]
-    half = 0.2
-    fig, axes = plt.subplots(2, len(modes), figsize=(4.4 * len(modes), 6.8), squeeze=False,
+    refrun, ref = sw.reference(modes[0]), trs[modes[0]]
+    cen = coach_centres(refrun, ref, s)
+    if cen is None:
+        return None, "no lift-off or touchdown of the coach's right foot"
+    tlo, ttd = cen
+    fig, axes = plt.subplots(2, len(modes), figsize=(3.9 * len(modes), 7.4), squeeze=False,
                              sharey="row")
-    titles = {"none": "none (zero-thickness zone)", "symmetric": "symmetric zone",
-              "dissymmetric": "dissymmetric automaton"}
     for j, mode in enumerate(modes):
         run, tr = sw.reference(mode), trs[mode]
-        h = contact_height(run)
-        et, ec = Events(tr, s, "t", h), Events(tr, s, "c", h)
-        zone = zone_in_effect(run, tr, s)
-        for i, (name, tc) in enumerate(centers):
-            a = axes[i][j]
-            k = tr.window(tc - half, tc + half)
-            t = tr.t[k]
-            a.fill_between(t, 0, 1e3 * zone[k], step="mid", color="C1", alpha=0.2,
-                           label="transition zone in effect")
-            a.plot(t, 1e3 * tr.lowest(s, "c")[k], color="0.55", lw=1.5, ls="--", label="coach")
-            a.plot(t, 1e3 * tr.lowest(s, "t")[k], color="C0", lw=1.8, label="trainee")
-            a.axhline(0, color="k", lw=0.8)
-            evs_t = et.liftoffs if i == 0 else et.touchdowns
-            evs_c = ec.liftoffs if i == 0 else ec.touchdowns
-            first = True
-            for e in evs_c:
-                if abs(tr.t[e] - tc) <= half:
-                    a.axvline(tr.t[e], color="0.4", lw=2.2, ls="--", alpha=0.5,
-                              label="coach %s" % ("lift-off" if i == 0 else "touchdown")
-                              if first else None)
-                    first = False
-            first = True
-            for e in evs_t:
-                if abs(tr.t[e] - tc) <= half:
-                    a.axvline(tr.t[e], color="C3", lw=1, ls=":",
-                              label="trainee %s" % ("lift-off" if i == 0 else "touchdown")
-                              if first else None)
-                    first = False
-            a.set_title("%s: %s" % (titles[mode], name), fontsize=9)
-            a.set_xlabel("time (s)")
-            if j == 0:
-                a.set_ylabel("right foot, lowest of the 4 points (mm)")
-            if j == 0 or i == 0:
-                a.legend(fontsize=6.5, loc="upper left" if i == 0 else "upper right")
-    fig.suptitle("Coach and trainee foot height around toe-off and heel strike, contact instants "
-                 "marked (%s)" % sw.setting(refrun), fontsize=10)
+        mt = run["metrics"]
+        closeup(axes[0][j], run, tr, "liftoff", tlo, LIFTOFF_WIN, s,
+                "upper left" if j == 0 else None)
+        closeup(axes[1][j], run, tr, "touchdown", ttd, TOUCHDOWN_WIN, s,
+                "lower left" if j == 0 else None)
+        axes[0][j].set_title("%s: toe-off\nsnap ratio %s, delay from crossing %s ms"
+                             % (MODE_TITLES[mode], fnum(mt["liftoff_snap_ratio"]),
+                                fnum(mt["liftoff_delay_crossing_ms"])), fontsize=8.5)
+        axes[1][j].set_title("%s: heel strike\nslowdown ratio %s"
+                             % (MODE_TITLES[mode], fnum(mt["touchdown_slowdown_ratio"])),
+                             fontsize=8.5)
+        for i in range(2):
+            axes[i][j].set_xlabel("time (s)", fontsize=8)
+    axes[0][0].set_ylabel("right foot, lowest of the 4 points (mm)", fontsize=8)
+    axes[1][0].set_ylabel("right foot, lowest of the 4 points (mm)", fontsize=8)
+    fig.suptitle("The artifacts close up: magnetic shoes at toe-off (top), mattress at heel "
+                 "strike (bottom)\n%s; %s"
+                 % (sw.setting(refrun), reading_label(reading_of(refrun))), fontsize=10)
     fig.tight_layout()
     path = save_fig(fig, os.path.join(out, "artifacts.png"))
     parts = []
     for m in modes:
         mt = sw.reference(m)["metrics"]
-        parts.append("%s: lift-off delay %s ms, lift-off acceleration ratio %s, touchdown speed "
-                     "ratio %s" % (m, fnum(mt["liftoff_delay_ms"]),
-                                   fnum(mt["liftoff_accel_ratio"]),
-                                   fnum(mt["touchdown_speed_ratio"])))
-    cap = ("The paper's two artifacts. The right foot's lowest point (of heel, foot_base, "
-           "toe_base, toe_tip) for the coach (dashed) and the trainee, +-%s s around the "
-           "trainee's lift-off at t = %s s (top) and touchdown at t = %s s (bottom) of run `%s`, "
-           "for each corrected mode (one column each). Vertical lines: the lift-off and "
-           "touchdown instants of the trainee (red, dotted) and the coach (grey, dashed) by the "
-           "event rule of docs/metrics.md; "
-           "shaded: the zone the mode used at each frame. Magnetic shoes: the trainee held on "
-           "the floor after the coach lifts off; mattress: the trainee slowed before touchdown. "
-           "Over the whole runs: %s."
-           % (fnum(half), fnum(centers[0][1]), fnum(centers[1][1]), refrun["id"],
-              "; ".join(parts)))
+        parts.append("%s: delay from the crossing %s ms, snap ratio %s, slowdown ratio %s "
+                     "(the earlier measures: lift-off delay %s ms, acceleration ratio %s, "
+                     "touchdown speed ratio %s)"
+                     % (m, fnum(mt["liftoff_delay_crossing_ms"]), fnum(mt["liftoff_snap_ratio"]),
+                        fnum(mt["touchdown_slowdown_ratio"]), fnum(mt["liftoff_delay_ms"]),
+                        fnum(mt["liftoff_accel_ratio"]), fnum(mt["touchdown_speed_ratio"])))
+    slow = min(modes, key=lambda m: sw.reference(m)["metrics"]["touchdown_slowdown_ratio"])
+    snap = max(modes, key=lambda m: sw.reference(m)["metrics"]["liftoff_snap_ratio"])
+    h = contact_height(refrun)
+    cap = ("The paper's two artifacts, close up. The right foot's lowest point (of heel, "
+           "foot_base, toe_base, toe_tip) of the coach (dashed, grey) and the trainee (blue), "
+           "one marker per frame, from %s s before to %s s after the coach's lowest point comes "
+           "up through the contact height (%s mm) at t = %s s (top, toe-off) and from %s s "
+           "before to %s s after it comes down through it at t = %s s (bottom, heel strike; "
+           "heights above %s mm cut), one column per mode (separating is the project's "
+           "variant, beyond the paper), %s, %s. Top: the coach's start of rise (grey dashed) "
+           "and the crossings of the contact height by the coach (grey dash-dot) and the "
+           "trainee (red dotted); magnetic shoes: the trainee held on the floor until the "
+           "coach comes up through it, then snapping up. Bottom: the top of the slowdown band "
+           "(dotted) and the instants each body reaches its bottom; mattress: the trainee "
+           "above the coach in the last frames before touchdown. Shaded: the zone the mode "
+           "used at each frame. Over the whole runs (the measures of docs/metrics.md, taken on "
+           "every internal step; the panels' titles): %s. The lowest slowdown ratio is %s's "
+           "(%s), the largest snap ratio %s's (%s)."
+           % (fnum(LIFTOFF_WIN[0]), fnum(LIFTOFF_WIN[1]), fnum(1e3 * h), fnum(tlo),
+              fnum(TOUCHDOWN_WIN[0]), fnum(TOUCHDOWN_WIN[1]), fnum(ttd),
+              fnum(1.45e3 * getpath(refrun, "config.metrics.band_top", 0.03)),
+              sw.setting(refrun), reading_label(reading_of(refrun)), "; ".join(parts),
+              slow, fnum(sw.reference(slow)["metrics"]["touchdown_slowdown_ratio"]),
+              snap, fnum(sw.reference(snap)["metrics"]["liftoff_snap_ratio"])))
+    return path, cap
+
+
+# ---------------------------------------------------------------- the readings of the paper
+
+def sorted_readings(rds):
+    """readings, the default first, then in the order of READING_KEYS' values"""
+    return sorted(set(rds), key=lambda rd: tuple((v != READING_DEFAULTS[k], str(v))
+                                                 for k, v in zip(READING_KEYS, rd)))
+
+
+def readings_fig(sw, out):
+    """the artifact measures against the zone thickness, one column per reading of the paper,
+    one line per mode (and per frame rate when the sweep has several)"""
+    kt = "correction.thickness"
+    rk = [k for k in ("correction.goal_time", "correction.strict_switch") if k in sw.values]
+    if not rk or kt not in sw.values:
+        return None, ("the sweep does not vary correction.goal_time or correction.strict_switch "
+                      "together with %s (its keys: %s)" % (kt, ", ".join(sw.keys) or "none"))
+    modes = [m for m in READING_MODES if any(sw.mode(r) == m for r in sw.walk)]
+    if not modes:
+        return None, "the sweep has none of the modes %s" % ", ".join(READING_MODES)
+    thick = sorted(sw.values[kt])
+    fps = sorted(sw.values["fps"]) if "fps" in sw.values else [None]
+    fref = sw.ref.get("fps")
+    others = [f for f in fps if not same(f, fref)]
+    held = {k: v for k, v in sw.ref.items() if k not in READING_KEYS and k not in (kt, "fps")}
+    tab, coach = {}, {}
+    for r in sw.walk:
+        if all(same(r["params"].get(k), v) for k, v in held.items()):
+            key = (reading_of(r), sw.mode(r), r["params"].get("fps"), r["params"][kt])
+            tab[key] = r["metrics"]
+            if sw.mode(r) == "coach":
+                for m in READING_ROWS:
+                    coach.setdefault(m[0], r["metrics"].get(m[0]))
+    readings = sorted_readings(rd for rd, _, _, _ in tab)
+    with_leave = "correction.leave_inverse" in sw.values
+    x = np.arange(len(thick))
+    dodge = 0.06
+    styles = ["--", "-.", (0, (6, 2, 1, 2, 1, 2)), (0, (1, 1))]
+    fig, axs = plt.subplots(len(READING_ROWS), len(readings),
+                            figsize=(4.2 * len(readings) + 0.9, 9.4), squeeze=False,
+                            sharey="row", sharex=True)
+    for j, rd in enumerate(readings):
+        for i, (key, _, label, cval) in enumerate(READING_ROWS):
+            a = axs[i][j]
+            cv = coach.get(key)
+            cv = cval if not isinstance(cv, (int, float)) else cv
+            a.axhline(cv, color="0.6", lw=3, alpha=0.5, zorder=0)
+            if key == "touchdown_slowdown_ratio":
+                for v, lab in SLOWDOWN_THRESHOLDS:
+                    a.axhline(v, color="k", lw=0.9, ls=":")
+                    a.text(x[-1] + 0.3, v, lab, fontsize=6.5, ha="right", va="bottom")
+            for mi, m in enumerate(modes):
+                # the modes a little apart sideways, so that equal values stay visible
+                xm = x + dodge * (mi - 0.5 * (len(modes) - 1))
+                for f in [fref] + others:
+                    y = [metric_value(tab.get((rd, m, f, w), {}), key) for w in thick]
+                    main = f is None or same(f, fref)
+                    a.plot(xm, y, color=MODE_COLORS[m], lw=1.6 if main else 0.9,
+                           ls="-" if main else styles[others.index(f) % len(styles)],
+                           marker=MODE_MARKERS[m] if main else None, ms=4, mfc="w",
+                           mew=1.2, alpha=1 if main else 0.8, zorder=3 if main else 2)
+            a.set_xticks(x)
+            a.set_xticklabels([fnum(100 * w) for w in thick], fontsize=7.5)
+            a.set_xlim(-0.3, len(thick) - 0.7)
+            a.tick_params(labelsize=7.5)
+            a.grid(alpha=0.25)
+            if i == 0:
+                a.set_title(reading_label(rd, with_leave), fontsize=8.5)
+            if j == 0:
+                a.set_ylabel(label, fontsize=8)
+            if i == len(READING_ROWS) - 1:
+                a.set_xlabel("zone thickness (cm; the swept values)", fontsize=8)
+    hs = [Line2D([], [], color=MODE_COLORS[m], lw=1.6, marker=MODE_MARKERS[m], ms=4, mfc="w",
+                 mew=1.2, label=MODE_TITLES[m]) for m in modes]
+    hs.append(Line2D([], [], color="0.6", lw=3, alpha=0.5,
+                     label="coach (its own value: 1 for a ratio, 0 for the delay)"))
+    hs.append(Line2D([], [], color="k", lw=0.9, ls=":", label="slowdown thresholds 0.7 / 0.9"))
+    if others:
+        hs.append(Line2D([], [], color="k", lw=1.8, label="%s fps (thick)" % fmt(fref)))
+        hs += [Line2D([], [], color="k", lw=0.9, ls=styles[n % len(styles)],
+                      label="%s fps" % fmt(f)) for n, f in enumerate(others)]
+    ncol = max(1, min(len(hs), int(fig.get_figwidth() / 2.9)))
+    fig.legend(handles=hs, loc="lower center", ncol=ncol, fontsize=7.5, frameon=False)
+    heldtxt = ", ".join("%s = %s" % (k, fmt(v)) for k, v in held.items())
+    fig.suptitle("Readings of the paper: the artifact measures against the zone thickness, one "
+                 "column per reading%s" % ((" (%s)" % heldtxt) if heldtxt else ""), fontsize=10)
+    nleg = (len(hs) + ncol - 1) // ncol
+    fig.tight_layout(rect=(0, 0.01 + 0.024 * nleg, 1, 0.97))
+    path = save_fig(fig, os.path.join(out, "readings.png"))
+
+    # the caption: the values at the reference zone, the mattress verdict, the frame rates
+    wref = sw.ref.get(kt)
+    at = []
+    for rd in readings:
+        vals = []
+        for m in modes:
+            mt = tab.get((rd, m, fref, wref))
+            if mt is None:
+                continue
+            vals.append("%s %s / %s / %s ms" % (m, *(fnum(v) if np.isfinite(v) else "no event"
+                                                     for v in (metric_value(mt, k)
+                                                               for k, _, _, _ in READING_ROWS))))
+        at.append("%s: %s" % (reading_label(rd, with_leave), ", ".join(vals)))
+    pts = [(metric_value(mt, "touchdown_slowdown_ratio"), rd, m, f, w)
+           for (rd, m, f, w), mt in tab.items() if m in modes]
+    pts = [p for p in pts if np.isfinite(p[0])]
+    cap = ("The artifact measures of docs/metrics.md (taken on every internal step) against "
+           "the zone thickness, one column per reading of the paper found in the sweep "
+           "(docs/transition.md, \"Readings of the paper\"), one colour per mode (separating is "
+           "the project's variant, beyond the paper; the modes' points a little apart "
+           "sideways so that equal values stay visible%s). Top: the lift-off snap ratio (trainee "
+           "over coach; 1 = as abrupt as the coach's own lift-off); middle: the touchdown "
+           "slowdown ratio (the coach's descent time through the %s -> %s mm band over the "
+           "trainee's; 1 = no mattress, below 1 = slowed), with the issue's thresholds 0.7 "
+           "(a mattress below it) and 0.9 (no mattress above it) dotted; bottom: the lift-off "
+           "delay from the coach's floor crossing (ms). Grey: the coach's own value. A missing "
+           "point: no such event in the run. At %s = %s%s (snap / slowdown / delay): %s."
+           % (("; the other swept keys at %s" % heldtxt) if heldtxt else "",
+              fnum(1e3 * getpath(sw.walk[0], "config.metrics.band_top", 0.03)),
+              fnum(1e3 * getpath(sw.walk[0], "config.metrics.band_bottom", 0.001)),
+              kt, fmt(wref), (", %s fps" % fmt(fref)) if fref is not None else "",
+              "; ".join(at)))
+    for fs, what in ([(fref, "at %s fps" % fmt(fref))] if others else []) + [(None, None)]:
+        sel = [p for p in pts if fs is None or same(p[3], fs)]
+        zs = [p for p in sel if p[2] in ("symmetric", "dissymmetric") and p[4] > 0]
+        if not sel:
+            continue
+        lo = min(sel, key=lambda p: p[0])
+        cap += (" %s the lowest slowdown ratio is %s (%s, %s, zone %s cm%s); %d of the %d "
+                "points of symmetric and dissymmetric with a zone are below 0.9 and %d below 0.7."
+                % ("Over every point drawn" + (" (every frame rate)" if others else "")
+                   if what is None else what[0].upper() + what[1:] + ",",
+                   fnum(lo[0]), lo[2], reading_label(lo[1], with_leave), fnum(100 * lo[4]),
+                   (", %s fps" % fmt(lo[3])) if lo[3] is not None else "",
+                   sum(p[0] < 0.9 for p in zs), len(zs), sum(p[0] < 0.7 for p in zs)))
+    if others:
+        # frame-rate stability: the largest difference from the reference frame rate at one
+        # reading, mode and zone, for each other frame rate
+        diffs = []
+        for f in others:
+            per = []
+            for key, _, _, _ in READING_ROWS:
+                best = None
+                for rd in readings:
+                    for m in modes:
+                        for w in thick:
+                            u = metric_value(tab.get((rd, m, fref, w), {}), key)
+                            v = metric_value(tab.get((rd, m, f, w), {}), key)
+                            if np.isfinite(u) and np.isfinite(v) and (
+                                    best is None or abs(v - u) > best[0]):
+                                best = (abs(v - u), rd, m, w)
+                if best:
+                    per.append("%s %s (%s, %s, zone %s cm)"
+                               % (key, fnum(best[0]), best[2],
+                                  reading_label(best[1], with_leave), fnum(100 * best[3])))
+            diffs.append("%s fps: %s" % (fmt(f), "; ".join(per)))
+        cap += (" Thin lines: the other frame rates, the same colour (%s). The largest "
+                "difference from %s fps at one reading, mode and zone, %s."
+                % (", ".join("%s fps %s" % (fmt(f), "dashed" if n == 0 else
+                                             "dash-dot" if n == 1 else "patterned")
+                             for n, f in enumerate(others)), fmt(fref), "; at ".join(diffs)))
+    return path, cap
+
+
+def readings_closeups(sw, out):
+    """the close-ups of the artifacts for each goal_time reading (recorded trajectories)"""
+    kg = "correction.goal_time"
+    if kg not in sw.values:
+        return None, "the sweep does not vary %s" % kg
+    gts = sorted(sw.values[kg], key=lambda v: (v != READING_DEFAULTS[kg], str(v)))
+    modes = [m for m in READING_MODES if all(sw.reference(m, {kg: g}) for g in gts)]
+    if not modes:
+        return None, "the sweep has none of the modes %s for every goal_time" % (
+            ", ".join(READING_MODES))
+    runs = {(g, m): sw.reference(m, {kg: g}) for g in gts for m in modes}
+    bare = [r["id"] for r in runs.values()
+            if not os.path.exists(os.path.join(sw.dir, "runs", r["id"], "trajectory.csv"))]
+    if bare:
+        return None, ("the sweep ran without trajectories (%d of the %d runs it needs have no "
+                      "runs/<id>/trajectory.csv): the close-ups are drawn from the recorded "
+                      "trajectories of a sweep with output.trajectory true, such as "
+                      "experiments/default.json" % (len(bare), len(runs)))
+    trs = {k: sw.traj(r) for k, r in runs.items()}
+    s = "r"
+    first = runs[(gts[0], modes[0])]
+    cen = coach_centres(first, trs[(gts[0], modes[0])], s)
+    if cen is None:
+        return None, "no lift-off or touchdown of the coach's right foot"
+    tlo, ttd = cen
+    fig, axs = plt.subplots(2 * len(gts), len(modes),
+                            figsize=(3.9 * len(modes), 3.3 * 2 * len(gts) + 0.7), squeeze=False)
+    for gi, g in enumerate(gts):
+        for j, m in enumerate(modes):
+            run, tr = runs[(g, m)], trs[(g, m)]
+            mt = run["metrics"]
+            rl = reading_label(reading_of(run))
+            for ri, (kind, tc, win, name) in enumerate(
+                    (("liftoff", tlo, LIFTOFF_WIN, "toe-off"),
+                     ("touchdown", ttd, TOUCHDOWN_WIN, "heel strike"))):
+                a = axs[2 * gi + ri][j]
+                closeup(a, run, tr, kind, tc, win, s,
+                        ("upper left" if kind == "liftoff" else "lower left")
+                        if j == 0 and gi == 0 else None)
+                if kind == "liftoff":
+                    sub = "snap ratio %s, delay from crossing %s ms" % (
+                        fnum(mt["liftoff_snap_ratio"]), fnum(mt["liftoff_delay_crossing_ms"]))
+                else:
+                    sub = "slowdown ratio %s" % fnum(mt["touchdown_slowdown_ratio"])
+                a.set_title("%s: %s, goal_time %s\n%s" % (MODE_TITLES[m], name, g, sub),
+                            fontsize=8)
+                if j == 0:
+                    a.set_ylabel("%s\nlowest point (mm)" % rl.replace(", strict", "\nstrict"),
+                                 fontsize=7.5)
+                a.set_xlabel("time (s)", fontsize=7.5)
+        # the rows of one reading share their heights
+        for ri in range(2):
+            row = axs[2 * gi + ri]
+            lo = min(a.get_ylim()[0] for a in row)
+            hi = max(a.get_ylim()[1] for a in row)
+            for a in row:
+                a.set_ylim(lo, hi)
+    fig.suptitle("The artifacts close up under each reading of the goal's time (right foot; "
+                 "%s)" % sw.setting(first), fontsize=10)
+    fig.tight_layout(rect=(0, 0, 1, 0.985))
+    path = save_fig(fig, os.path.join(out, "readings_closeups.png"))
+    parts = []
+    for g in gts:
+        parts.append("%s: %s" % (reading_label(reading_of(runs[(g, modes[0])])), ", ".join(
+            "%s %s / %s ms / %s" % (m, fnum(runs[(g, m)]["metrics"]["liftoff_snap_ratio"]),
+                                    fnum(runs[(g, m)]["metrics"]["liftoff_delay_crossing_ms"]),
+                                    fnum(runs[(g, m)]["metrics"]["touchdown_slowdown_ratio"]))
+            for m in modes)))
+    cap = ("The close-ups of the artifacts figure for each reading of the goal's time "
+           "(correction.goal_time; docs/transition.md), two rows each: toe-off from %s s before "
+           "to %s s after the coach's lowest point comes up through the contact height at "
+           "t = %s s, heel strike from %s s before to %s s after it comes down through it at "
+           "t = %s s; one column per mode (separating is the project's variant, beyond the "
+           "paper), the other keys at %s. Coach dashed, trainee blue, one marker per frame; the "
+           "marks as in the artifacts figure. Snap ratio / delay from the crossing / slowdown "
+           "ratio of each run: %s."
+           % (fnum(LIFTOFF_WIN[0]), fnum(LIFTOFF_WIN[1]), fnum(tlo), fnum(TOUCHDOWN_WIN[0]),
+              fnum(TOUCHDOWN_WIN[1]), fnum(ttd),
+              ", ".join("%s = %s" % (k, fmt(v)) for k, v in sw.ref.items() if k != kg)
+              or "the sweep's only setting", "; ".join(parts)))
     return path, cap
 
 
 # ---------------------------------------------------------------- sweep maps
+
+def nanrange(a):
+    """(min, max) of the finite values of a, (nan, nan) when there is none"""
+    a = np.asarray(a, dtype=float)
+    a = a[np.isfinite(a)]
+    return (float(a.min()), float(a.max())) if a.size else (float("nan"), float("nan"))
+
+
+def metric_value(m, key):
+    """a metric of a run's metrics m, NaN when it is missing or its event count is 0"""
+    v = m.get(key)
+    if not isinstance(v, (int, float)) or isinstance(v, bool):
+        return float("nan")
+    c = EVENT_COUNTS.get(key)
+    if c is not None and c in m and not m[c]:
+        return float("nan")
+    return float(v)
+
 
 def sweep_maps(sw, out):
     """speed x thickness maps of the MAPS metrics, one panel per mode: [(path, caption)] or a
@@ -1117,26 +1506,33 @@ def sweep_maps(sw, out):
                                 squeeze=False, constrained_layout=True)
         ranges, beyond = [], []
         for i, (key, label, cmap, centre) in enumerate(rows):
-            vals = np.array([[[grid.get((m, v, w), {}).get(key, np.nan) for w in thick]
+            vals = np.array([[[metric_value(grid.get((m, v, w), {}), key) for w in thick]
                               for v in speeds] for m in modes], dtype=float)
-            ranges.append((key, np.nanmin(vals), np.nanmax(vals)))
+            ranges.append((key,) + nanrange(vals))
             # the colour scale spans the corrected modes; the coach (the violation) may lie
             # beyond it and then takes the end colour
             corr = vals[[j for j, m in enumerate(modes) if m != "coach"]] if len(modes) > 1 \
                 else vals
-            vmin, vmax = np.nanmin(corr), np.nanmax(corr)
+            vmin, vmax = nanrange(corr)
+            if not (np.isfinite(vmin) and np.isfinite(vmax)):
+                vmin, vmax = (0.5, 2.0) if centre else (0.0, 1.0)
             if vmax <= vmin:
                 vmax = vmin + 1
-            if centre is not None and vmin > 0:
+            if centre is not None and centre > 0 and vmin > 0:
                 # a ratio: white at the centre (1, as the coach), range symmetric in log
                 half = max(abs(math.log(vmax / centre)), abs(math.log(vmin / centre)), 1e-3)
                 vmin, vmax = centre * math.exp(-half), centre * math.exp(half)
                 norm = LogNorm(vmin=vmin, vmax=vmax)
+            elif centre is not None:
+                # a signed difference: white at the centre (0, as the coach), range symmetric
+                half = max(abs(vmax - centre), abs(vmin - centre), 1e-3)
+                vmin, vmax = centre - half, centre + half
+                norm = plt.Normalize(vmin=vmin, vmax=vmax)
             else:
                 norm = plt.Normalize(vmin=vmin, vmax=vmax)
+            lo, hi = nanrange(vals)
             extend = {(False, False): "neither", (True, False): "min", (False, True): "max",
-                      (True, True): "both"}[(bool(np.nanmin(vals) < vmin),
-                                             bool(np.nanmax(vals) > vmax))]
+                      (True, True): "both"}[(bool(lo < vmin), bool(hi > vmax))]
             if extend != "neither":
                 beyond.append(key)
             for j, m in enumerate(modes):
@@ -1158,7 +1554,7 @@ def sweep_maps(sw, out):
                 a.set_xlabel("zone thickness (mm)", fontsize=8)
                 if j == 0:
                     a.set_ylabel("coach speed (m/s)", fontsize=8)
-                a.set_title("%s\n%s" % (m, label), fontsize=7.5)
+                a.set_title("%s\n%s" % (MODE_TITLES.get(m, m), label), fontsize=7.5)
             cb = fig.colorbar(im, ax=list(axs[i]), shrink=0.9, pad=0.01, label=label,
                               extend=extend)
             if isinstance(norm, LogNorm):
@@ -1166,17 +1562,21 @@ def sweep_maps(sw, out):
                 cb.ax.minorticks_off()
                 cb.set_ticks(ticks)
                 cb.set_ticklabels(["%.2g" % v for v in ticks])
-        fig.suptitle("%s: speed x zone thickness, one panel per mode%s" % (
+        fig.suptitle(textwrap.fill("%s: speed x zone thickness, one panel per mode%s" % (
             title, (" (%s)" % ", ".join("%s = %s" % (k, fmt(v)) for k, v in others.items()))
-            if others else ""), fontsize=10)
+            if others else ""), int(9.5 * fig.get_figwidth())), fontsize=10)
         path = save_fig(fig, os.path.join(out, fname))
         cap = ("%s for every speed (rows, m/s) and zone thickness (columns, mm) of the sweep, "
                "one panel per mode, the value in each cell, one colour scale per row spanning "
-               "the corrected modes%s; ratios on a log scale, white at 1 (as the coach). %s. (coach and loop do not use the zone, and none always "
-               "uses a zero-thickness zone, so their panels repeat along the thickness.)"
+               "the corrected modes%s; ratios on a log scale, white at 1 (as the coach), "
+               "signed delays white at 0; a blank cell: no such event in the run (its count "
+               "is 0). %s. (coach and loop do not use the zone, and none and separating "
+               "always use a zero-thickness zone, so their panels repeat along the thickness; "
+               "separating is the project's variant, beyond the paper.)"
                % (title, (" (the coach's values beyond it, for %s, take the end colour)"
                           % ", ".join(beyond)) if beyond else "",
                   "; ".join("%s from %s to %s" % (k, fnum(lo), fnum(hi))
+                            if np.isfinite(lo) else "%s: no event" % k
                             for k, lo, hi in ranges)))
         res.append((path, cap))
     return res, None
@@ -1202,7 +1602,9 @@ def main():
     ap.add_argument("--ct", help="the ct program (default: build/ct of this repository)")
     ap.add_argument("--select", action="append", default=[], metavar="KEY=VALUE",
                     help="the swept value of the runs drawn in the trajectory figures "
-                         "(default: the middle of each list), e.g. coach.speed=1.3")
+                         "(default: the default reading of correction.goal_time, "
+                         "strict_switch and leave_inverse, thickness 0.02, else the middle "
+                         "of each list), e.g. coach.speed=1.3")
     ap.add_argument("--render", choices=["auto", "never"], default="auto",
                     help="auto: Fig. 6 also rendered by `ct render` when ct has it")
     ap.add_argument("--only", metavar="NAME[,NAME...]",
@@ -1253,6 +1655,9 @@ def main():
         items.append((title, path, cap))
 
     add("artifacts", "Artifacts: magnetic shoes and mattress", artifacts, sw, figs)
+    add("readings", "Readings of the paper: the artifact measures", readings_fig, sw, figs)
+    add("readings_closeups", "Readings of the paper: the artifacts close up",
+        readings_closeups, sw, figs)
     add("fig1", "Fig. 1: correction loop against Coach-Trainee", fig1, sw, figs)
     add("fig2", "Fig. 2: the transition zone", fig2, sw, figs)
     add("fig3", "Fig. 3: the transition variables", fig3, sw, figs)

@@ -4,8 +4,12 @@
 # replayed runs give the sweep's metrics, the report links only files that exist, the data of
 # Fig. 4 is `ct transition --grid 41`'s output, a second invocation reuses the replays, --only
 # and --select; a one-setting sweep with trajectories gets its trajectory figures without
-# replays and no maps (with the reason in the report); a directory without metrics.json is
-# refused. Fig. 6 is drawn from the data (--render never: no X server needed).
+# replays and no maps (with the reason in the report); a sweep of the readings of the paper
+# (goal_time x strict_switch x fps x thickness, no trajectories) gets readings.png, with the
+# default readings and a 2 cm zone as reference values, and says why it has no close-ups; a
+# goal_time sweep with trajectories gets readings_closeups.png and the artifact figure with the
+# separating column; a directory without metrics.json is refused. Fig. 6 is drawn from the data
+# (--render never: no X server needed).
 set -uo pipefail
 CT="$1/ct"
 T=$(mktemp -d)
@@ -52,7 +56,14 @@ for f in artifacts fig1_correction_loop fig2_transition_zone fig3_transition_var
   fi
   grep -qF "](figures/$f.png)" "$T/tiny/report.md" || fail "report.md does not embed $f.png"
 done
-! grep -q "Not made" "$T/tiny/report.md" || fail "report: $(grep "Not made" "$T/tiny/report.md")"
+# the readings figures need a reading swept: the report says so, and nothing else is missing
+grep -qF "Not made: the sweep does not vary correction.goal_time or correction.strict_switch" \
+  "$T/tiny/report.md" || fail "tiny report: no reason for the missing readings.png"
+grep -qF "Not made: the sweep does not vary correction.goal_time." "$T/tiny/report.md" \
+  || fail "tiny report: no reason for the missing readings_closeups.png"
+[ ! -e "$T/tiny/figures/readings.png" ] || fail "tiny: readings.png drawn without a reading swept"
+[ "$(grep -c "Not made" "$T/tiny/report.md")" -eq 2 ] \
+  || fail "report: $(grep "Not made" "$T/tiny/report.md")"
 n=$(check_report "$T/tiny") || fail "tiny report links"
 [ "${n:-0}" -ge 12 ] || fail "report.md has ${n:-0} links, expected at least 12"
 grep -q "^# tiny$" "$T/tiny/report.md" || fail "report title"
@@ -112,6 +123,96 @@ grep -qF "Not made: the sweep does not vary both coach.speed and correction.thic
   "$T/one/report.md" || fail "one-setting sweep: the report does not say why there are no maps"
 [ -z "$(find "$T/one/figure-data" -mindepth 1 -type d)" ] || fail "one-setting sweep: replayed"
 check_report "$T/one" > /dev/null || fail "one-setting report links"
+
+# ---------------------------------------------------------------- the readings of the paper
+# png_ok FILE: a non-empty PNG
+png_ok() { [ -s "$1" ] && [ "$(head -c 8 "$1" | od -An -tx1 | tr -d ' \n')" = "89504e470d0a1a0a" ]; }
+# the middle of each list is not the reference here: the default readings and 2 cm are
+cat > "$T/rd.json" <<'JSON'
+{"name": "rd", "base": {"experiment": "walk", "duration": 2.0, "walker": {"leg_scale": 1.05},
+ "coach": {"source": "boulic", "speed": 1.4}, "output": {"trajectory": false}},
+ "sweep": {"correction.goal_time": ["step_start", "step_end"],
+           "correction.strict_switch": ["coach", "limit"], "fps": [50, 100],
+           "correction.thickness": [0.02, 0.04],
+           "correction.mode": ["none", "symmetric", "dissymmetric", "separating"]}}
+JSON
+"$CT" sweep "$T/rd.json" -o "$T/rd" -j 2 -q > /dev/null 2> "$T/sweeprd.err" \
+  || fail "readings sweep: exit $? ($(cat "$T/sweeprd.err"))"
+./scripts/figures "$T/rd" --ct "$CT" --render never --quiet --only readings,readings_closeups \
+  > /dev/null 2> "$T/rd.err" || fail "figures on the readings sweep: exit $? ($(cat "$T/rd.err"))"
+png_ok "$T/rd/figures/readings.png" || fail "readings sweep: readings.png missing or not a PNG"
+grep -qF "](figures/readings.png)" "$T/rd/report.md" || fail "report does not embed readings.png"
+grep -qF "at correction.goal_time = step_start, correction.strict_switch = coach, fps = 100, correction.thickness = 0.02:" \
+  "$T/rd/report.md" || fail "readings sweep: not the default readings at 2 cm as reference"
+grep -qF "Not made: the sweep ran without trajectories" "$T/rd/report.md" \
+  || fail "readings sweep: no reason for the missing close-ups"
+[ ! -e "$T/rd/figures/readings_closeups.png" ] || fail "readings sweep: close-ups without trajectories"
+# the caption's numbers are the runs' metrics: the default reading at 2 cm, 100 fps; the four
+# readings are columns; the other frame rate is named
+python3 - "$T/rd" <<'PY' || fail "readings caption"
+import json, os, sys
+d = sys.argv[1]
+runs = json.load(open(os.path.join(d, "metrics.json")))["runs"]
+text = open(os.path.join(d, "report.md")).read()
+cap = text.split("](figures/readings.png)")[1].split("\n## ")[0]
+g = lambda v: "%.3g" % v
+for r in runs:
+    p, m = r["params"], r["metrics"]
+    if (p["correction.goal_time"], p["correction.strict_switch"], p["fps"],
+            p["correction.thickness"]) == ("step_start", "coach", 100, 0.02):
+        want = "%s %s / %s / %s ms" % (p["correction.mode"], g(m["liftoff_snap_ratio"]),
+                                       g(m["touchdown_slowdown_ratio"]),
+                                       g(m["liftoff_delay_crossing_ms"]))
+        assert want in cap, want
+for lab in ("goal_time step_start, strict_switch coach (default reading)",
+            "goal_time step_end, strict_switch limit (step_end + limit reading)",
+            "50 fps dashed", "thresholds 0.7", "beyond the paper"):
+    assert lab in cap, lab
+PY
+# a goal_time sweep with trajectories: the close-ups, and separating in the artifact figure
+cat > "$T/cu.json" <<'JSON'
+{"name": "cu", "base": {"experiment": "walk", "duration": 2.5, "walker": {"leg_scale": 1.05},
+ "coach": {"source": "boulic", "speed": 1.4}, "correction": {"thickness": 0.02},
+ "output": {"trajectory": true}},
+ "sweep": {"correction.goal_time": ["step_start", "step_end"],
+           "correction.mode": ["none", "symmetric", "dissymmetric", "separating"]}}
+JSON
+"$CT" sweep "$T/cu.json" -o "$T/cu" -j 2 -q > /dev/null 2> "$T/sweepcu.err" \
+  || fail "close-up sweep: exit $? ($(cat "$T/sweepcu.err"))"
+./scripts/figures "$T/cu" --ct "$CT" --render never --quiet \
+  --only artifacts,readings,readings_closeups > /dev/null 2> "$T/cu.err" \
+  || fail "figures on the close-up sweep: exit $? ($(cat "$T/cu.err"))"
+for f in artifacts readings_closeups; do
+  png_ok "$T/cu/figures/$f.png" || fail "close-up sweep: $f.png missing or not a PNG"
+  grep -qF "](figures/$f.png)" "$T/cu/report.md" || fail "report does not embed $f.png"
+done
+grep -qF "Not made: the sweep does not vary correction.goal_time or correction.strict_switch together with correction.thickness" \
+  "$T/cu/report.md" || fail "close-up sweep: no reason for the missing readings.png"
+[ -z "$(find "$T/cu/figure-data" -mindepth 1 -type d)" ] || fail "close-up sweep: replayed"
+python3 - "$T/cu" <<'PY' || fail "close-up and artifact captions"
+import json, os, sys
+d = sys.argv[1]
+runs = json.load(open(os.path.join(d, "metrics.json")))["runs"]
+text = open(os.path.join(d, "report.md")).read()
+cu = text.split("](figures/readings_closeups.png)")[1].split("\n## ")[0]
+art = text.split("](figures/artifacts.png)")[1].split("\n## ")[0]
+g = lambda v: "%.3g" % v
+for r in runs:
+    p, m = r["params"], r["metrics"]
+    want = "%s %s / %s ms / %s" % (p["correction.mode"], g(m["liftoff_snap_ratio"]),
+                                   g(m["liftoff_delay_crossing_ms"]),
+                                   g(m["touchdown_slowdown_ratio"]))
+    assert want in cu, want
+    if p["correction.goal_time"] == "step_start":
+        want = "%s: delay from the crossing %s ms, snap ratio %s, slowdown ratio %s" % (
+            p["correction.mode"], g(m["liftoff_delay_crossing_ms"]), g(m["liftoff_snap_ratio"]),
+            g(m["touchdown_slowdown_ratio"]))
+        assert want in art, want
+for lab in ("(default reading)", "(step_end reading)", "beyond the paper"):
+    assert lab in cu, lab
+assert "goal_time step_start, strict_switch coach (default reading)" in art
+PY
+check_report "$T/cu" > /dev/null || fail "close-up report links"
 
 # ---------------------------------------------------------------- no finished sweep
 mkdir -p "$T/empty"
