@@ -69,7 +69,7 @@ def main(argv):
         if "--all" in argv:
             cells = [r.get("id", "")] + cells
         print("| " + " | ".join(cells) + " |")
-    if keep:
+    if keep and "--all" not in argv:
         print("(at %s)" % ", ".join("%s = %s" % (k, v) for k, v in sorted(keep.items())))
     return 0
 
