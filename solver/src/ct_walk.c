@@ -113,9 +113,9 @@ ct_status ct_walk_init(ct_walk* w, const ct_walk_def* def, const mjModel* m,
   w->qvel = (mjtNum*)calloc((size_t)nv, sizeof(mjtNum));
   w->jrow = (mjtNum*)calloc((size_t)nv, sizeof(mjtNum));
   w->jscratch = (mjtNum*)calloc((size_t)(3 * nv), sizeof(mjtNum));
-  if (!w->coach_d || !w->coach_next_d || !w->trainee_d || !w->cand_d || !w->q_coach || !w->q_next || !w->gap ||
-      !w->inc || !w->dz || !w->qvel || !w->jrow || !w->jscratch || ct_correct_ws_init(&w->cws, nv) != CT_OK ||
-      ct_loop_ws_init(&w->lws, nv) != CT_OK) {
+  if (!w->coach_d || !w->coach_next_d || !w->trainee_d || !w->cand_d || !w->q_coach ||
+      !w->q_next || !w->gap || !w->inc || !w->dz || !w->qvel || !w->jrow || !w->jscratch ||
+      ct_correct_ws_init(&w->cws, nv) != CT_OK || ct_loop_ws_init(&w->lws, nv) != CT_OK) {
     ct_walk_free(w);
     snprintf(err, (size_t)err_sz, "walk: out of memory");
     return CT_ERR_NOMEM;
@@ -342,8 +342,7 @@ static ct_status attempt(ct_walk* w, double h, int active[2], ct_transition tr[2
     double f_over[CT_CORRECT_MAX_ROWS];
     int k = lowest_point(w, w->trainee_d, side), nrows = 1, need_toe = 0, over = 0;
     const ct_chain* chain;
-    double thick = leg_thickness(w, leg);
-    floor_row(w, leg, k, thick, &rows[0]);
+    floor_row(w, leg, k, leg_thickness(w, leg), &rows[0]);
     // mode separating: the constraint holds (f = 1, goal the floor) when the secondary
     // task's own motion of the point over the step, J dz, would end on or below the floor,
     // and lets go (f = 0) when that motion ends above it

@@ -1,7 +1,8 @@
 // ct_correct.h: one Coach-Trainee correction step of one chain (paper section 4, and steps 2
-// to 4 of section 5): evaluate each constraint row on the COACH (at the new time) and on the
-// TRAINEE (at its previous corrected configuration), the transition values F, the nominal
-// task dx, then the general solution on the chain's dofs.
+// to 4 of section 5): evaluate each constraint row on the COACH (the state the caller passes:
+// the new time, or the step's start under ct_walk's goal_time reading) and on the TRAINEE (at
+// its previous corrected configuration), the transition values F, the nominal task dx, then
+// the general solution on the chain's dofs.
 //
 // The caller owns the full-body velocity qvel (nv): on entry it holds the secondary task dz
 // for every dof; the dofs outside the chain keep it (they follow the coach), the chain's dofs
@@ -56,7 +57,8 @@ typedef struct ct_correct_diag_ {
 } ct_correct_diag;
 
 // ---------------------------------------------------------------- the step
-// coach: state at the new time, trainee: previous corrected state, both after ct_kin_forward.
+// coach: the state that sets the goals (the new time, or the step's start: the caller's
+// reading), trainee: previous corrected state, both after ct_kin_forward.
 // f_override (nrows) may be NULL; an entry >= 0 replaces the computed f of its row (used by
 // switching automata such as the walking one; values above 1 count as 1). diag may be NULL.
 //

@@ -5,6 +5,7 @@
 //
 // Per internal step of length h, from the accepted trainee state at time t:
 //   1. sample the coach at t + h; dz = sat(coach(t) - trainee) + (coach(t+h) - coach(t));
+//      the goal of step 3 comes from the coach at t or at t + h (goal_time, a reading);
 //   2. per leg, the lowest of the trainee's four points drives the correction; it chooses the
 //      chain (hip to ankle for heel and foot_base, hip to toe joint for the toe points);
 //   3. the floor constraint height >= floor_z with the zone thickness of the mode and of the
@@ -16,14 +17,16 @@
 // With joint_limits, step 3 adds per leg one inequality row per limited leg joint whose
 // trainee value is within limit_zone of a limit (or beyond it), solved with the floor row by
 // the vectorial general solution, and step 5 also rejects a leg joint beyond its range by
-// more than limit_tol (modes none, symmetric, dissymmetric; coach and loop ignore it).
+// more than limit_tol (the corrected modes but loop; coach and loop ignore it).
 //
 // Dissymmetric automaton, per leg (mode CT_WALK_DISSYMMETRIC):
 //   DIRECT  --(f = 1 at this step: the strict, zero-thickness test hits the floor)--> INVERSE
 //   INVERSE --(f = 0 at this step: the trainee left the transition zone)-----------> DIRECT
+//             (or f < 1 with leave_inverse = CT_LEAVE_F_BELOW_ONE)
 // DIRECT evaluates the constraint with a zero-thickness zone (strict switch at heel strike:
-// no mattress), INVERSE with the zone of thickness `thickness` (smooth toe-off: no magnetic
-// shoes).
+// no mattress), INVERSE with the zone of thickness `thickness` (the paper's smooth toe-off;
+// with a coach below the floor it does not remove the magnetic shoes: docs/walking.md, "The
+// artifact study").
 #ifndef CT_WALK_H
 #define CT_WALK_H
 
