@@ -1191,6 +1191,8 @@ def artifacts(sw, out):
     slow = min(modes, key=lambda m: sw.reference(m)["metrics"]["touchdown_slowdown_ratio"])
     snap = max(modes, key=lambda m: sw.reference(m)["metrics"]["liftoff_snap_ratio"])
     h = contact_height(refrun)
+    verdict = claims(*(sw.reference(m)["metrics"] if sw.reference(m) else None
+                       for m in ("none", "symmetric", "dissymmetric")))
     cap = ("The paper's two artifacts, close up. The right foot's lowest point (of heel, "
            "foot_base, toe_base, toe_tip) of the coach (dashed, grey) and the trainee (blue), "
            "one marker per frame, from %s s before to %s s after the coach's lowest point comes "
@@ -1212,10 +1214,44 @@ def artifacts(sw, out):
               sw.setting(refrun), reading_label(reading_of(refrun)), "; ".join(parts),
               slow, fnum(sw.reference(slow)["metrics"]["touchdown_slowdown_ratio"]),
               snap, fnum(sw.reference(snap)["metrics"]["liftoff_snap_ratio"])))
+    if verdict:
+        cap += (" Which of the paper's claims (section 5) hold in these runs, with the issue's "
+                "thresholds: %s (docs/walking.md, \"The artifact study\")." % verdict)
     return path, cap
 
 
 # ---------------------------------------------------------------- the readings of the paper
+
+def claims(strict, sym, diss):
+    """which of the paper's claims on walking hold in these runs (metrics of the modes none,
+    symmetric, dissymmetric of one reading), judged with the issue's thresholds: snap ratio
+    above 1 for the magnetic shoes, the strict switch's at least 1.3 times the dissymmetric
+    one's for a zone that smooths the toe-off, slowdown at most 0.7 for a mattress (below 0.9:
+    a weak one) and at least 0.9 for none"""
+    def val(mt, key):
+        v = metric_value(mt or {}, key)
+        return v if np.isfinite(v) else None
+    out = []
+    a = val(strict, "liftoff_snap_ratio")
+    if a is not None:
+        out.append("magnetic shoes without a zone: %s (strict switch snap %s)"
+                   % ("holds" if a > 1 else "does not hold", fnum(a)))
+    b = val(diss, "liftoff_snap_ratio")
+    if a is not None and b:
+        out.append("a zone smooths the toe-off: %s (strict / dissymmetric snap %s / %s = %s, "
+                   "threshold 1.3)" % ("holds" if a >= 1.3 * b else "does not hold", fnum(a),
+                                        fnum(b), fnum(a / b)))
+    c = val(sym, "touchdown_slowdown_ratio")
+    if c is not None:
+        out.append("a symmetric zone gives a mattress: %s (slowdown %s)"
+                   % ("holds" if c <= 0.7 else "only a weak one, above 0.7" if c < 0.9
+                      else "does not hold", fnum(c)))
+    d = val(diss, "touchdown_slowdown_ratio")
+    if d is not None:
+        out.append("the automaton has no mattress: %s (slowdown %s)"
+                   % ("holds" if d >= 0.9 else "does not hold", fnum(d)))
+    return "; ".join(out)
+
 
 def sorted_readings(rds):
     """readings, the default first, then in the order of READING_KEYS' values"""
@@ -1306,7 +1342,7 @@ def readings_fig(sw, out):
 
     # the caption: the values at the reference zone, the mattress verdict, the frame rates
     wref = sw.ref.get(kt)
-    at = []
+    at, verdicts = [], []
     for rd in readings:
         vals = []
         for m in modes:
@@ -1317,6 +1353,10 @@ def readings_fig(sw, out):
                                                      for v in (metric_value(mt, k)
                                                                for k, _, _, _ in READING_ROWS))))
         at.append("%s: %s" % (reading_label(rd, with_leave), ", ".join(vals)))
+        verdict = claims(*(tab.get((rd, m, fref, wref)) for m in ("none", "symmetric",
+                                                                  "dissymmetric")))
+        if verdict:
+            verdicts.append("%s: %s" % (reading_label(rd, with_leave), verdict))
     pts = [(metric_value(mt, "touchdown_slowdown_ratio"), rd, m, f, w)
            for (rd, m, f, w), mt in tab.items() if m in modes]
     pts = [p for p in pts if np.isfinite(p[0])]
@@ -1336,6 +1376,9 @@ def readings_fig(sw, out):
               fnum(1e3 * getpath(sw.walk[0], "config.metrics.band_bottom", 0.001)),
               kt, fmt(wref), (", %s fps" % fmt(fref)) if fref is not None else "",
               "; ".join(at)))
+    if verdicts:
+        cap += (" Which of the paper's claims (section 5) hold there, with the issue's "
+                "thresholds: %s." % "; ".join(verdicts))
     for fs, what in ([(fref, "at %s fps" % fmt(fref))] if others else []) + [(None, None)]:
         sel = [p for p in pts if fs is None or same(p[3], fs)]
         zs = [p for p in sel if p[2] in ("symmetric", "dissymmetric") and p[4] > 0]

@@ -168,6 +168,20 @@ for lab in ("goal_time step_start, strict_switch coach (default reading)",
             "goal_time step_end, strict_switch limit (step_end + limit reading)",
             "50 fps dashed", "thresholds 0.7", "beyond the paper"):
     assert lab in cap, lab
+# the verdicts on the paper's claims follow the numbers: the strict switch's snap over the
+# dissymmetric one's against 1.3, the symmetric slowdown against 0.7 / 0.9
+ref = {p["correction.mode"]: m for p, m in ((r["params"], r["metrics"]) for r in runs)
+       if (p["correction.goal_time"], p["correction.strict_switch"], p["fps"],
+           p["correction.thickness"]) == ("step_start", "coach", 100, 0.02)}
+assert "Which of the paper's claims (section 5) hold there" in cap
+a, b = ref["none"]["liftoff_snap_ratio"], ref["dissymmetric"]["liftoff_snap_ratio"]
+want = "a zone smooths the toe-off: %s (strict / dissymmetric snap %s / %s = %s" % (
+    "holds" if a >= 1.3 * b else "does not hold", g(a), g(b), g(a / b))
+assert want in cap, want
+c = ref["symmetric"]["touchdown_slowdown_ratio"]
+want = "a symmetric zone gives a mattress: %s (slowdown %s)" % (
+    "holds" if c <= 0.7 else "only a weak one, above 0.7" if c < 0.9 else "does not hold", g(c))
+assert want in cap, want
 PY
 # a goal_time sweep with trajectories: the close-ups, and separating in the artifact figure
 cat > "$T/cu.json" <<'JSON'
