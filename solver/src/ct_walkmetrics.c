@@ -385,8 +385,8 @@ static int trace_stances(const series* s, double h, double* td, double* lo, int*
       // start of rise: the last lowest state of the period before its lift-off
       {
         int i0 = starti[k], kmin = i0;
-        for (int i = i0; i < s->n && (end[k] < 0 || s->t[i] <= end[k]); i++)
-          if (sz(s, i) <= sz(s, kmin)) kmin = i;
+        for (int q = i0; q < s->n && (end[k] < 0 || s->t[q] <= end[k]); q++)
+          if (sz(s, q) <= sz(s, kmin)) kmin = q;
         rise[j] = s->t[kmin];
       }
       j++;
