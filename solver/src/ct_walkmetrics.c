@@ -56,6 +56,11 @@ int ct_walk_limit_violations(const mjModel* m, const mjData* d) {
 
 // ---------------------------------------------------------------- events
 
+// the event rule of both the frame metrics and the artifact measures (docs/metrics.md)
+#define EV_MIN_STANCE_S 0.05   // shortest stance period kept, s
+#define EV_MIN_SWING_S 0.1     // shorter interruptions of a stance are merged, s
+#define EV_MATCH_S 0.25        // a trainee event is matched to the coach's within this span, s
+
 #define MAX_EVENTS 512
 
 // lowest of the four points of a body's foot in frame k
@@ -204,8 +209,8 @@ void ct_walk_metrics_compute(const ct_metrics_def* def, const ct_walk_frame* fr,
   // lift-off and touchdown events of both structures, matched leg by leg
   {
     int st[2][MAX_EVENTS], en[2][MAX_EVENTS], lo[2][MAX_EVENTS];
-    int min_stance = (int)ceil(0.05 / dt), min_swing = (int)ceil(0.1 / dt);
-    int maxd = (int)ceil(0.25 / dt), win = (int)ceil(def->window / dt);
+    int min_stance = (int)ceil(EV_MIN_STANCE_S / dt), min_swing = (int)ceil(EV_MIN_SWING_S / dt);
+    int maxd = (int)ceil(EV_MATCH_S / dt), win = (int)ceil(def->window / dt);
     double delay = 0, aratio = 0, vratio = 0, lag = 0;
     int nd = 0, na = 0, nv = 0, nlag = 0;
     for (int side = 0; side < 2; side++) {
@@ -307,9 +312,6 @@ void ct_walk_metrics_compute(const ct_metrics_def* def, const ct_walk_frame* fr,
 
 // ---------------------------------------------------------------- artifact measures on a trace
 
-#define EV_MIN_STANCE_S 0.05   // shortest stance period kept
-#define EV_MIN_SWING_S 0.1     // shorter interruptions of a stance are merged
-#define EV_MATCH_S 0.25        // a trainee event is matched to the coach's within this span
 
 // one body-side series of a trace
 typedef struct series_ {
