@@ -45,10 +45,12 @@ if(CT_SANITIZE)
   add_link_options(-fsanitize=address,undefined -fno-sanitize-recover=all)
 endif()
 
-configure_file(solver/include/ct/ct_version.h.in ${CMAKE_BINARY_DIR}/generated/ct/ct_version.h @ONLY)
+configure_file(solver/include/ct/base/ct_version.h.in ${CMAKE_BINARY_DIR}/generated/ct/base/ct_version.h @ONLY)
 
 # ---------------------------------------------------------------- the library
-file(GLOB CT_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/solver/src/*.c)
+# solver/src/<layer>/, lowest first: base, math, motion, kin, correct, walk and glass, exp
+# (docs/architecture.md); a file includes only its own layer and the layers below it
+file(GLOB CT_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/solver/src/*/*.c)
 add_library(ct STATIC ${CT_SOURCES})
 target_include_directories(ct PUBLIC ${CMAKE_SOURCE_DIR}/solver/include ${CMAKE_BINARY_DIR}/generated)
 target_compile_options(ct PRIVATE $<$<COMPILE_LANGUAGE:C>:${CT_CWARN}>)
@@ -82,14 +84,14 @@ else()
   message(STATUS "ct render: disabled (CT_RENDER=${CT_RENDER}; needs glfw3, libpng and OpenGL: libglfw3-dev libpng-dev libgl-dev)")
 endif()
 
-# ---------------------------------------------------------------- benchmarks (experiments/bench_*.c)
-file(GLOB CT_BENCH_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/experiments/bench_*.c)
+# ---------------------------------------------------------------- benchmarks (solver/bench/bench_*.c)
+file(GLOB CT_BENCH_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/solver/bench/bench_*.c)
 pkg_check_modules(KDL IMPORTED_TARGET orocos-kdl)
 foreach(src ${CT_BENCH_SOURCES})
   get_filename_component(name ${src} NAME_WE)
   set(extra "")
-  if(CT_BENCH_KDL AND KDL_FOUND AND EXISTS ${CMAKE_SOURCE_DIR}/experiments/${name}_kdl.cpp)
-    set(extra ${CMAKE_SOURCE_DIR}/experiments/${name}_kdl.cpp)
+  if(CT_BENCH_KDL AND KDL_FOUND AND EXISTS ${CMAKE_SOURCE_DIR}/solver/bench/${name}_kdl.cpp)
+    set(extra ${CMAKE_SOURCE_DIR}/solver/bench/${name}_kdl.cpp)
   endif()
   add_executable(${name} ${src} ${extra})
   set_target_properties(${name} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})

@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# cli_bench.sh BUILD_DIR: smoke test of the step benchmark (experiments/bench_step.c) with a
+# cli_bench.sh BUILD_DIR: smoke test of the step benchmark (solver/bench/bench_step.c) with a
 # tiny repetition count: the checks pass, the table and the ratio lines are printed, the CSV
 # is written. No timing is asserted (the numbers of a 20-call batch mean nothing).
 set -uo pipefail

@@ -16,7 +16,7 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "ct/ct_walkmetrics.h"
+#include "ct/walk/ct_walkmetrics.h"
 #include "ct_test.h"
 
 #define P 1.0          // s, gait cycle

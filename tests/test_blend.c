@@ -6,8 +6,8 @@
 #include <stdio.h>
 #include <string.h>
 
-#include "ct/ct_blend.h"
-#include "ct/ct_walkexp.h"
+#include "ct/motion/ct_blend.h"
+#include "ct/exp/ct_walkexp.h"
 #include "ct_test.h"
 
 #define GAIT_CSV CT_SOURCE_DIR "/../shared/data/gait/schwartz2008_kinematics_means.csv"

@@ -7,7 +7,7 @@
 #include <stdio.h>
 #include <string.h>
 
-#include "ct/ct_boulic.h"
+#include "ct/motion/ct_boulic.h"
 #include "ct_test.h"
 
 #define TWO_PI 6.283185307179586

@@ -7,10 +7,10 @@
 #include <string.h>
 #include <unistd.h>
 
-#include "ct/ct_bvh.h"
-#include "ct/ct_bvhcoach.h"
-#include "ct/ct_walker.h"
-#include "ct/ct_walkexp.h"
+#include "ct/motion/ct_bvh.h"
+#include "ct/motion/ct_bvhcoach.h"
+#include "ct/walk/ct_walker.h"
+#include "ct/exp/ct_walkexp.h"
 #include "ct_test.h"
 
 #define DEG (180.0 / 3.14159265358979323846)

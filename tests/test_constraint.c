@@ -3,8 +3,8 @@
 #include <math.h>
 #include <string.h>
 
-#include "ct/ct_constraint.h"
-#include "ct/ct_model.h"
+#include "ct/kin/ct_constraint.h"
+#include "ct/kin/ct_model.h"
 #include "ct_test.h"
 #include "ct_test_models.h"
 

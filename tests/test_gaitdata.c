@@ -5,7 +5,7 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "ct/ct_gaitdata.h"
+#include "ct/motion/ct_gaitdata.h"
 #include "ct_test.h"
 
 #define CSV_PATH CT_SOURCE_DIR "/../shared/data/gait/schwartz2008_kinematics_means.csv"

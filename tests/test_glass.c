@@ -5,8 +5,8 @@
 #include <stdio.h>
 #include <string.h>
 
-#include "ct/ct_glass.h"
-#include "ct/ct_run.h"
+#include "ct/glass/ct_glass.h"
+#include "ct/exp/ct_run.h"
 #include "ct_test.h"
 
 #define DEG (3.14159265358979323846 / 180.0)

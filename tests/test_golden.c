@@ -8,7 +8,7 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "ct/ct_walkexp.h"
+#include "ct/exp/ct_walkexp.h"
 #include "ct_test.h"
 
 #define GOLDEN CT_SOURCE_DIR "/tests/golden/walk_metrics.txt"

@@ -4,7 +4,7 @@
 #include <math.h>
 #include <string.h>
 
-#include "ct/ct_walkexp.h"
+#include "ct/exp/ct_walkexp.h"
 #include "ct_test.h"
 
 #define PI 3.14159265358979323846

@@ -2,8 +2,8 @@
 #include <math.h>
 #include <string.h>
 
-#include "ct/ct_loop.h"
-#include "ct/ct_model.h"
+#include "ct/correct/ct_loop.h"
+#include "ct/kin/ct_model.h"
 #include "ct_test.h"
 #include "ct_test_models.h"
 

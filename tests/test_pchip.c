@@ -2,7 +2,7 @@
 // against values of MATLAB's pchip worked out by hand.
 #include <math.h>
 
-#include "ct/ct_pchip.h"
+#include "ct/math/ct_pchip.h"
 #include "ct_test.h"
 
 // ---------------------------------------------------------------- plain curves

@@ -2,7 +2,7 @@
 #include <math.h>
 #include <string.h>
 
-#include "ct/ct_pinv.h"
+#include "ct/math/ct_pinv.h"
 #include "ct_test.h"
 #define CT_TEST_SEED 88172645463325252ULL
 #include "ct_test_math.h"

@@ -2,7 +2,7 @@
 #include <math.h>
 #include <string.h>
 
-#include "ct/ct_secondary.h"
+#include "ct/math/ct_secondary.h"
 #include "ct_test.h"
 
 static void test_defaults(void) {

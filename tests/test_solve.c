@@ -3,7 +3,7 @@
 #include <stdio.h>
 #include <string.h>
 
-#include "ct/ct_solve.h"
+#include "ct/math/ct_solve.h"
 #include "ct_test.h"
 #define CT_TEST_SEED 0x9E3779B97F4A7C15ULL
 #include "ct_test_math.h"

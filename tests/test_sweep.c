@@ -6,8 +6,8 @@
 #include <string.h>
 #include <unistd.h>
 
-#include "ct/ct_io.h"
-#include "ct/ct_sweep.h"
+#include "ct/base/ct_io.h"
+#include "ct/exp/ct_sweep.h"
 #include "ct_test.h"
 
 // parse a sweep from JSON text; returns the status, err filled

@@ -2,7 +2,7 @@
 // and the equality-constraint design of docs/transition.md.
 #include <math.h>
 
-#include "ct/ct_transition.h"
+#include "ct/math/ct_transition.h"
 #include "ct_test.h"
 
 // the paper's cubic as printed, written out independently of the library's form

@@ -8,11 +8,11 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "ct/ct_boulic.h"
-#include "ct/ct_walk.h"
-#include "ct/ct_walkcoach.h"
-#include "ct/ct_walkexp.h"
-#include "ct/ct_walkmetrics.h"
+#include "ct/motion/ct_boulic.h"
+#include "ct/walk/ct_walk.h"
+#include "ct/walk/ct_walkcoach.h"
+#include "ct/exp/ct_walkexp.h"
+#include "ct/walk/ct_walkmetrics.h"
 #include "ct_test.h"
 
 typedef struct {

@@ -6,8 +6,8 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "ct/ct_model.h"
-#include "ct/ct_walker.h"
+#include "ct/kin/ct_model.h"
+#include "ct/walk/ct_walker.h"
 #include "ct_test.h"
 
 #define TOL 1e-9

@@ -76,11 +76,11 @@ int ct_cli_render(int argc, char** argv) {
 #include <GLFW/glfw3.h>
 #include <png.h>
 
-#include "ct/ct_io.h"
-#include "ct/ct_model.h"
-#include "ct/ct_sweep.h"
-#include "ct/ct_version.h"
-#include "ct/ct_walkexp.h"
+#include "ct/base/ct_io.h"
+#include "ct/kin/ct_model.h"
+#include "ct/exp/ct_sweep.h"
+#include "ct/base/ct_version.h"
+#include "ct/exp/ct_walkexp.h"
 
 #define PATH_SZ 4096
 #define MAX_TMP 8

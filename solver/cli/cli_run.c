@@ -3,8 +3,8 @@
 #include <string.h>
 
 #include "cli.h"
-#include "ct/ct_run.h"
-#include "ct/ct_sweep.h"
+#include "ct/exp/ct_run.h"
+#include "ct/exp/ct_sweep.h"
 
 static void usage(FILE* out) {
   fprintf(out,

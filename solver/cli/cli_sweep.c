@@ -8,7 +8,7 @@
 #include <unistd.h>
 
 #include "cli.h"
-#include "ct/ct_sweep.h"
+#include "ct/exp/ct_sweep.h"
 
 static void usage(FILE* out) {
   fprintf(out,

@@ -8,8 +8,8 @@
 #include <string.h>
 
 #include "cli.h"
-#include "ct/ct_io.h"
-#include "ct/ct_transition.h"
+#include "ct/base/ct_io.h"
+#include "ct/math/ct_transition.h"
 
 #define GRID_MAX 1001   // 1001^2 rows, about 30 MB of CSV
 #define CT_STR2_(x) #x

@@ -3,7 +3,7 @@
 #include <string.h>
 
 #include "cli.h"
-#include "ct/ct_version.h"
+#include "ct/base/ct_version.h"
 
 typedef struct {
   const char* name;

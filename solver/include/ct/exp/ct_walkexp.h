@@ -1,0 +1,62 @@
+// ct_walkexp.h: the walking experiment, from its config to its result: the walker (generated
+// with its caricatures, or an MJCF file with the walker's names), the coach (Boulic model or
+// gait data) calibrated on the nominal body, the correction (ct_walk.h) on every output frame,
+// MuJoCo's validation and the metrics (ct_walkmetrics.h), and the per-frame trajectory.
+// Config keys and units: docs/experiments.md.
+#ifndef CT_WALKEXP_H
+#define CT_WALKEXP_H
+
+#include <cjson/cJSON.h>
+#include "ct/motion/ct_blend.h"
+#include "ct/motion/ct_boulic.h"
+#include "ct/motion/ct_bvhcoach.h"
+#include "ct/base/ct_cfg.h"
+#include "ct/motion/ct_gaitdata.h"
+#include "ct/walk/ct_walk.h"
+#include "ct/walk/ct_walkmetrics.h"
+
+typedef enum ct_coach_source_ {
+  CT_COACH_BOULIC = 0, CT_COACH_GAITDATA = 1, CT_COACH_BVH = 2, CT_COACH_BLEND = 3
+} ct_coach_source;
+
+typedef struct ct_walkexp_def_ {
+  double duration;           // s of output; default 10
+  double fps;                // output frames per second; default 100
+  ct_walker_def walker;      // the structure (caricatures)
+  char model[1024];          // MJCF file with the walker's names; "" = generated walker
+  ct_coach_source source;    // default CT_COACH_BOULIC
+  ct_boulic_def boulic;      // speed, height, personification
+  ct_gaitdata_def gaitdata;  // speed, leg length, gains (height from walker)
+  char gait_csv[1024];       // normative curves; default the shared data set
+  char bvh[1024];            // BVH clip (source CT_COACH_BVH); default the shared CMU clip
+  double bvh_start;          // s of clip skipped (a reference first frame); default 1/120
+  ct_blend_def blend;        // source CT_COACH_BLEND: sources A and B, t0, t1 (heights from
+                             // walker; docs/coach-blend.md); default Boulic 1.0 -> 1.8 m/s, 3-5 s
+  ct_walk_def walk;          // the correction
+  ct_metrics_def metrics;    // metric thresholds
+  int trajectory;            // 1: write trajectory.csv; default 0
+} ct_walkexp_def;
+
+// Default definition (the nominal walker at 1.4 m/s, dissymmetric correction, 2 cm zone).
+ct_walkexp_def ct_default_walkexp_def(void);
+
+// Read the walk keys of a run config (the root object) into def, strictly.
+int ct_walkexp_read(ct_cfg* c, ct_cfg_obj* root, ct_walkexp_def* def);
+
+// The effective config, every parameter included (caller deletes).
+cJSON* ct_walkexp_config_json(const ct_walkexp_def* def);
+
+// Called on every output frame after its validation: the model, the coach and the trainee at
+// the frame time (forward kinematics done), and the validated frame. Runs are deterministic,
+// so a consumer (renders, figures) can replay a run from its recorded config.
+typedef void (*ct_walkexp_frame_fn)(void* user, const mjModel* m, const mjData* coach,
+                                    const mjData* trainee, const ct_walk_frame* frame);
+
+// Run and return the metrics and diagnostics objects (caller deletes); writes
+// outdir/trajectory.csv atomically when def->trajectory (outdir may be NULL otherwise).
+// on_frame (may be NULL) is called on every frame. Progress on stderr unless quiet.
+ct_status ct_walkexp_run(const ct_walkexp_def* def, const char* outdir, int quiet,
+                         ct_walkexp_frame_fn on_frame, void* user, cJSON** metrics,
+                         cJSON** diagnostics, char* err, int err_sz);
+
+#endif

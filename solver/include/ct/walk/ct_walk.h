@@ -1,0 +1,222 @@
+// ct_walk.h: the walking case study of paper section 5: floor support for both legs of a
+// walker whose COACH is a walking model, with four points per foot, the per-leg dissymmetric
+// switching automaton, an adaptive time step with verification (step 5), and output frames
+// that fall exactly on the requested frame rate.
+//
+// Per internal step of length h, from the accepted trainee state at time t:
+//   1. sample the coach at t + h; dz = sat(coach(t) - trainee) + (coach(t+h) - coach(t));
+//      the goal of step 3 comes from the coach at t or at t + h (goal_time, a reading);
+//   2. per leg, the lowest of the trainee's four points drives the correction; it chooses the
+//      chain (hip to ankle for heel and foot_base, hip to toe joint for the toe points);
+//   3. the floor constraint height >= floor_z with the zone thickness of the mode and of the
+//      leg's automaton state; f, Tg, d, D, Delta; the general solution on the chain;
+//   4. every other dof follows dz; the step is integrated once for the whole body;
+//   5. verification: if a leg's lowest point is still below floor_z - tol (re-evaluated f = 1),
+//      h is shortened and the step redone for BOTH legs; else it is accepted, the automata
+//      advance, and the next step is lengthened.
+// With joint_limits, step 3 adds per leg one inequality row per limited leg joint whose
+// trainee value is within limit_zone of a limit (or beyond it), solved with the floor row by
+// the vectorial general solution, and step 5 also rejects a leg joint beyond its range by
+// more than limit_tol (the corrected modes but loop; coach and loop ignore it).
+//
+// Dissymmetric automaton, per leg (mode CT_WALK_DISSYMMETRIC):
+//   DIRECT  --(f = 1 at this step: the strict, zero-thickness test hits the floor)--> INVERSE
+//   INVERSE --(f = 0 at this step: the trainee left the transition zone)-----------> DIRECT
+//             (or f < 1 with leave_inverse = CT_LEAVE_F_BELOW_ONE)
+// DIRECT evaluates the constraint with a zero-thickness zone (strict switch at heel strike:
+// no mattress), INVERSE with the zone of thickness `thickness` (the paper's smooth toe-off;
+// with a coach below the floor it does not remove the magnetic shoes: docs/walking.md, "The
+// artifact study").
+#ifndef CT_WALK_H
+#define CT_WALK_H
+
+#include "ct/kin/ct_coach.h"
+#include "ct/correct/ct_correct.h"
+#include "ct/correct/ct_loop.h"
+#include "ct/math/ct_secondary.h"
+#include "ct/walk/ct_walker.h"
+
+typedef enum ct_walk_mode_ {
+  CT_WALK_COACH = 0,         // no correction: the trainee is the coach
+  CT_WALK_LOOP = 1,          // the Fig. 1a baseline: each frame's coach pose corrected by iterations
+  CT_WALK_NONE = 2,          // zero-thickness zone: strict switch (magnetic shoes)
+  CT_WALK_SYMMETRIC = 3,     // the zone at heel strike and at toe-off (mattress)
+  CT_WALK_DISSYMMETRIC = 4,  // the paper's automaton
+  CT_WALK_SEPARATING = 5     // beyond the paper: the strict switch that holds the point while
+                             // its free motion goes into the floor (see below)
+} ct_walk_mode;
+
+// Name of a mode ("coach", "loop", "none", "symmetric", "dissymmetric", "separating");
+// NULL-terminated list.
+//
+// Mode separating (a project variant, not in the paper): a zero-thickness zone whose f is
+// decided by the motion, not the position: f = 1 (goal the floor) when the secondary task's
+// own motion of the driving point over the step would end on or below the floor
+// (xt + J dz < TI + tol, J the point's full-body Jacobian row, dz the secondary task), else
+// f = 0. Held while the free motion goes into the floor, let go as soon as it leaves it (the
+// complementarity of a unilateral contact): at heel strike the point lands on the floor in
+// the step that would cross it, at toe-off it rises as soon as the coach's rise outruns the
+// gap closing, without a shortened step.
+extern const char* const ct_walk_mode_names[];
+
+enum { CT_LEG_DIRECT = 0, CT_LEG_INVERSE = 1 };
+
+// The candidate points of a foot that may drive its correction.
+typedef enum ct_walk_points_ {
+  CT_POINTS_PAPER = 0,    // the paper's four (Fig. 6): heel, foot_base, toe_base, toe_tip
+  CT_POINTS_CORNERS = 1   // the four, then the 8 vertices of the foot box and of the toe box:
+                          // the "most demanding vertex" of the paper's ideal solution
+} ct_walk_points;
+
+#define CT_WALK_MAX_POINTS 20
+
+// What the strict switch (a zero-thickness zone: mode none, and the DIRECT state of the
+// dissymmetric automaton) does with a trainee on the floor (docs/transition.md, "Readings").
+typedef enum ct_strict_switch_ {
+  CT_STRICT_LIMIT = 0,      // the limit of the transition function as the zone thins: a
+                            // trainee above TI + tol is released (ct_ineq_def.coach_hold = 0)
+  CT_STRICT_COACH = 1       // held (f = 1, goal TI) while the COACH is on or below TI: the
+                            // classic switch of the earlier walking studies (coach_hold = 1)
+} ct_strict_switch;
+
+// Which COACH sets the trainee's goal in a step from t to t + h, a reading the paper leaves
+// open (docs/transition.md, "Readings of the paper"). The goal is TI + Tg (TD - TI) with Tg
+// from the coach's value xc; the trainee's value xt is always that of the previous corrected
+// configuration (time t), and dz always holds the coach's increment from t to t + h.
+typedef enum ct_goal_time_ {
+  CT_GOAL_STEP_END = 0,    // xc of the coach at t + h: the goal "integrate[s] the current COACH
+                           // configuration" (section 2); the coach's motion over the step is
+                           // in both dx and dz
+  CT_GOAL_STEP_START = 1   // xc of the coach at t: "the constraints are applied to the previous
+                           // corrected configuration" (section 2), the nominal task is "the
+                           // TRAINEE deviation" (section 5, step 2) and the coach's motion over
+                           // the step reaches the trainee only through dz (step 3)
+} ct_goal_time;
+
+// What ends a leg's INVERSE state in the dissymmetric automaton (mode dissymmetric), a reading
+// of the missing Fig. 5: "evaluates the next Kinematic method with respect to the current one
+// and to the current transition function value" (section 5).
+typedef enum ct_leave_inverse_ {
+  CT_LEAVE_F_ZERO = 0,     // this step's f is 0: the trainee has left the zone (above TD)
+  CT_LEAVE_F_BELOW_ONE = 1 // this step's f is below 1: the strict constraint no longer holds
+                           // the leg (it has started to leave the floor)
+} ct_leave_inverse;
+
+// The trace of every accepted internal step (caller-owned, optional): the artifact measures
+// are taken on it rather than on the output frames alone (docs/metrics.md).
+typedef struct ct_walk_trace_ {
+  int cap;          // capacity in entries
+  int n;            // entries recorded
+  int truncated;    // 1 if an accepted step found the trace full (later steps not recorded)
+  double* t;        // (cap) time of the accepted state, s
+  double* z;        // (4 cap) lowest of the four points per entry: [body * 2 + side], m
+                    // (body CT_BODY_TRAINEE = 0, CT_BODY_COACH = 1; side 0 right, 1 left)
+} ct_walk_trace;
+
+// ---------------------------------------------------------------- definition
+typedef struct ct_walk_def_ {
+  ct_walk_mode mode;            // default CT_WALK_DISSYMMETRIC
+  double thickness;             // transition-zone thickness, m (>= 0); default 0.02
+  double floor_z;               // TI: floor height, m; default 0
+  double tol;                   // constraint tolerance, m; default 1e-4
+  ct_walk_points points;        // candidate points per foot; default CT_POINTS_PAPER
+  ct_strict_switch strict;      // what a zero-thickness zone (the strict switch) means;
+                                // default CT_STRICT_COACH
+  ct_goal_time goal_time;       // which coach sets the goal; default CT_GOAL_STEP_START
+  ct_leave_inverse leave_inverse;  // the automaton's test for leaving INVERSE; default
+                                // CT_LEAVE_F_ZERO
+  double dt_max;                // largest internal step, s; default 0.01
+  double dt_min;                // smallest internal step, s; default 1e-4
+  double shorten;               // factor applied to a rejected step, (0,1); default 0.5
+  double lengthen;              // factor applied after an accepted step, >= 1; default 1.5
+  int joint_limits;             // 1: the leg joints' ranges (jnt_range of limited joints) are
+                                // inequality rows of each leg's correction, checked by the
+                                // verification of step 5 (docs/walking.md); default 0
+  double limit_zone;            // transition-zone thickness of a joint limit, rad, [0, pi/4];
+                                // a joint gets a row when the trainee is within it of a limit;
+                                // default 5 deg
+  double limit_tol;             // tolerance of a joint limit (violated beyond it), rad (>= 0);
+                                // default 1e-3
+  ct_secondary_def secondary;   // gap saturation (rad/s)
+  ct_correct_def correct;       // pseudo-inverse damping
+  ct_loop_def loop;             // the baseline loop (mode CT_WALK_LOOP)
+} ct_walk_def;
+
+// Default definition.
+ct_walk_def ct_default_walk_def(void);
+
+// ---------------------------------------------------------------- diagnostics (data)
+typedef struct ct_walk_diag_ {
+  long steps;                 // accepted internal steps
+  long shortenings;           // rejected (shortened and redone) steps
+  long unresolved;            // steps accepted at dt_min although still violating
+  long kin_evals;             // forward-kinematics evaluations (coach and trainee)
+  long loop_iterations;       // baseline iterations (mode loop)
+  long loop_nonconverged;     // baseline frames that did not converge
+  long transitions[2][2];     // [leg][0: DIRECT->INVERSE, 1: INVERSE->DIRECT]
+  long singular_steps;        // steps whose chain Jacobian was damped or rank-deficient
+  long numeric_errors;        // steps where the solver reported a non-finite value
+  long limit_rows;            // joint-limit rows of the accepted steps (both legs)
+  long limit_rejections;      // attempts rejected by a leg joint beyond its range alone (the
+                              // points on the floor), including those accepted at dt_min
+} ct_walk_diag;
+
+// ---------------------------------------------------------------- per-leg state
+typedef struct ct_walk_leg_ {
+  ct_chain chain_ankle;       // hip (3) + knee + ankle (2)
+  ct_chain chain_toe;         // chain_ankle + toe
+  int npts;                   // candidate points (4 or 20)
+  ct_body_point pt[CT_WALK_MAX_POINTS];   // their heights (z): the four sites first
+  int pt_toes[CT_WALK_MAX_POINTS];        // 1 if the point moves with the toes (toe chain)
+  int state;                  // CT_LEG_DIRECT or CT_LEG_INVERSE
+  int active;                 // candidate driving the last accepted step (0-3: CT_POINT_*,
+                              // 4-11 foot box vertices, 12-19 toe box vertices)
+  double f;                   // transition value of the last accepted step
+  ct_transition tr;           // every transition variable of the last accepted step
+  ct_joint_coord jnt[7];      // the leg's joints, hip to toe (measures of the limit rows)
+  int jnt_limited[7];         // 1 if the joint has a range (jnt_limited, hinge or slide)
+  double jnt_lo[7], jnt_hi[7];   // its range, rad
+  int nlimit;                 // joint-limit rows of the last accepted step
+} ct_walk_leg;
+
+// ---------------------------------------------------------------- the run state
+typedef struct ct_walk_ {
+  ct_walk_def def;
+  const mjModel* m;
+  ct_walker_map map;
+  const ct_coach* coach;
+  mjData* coach_d;            // coach at the current (accepted) time
+  mjData* coach_next_d;       // coach at the end of the step being attempted
+  mjData* trainee_d;          // accepted trainee state
+  mjData* cand_d;             // candidate state of a step
+  mjtNum *q_coach, *q_next, *gap, *inc, *dz, *qvel;   // (nq or nv)
+  mjtNum *jrow, *jscratch;    // (nv, 3 nv) the driving point's Jacobian row (mode separating)
+  ct_correct_ws cws;
+  ct_loop_ws lws;
+  double t;                   // time of the accepted state, s
+  double dt;                  // next step length, s
+  ct_walk_leg leg[2];
+  ct_walk_diag diag;
+  ct_walk_trace* trace;       // optional, caller-owned (ct_walk_attach_trace); NULL: none
+} ct_walk;
+
+// Build the run state for model m (with the walker's names) driven by coach, and place the
+// trainee on the coach at t = 0 (corrected in the loop mode). err names what is wrong.
+ct_status ct_walk_init(ct_walk* w, const ct_walk_def* def, const mjModel* m,
+                       const ct_coach* coach, char* err, int err_sz);
+
+// Record every accepted state from now on into trace (caller-owned, trace->n reset to 0; the
+// current state is its first entry). A full trace sets trace->truncated and records no more.
+// One ct_walk_advance records at most ceil((t_frame - t) / dt_min) + 1 entries: a caller may grow
+// the trace between two advances (ct_walkexp does).
+void ct_walk_attach_trace(ct_walk* w, ct_walk_trace* trace);
+
+// Free the run state.
+void ct_walk_free(ct_walk* w);
+
+// Advance the trainee to time t_frame (> current time) with as many internal steps as the
+// verification needs; on return w->t == t_frame exactly and w->coach_d, w->trainee_d hold the
+// forward kinematics of the coach and the trainee at t_frame.
+ct_status ct_walk_advance(ct_walk* w, double t_frame);
+
+#endif

@@ -1,0 +1,34 @@
+// ct_walkcoach.h: a walking pose source (the Boulic model, the gait-data coach, ...) turned
+// into a COACH of a walker model (ct_coach.h): pose at time t -> qpos, with the pelvis height
+// calibrated on the nominal body so that its stance feet meet the floor.
+#ifndef CT_WALKCOACH_H
+#define CT_WALKCOACH_H
+
+#include "ct/kin/ct_coach.h"
+#include "ct/motion/ct_gait_pose.h"
+#include "ct/walk/ct_walker.h"
+
+// A pose source: the pose at time t (s).
+typedef ct_status (*ct_pose_fn)(const void* src, double t, ct_gait_pose* pose);
+
+typedef struct ct_walkcoach_ {
+  ct_coach coach;        // the interface (coach.ctx points to this struct)
+  ct_pose_fn pose;       // the source
+  const void* src;       // its state (owned by the caller)
+  ct_walker_map map;     // layout of the driven model
+  double pelvis_z;       // m, height added to the pose's vertical oscillation
+} ct_walkcoach;
+
+// Wrap a pose source as the coach of model m (which must have the walker's names).
+ct_status ct_walkcoach_init(ct_walkcoach* wc, const mjModel* m, ct_pose_fn pose, const void* src,
+                            double pelvis_z, const char* name, char* err, int err_sz);
+
+// Pelvis height that puts the lowest of the eight foot points of model m (the nominal body)
+// exactly on z = floor_z at the lowest instant of one cycle of the source, sampled at nsamples
+// times over [0, period). Also returns the lowest point's height over the cycle at that height
+// for the highest stance foot (float_max, m; may be NULL).
+ct_status ct_walkcoach_calibrate(const mjModel* m, ct_pose_fn pose, const void* src,
+                                 double period, int nsamples, double floor_z, double* pelvis_z,
+                                 char* err, int err_sz);
+
+#endif

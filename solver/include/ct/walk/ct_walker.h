@@ -1,0 +1,105 @@
+// ct_walker.h: the full-body walker of the walking case study, generated as MJCF with the
+// proportions of shared/docs/walking-model.md and optional caricatures, and the mapping of a
+// ct_gait_pose onto its qpos. Any MJCF used as a walker must provide the names below.
+//
+// Names (prefix "r_" right, "l_" left):
+//   joints  root (free, pelvis), lumbar_tilt, thorax_torsion,
+//           {r,l}_hip_flex, _hip_abd, _hip_rot, _knee, _ankle_flex, _ankle_inv, _toe,
+//           {r,l}_shoulder_flex, _elbow
+//   sites   {r,l}_heel, _foot_base (on the foot, moved by the ankle),
+//           {r,l}_toe_base, _toe_tip (on the toes, moved by the toe joint)
+//   geoms   floor (plane at z = 0), {r,l}_foot, {r,l}_toes (the only geoms that collide,
+//           and only with the floor; their margin = gap reports near contacts for Float)
+//   bodies  pelvis, {r,l}_thigh, _shank, _foot, _toes
+#ifndef CT_WALKER_H
+#define CT_WALKER_H
+
+#include <mujoco/mujoco.h>
+#include "ct/motion/ct_gait_pose.h"
+#include "ct/base/ct_status.h"
+
+// ---------------------------------------------------------------- definition
+typedef struct ct_walker_def_ {
+  double height;        // body height H, m; default 1.75; valid [1.0, 2.5]
+  double leg_scale;     // caricature: thigh and shank lengths x this; default 1; valid [0.5, 2]
+  double thigh_shank;   // caricature: thigh/shank length ratio (their sum kept); default
+                        // 0.245/0.246 (nominal); valid [0.5, 2]
+  double foot_scale;    // caricature: foot and toe lengths x this; default 1; valid [0.5, 2]
+  double margin;        // contact margin = gap of the foot geoms, m; default 0.05; valid [0, 0.5]
+} ct_walker_def;
+
+// Default definition: the nominal 1.75 m body.
+ct_walker_def ct_default_walker_def(void);
+
+// CT_OK or CT_ERR_RANGE with a message naming the field into err.
+ct_status ct_walker_check(const ct_walker_def* def, char* err, int err_sz);
+
+// Segment lengths of a definition, m (caricatures applied).
+typedef struct ct_walker_dims_ {
+  double thigh, shank, foot, toes;     // thigh: hip to knee joint, shank: knee to ankle joint,
+                                       // foot: heel to toe tip (= heel_back + foot_forward +
+                                       // toes), toes: from toe joint to toe tip
+  double hip_half_width;               // half distance between the hip joints
+  double ankle_height;                 // ankle joint above the sole when standing flat
+  double heel_back;                    // heel behind the ankle
+  double foot_forward;                 // toe joint (metatarsal heads) ahead of the ankle
+  double standing_pelvis_z;            // pelvis (hip joints) height standing straight, feet flat
+                                       // (= thigh + shank + ankle_height)
+  // added by the walker module
+  double leg;                          // thigh + shank (the coach's Ht = 0.491 H when nominal)
+  double foot_width;                   // width of the foot and toe boxes
+  double toe_height;                   // toe joint above the sole (= half the toe box height)
+  double toe_base_forward;             // toe_base site ahead of the toe joint
+} ct_walker_dims;
+
+// Dimensions of a definition.
+void ct_walker_dimensions(const ct_walker_def* def, ct_walker_dims* dims);
+
+// Write the MJCF of a definition into buf (NUL-terminated). Returns its length, or -1 if
+// buf_sz is too small (or def fails ct_walker_check). Numbers are printed with "%.10g" in the
+// C locale, so the text is a pure function of def.
+int ct_walker_mjcf(const ct_walker_def* def, char* buf, int buf_sz);
+
+// A buffer size that always holds ct_walker_mjcf's text, bytes.
+#define CT_WALKER_MJCF_MAX 65536
+
+// Write the MJCF of a definition to a file (mujoco_models/walker.xml is the default one).
+// CT_ERR_RANGE (bad def) or CT_ERR_IO with a message naming the path into err.
+ct_status ct_walker_write_mjcf(const ct_walker_def* def, const char* path, char* err,
+                               int err_sz);
+
+// Generate and compile the walker of a definition. NULL with a message in err on failure.
+mjModel* ct_walker_load(const ct_walker_def* def, char* err, int err_sz);
+
+// ---------------------------------------------------------------- the model's layout
+typedef struct ct_walker_map_ {
+  int root_qadr;                 // qpos address of the free root (7 values)
+  int lumbar_qadr, thorax_qadr;  // lumbar_tilt, thorax_torsion; -1 if the model lacks them
+  int hip_flex_qadr[2], hip_abd_qadr[2], hip_rot_qadr[2], knee_qadr[2];
+  int ankle_flex_qadr[2], ankle_inv_qadr[2], toe_qadr[2];
+  int shoulder_qadr[2], elbow_qadr[2];           // -1 if absent
+  int site[2][4];                // [side][CT_POINT_*] site ids
+  int foot_geom[2], toes_geom[2], floor_geom;
+  int pelvis_body, thigh_body[2], foot_body[2], toes_body[2];
+  int shank_body[2];             // added by the walker module
+} ct_walker_map;
+
+enum { CT_POINT_HEEL = 0, CT_POINT_FOOT_BASE = 1, CT_POINT_TOE_BASE = 2, CT_POINT_TOE_TIP = 3 };
+
+// Name of a point ("heel", "foot_base", "toe_base", "toe_tip").
+const char* ct_walker_point_name(int point);
+
+// Find every required name; CT_ERR_MODEL with a message listing what is missing.
+ct_status ct_walker_map_init(ct_walker_map* map, const mjModel* m, char* err, int err_sz);
+
+// qpos (nq) of a pose: the root at (pose->pelvis_pos + (0, 0, pelvis_z)) with the pelvis
+// angles, every joint angle of the pose; joints the pose does not drive are set to their
+// qpos0 (0 for the walker's hinges). Root orientation R = Rz(-pelvis_torsion) Rx(pelvis_list)
+// Ry(pelvis_tilt) (intrinsic: heading, then list, then tilt; the encoding's rotz(-torsion)
+// rotx(list), so torsion > 0 turns the pelvis clockwise seen from above, right hip back; list
+// > 0 raises the left hip; tilt > 0 is anterior). Every joint's axis is chosen so that its
+// qpos is the pose's angle with a + sign (see docs/walker.md).
+void ct_walker_pose_qpos(const ct_walker_map* map, const mjModel* m, const ct_gait_pose* pose,
+                         double pelvis_z, mjtNum* qpos);
+
+#endif

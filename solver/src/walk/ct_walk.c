@@ -1,0 +1,563 @@
+#include "ct/walk/ct_walk.h"
+
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+const char* const ct_walk_mode_names[] = {"coach",        "loop",       "none", "symmetric",
+                                          "dissymmetric", "separating", NULL};
+
+ct_walk_def ct_default_walk_def(void) {
+  ct_walk_def d;
+  d.mode = CT_WALK_DISSYMMETRIC;
+  d.thickness = 0.02;
+  d.floor_z = 0.0;
+  d.tol = 1e-4;
+  d.strict = CT_STRICT_COACH;
+  d.goal_time = CT_GOAL_STEP_START;
+  d.leave_inverse = CT_LEAVE_F_ZERO;
+  d.points = CT_POINTS_PAPER;
+  d.dt_max = 0.01;
+  d.dt_min = 1e-4;
+  d.shorten = 0.5;
+  d.lengthen = 1.5;
+  d.joint_limits = 0;
+  d.limit_zone = 5.0 * 3.14159265358979323846 / 180.0;
+  d.limit_tol = 1e-4;
+  d.secondary = ct_default_secondary_def();
+  d.correct = ct_default_correct_def();
+  d.loop = ct_default_loop_def();
+  return d;
+}
+
+// ---------------------------------------------------------------- set-up
+
+static const char* const leg_joints[2][7] = {
+    {"r_hip_flex", "r_hip_abd", "r_hip_rot", "r_knee", "r_ankle_flex", "r_ankle_inv", "r_toe"},
+    {"l_hip_flex", "l_hip_abd", "l_hip_rot", "l_knee", "l_ankle_flex", "l_ankle_inv", "l_toe"}};
+
+void ct_walk_free(ct_walk* w) {
+  if (!w) return;
+  if (w->coach_d) mj_deleteData(w->coach_d);
+  if (w->coach_next_d) mj_deleteData(w->coach_next_d);
+  if (w->trainee_d) mj_deleteData(w->trainee_d);
+  if (w->cand_d) mj_deleteData(w->cand_d);
+  free(w->q_coach);
+  free(w->q_next);
+  free(w->gap);
+  free(w->inc);
+  free(w->dz);
+  free(w->qvel);
+  free(w->jrow);
+  free(w->jscratch);
+  ct_correct_ws_free(&w->cws);
+  ct_loop_ws_free(&w->lws);
+  memset(w, 0, sizeof(*w));
+}
+
+static ct_status check_def(const ct_walk_def* d, char* err, int err_sz) {
+  if ((int)d->mode < 0 || d->mode > CT_WALK_SEPARATING) {
+    snprintf(err, (size_t)err_sz, "walk: invalid mode %d", (int)d->mode);
+    return CT_ERR_RANGE;
+  }
+  if ((int)d->goal_time < 0 || d->goal_time > CT_GOAL_STEP_START ||
+      (int)d->leave_inverse < 0 || d->leave_inverse > CT_LEAVE_F_BELOW_ONE ||
+      (int)d->strict < 0 || d->strict > CT_STRICT_COACH) {
+    snprintf(err, (size_t)err_sz, "walk: invalid goal_time %d, leave_inverse %d or strict %d",
+             (int)d->goal_time, (int)d->leave_inverse, (int)d->strict);
+    return CT_ERR_RANGE;
+  }
+  if (!(d->thickness >= 0) || !isfinite(d->thickness) || !(d->tol >= 0) ||
+      !(d->dt_min > 0) || !(d->dt_max >= d->dt_min) || !(d->shorten > 0 && d->shorten < 1) ||
+      !(d->lengthen >= 1) || !isfinite(d->floor_z) || !(d->limit_zone >= 0) ||
+      !(d->limit_zone <= 0.25 * 3.14159265358979323846 + 1e-12) || !(d->limit_tol >= 0) ||
+      !isfinite(d->limit_tol)) {
+    snprintf(err, (size_t)err_sz,
+             "walk: invalid definition (thickness >= 0, tol >= 0, 0 < dt_min <= dt_max, "
+             "0 < shorten < 1, lengthen >= 1, 0 <= limit_zone <= pi/4, limit_tol >= 0)");
+    return CT_ERR_RANGE;
+  }
+  return CT_OK;
+}
+
+// the loop baseline on the current coach pose, written into the trainee
+static ct_status loop_frame(ct_walk* w);
+static double point_z(const ct_walk* w, const mjData* d, int side, int k);
+static int lowest_point(const ct_walk* w, const mjData* d, int side);
+
+ct_status ct_walk_init(ct_walk* w, const ct_walk_def* def, const mjModel* m,
+                       const ct_coach* coach, char* err, int err_sz) {
+  ct_status s;
+  int nq, nv;
+  memset(w, 0, sizeof(*w));
+  if (!def || !m || !coach) return CT_ERR_ARG;
+  if ((s = check_def(def, err, err_sz)) != CT_OK) return s;
+  if ((s = ct_walker_map_init(&w->map, m, err, err_sz)) != CT_OK) return s;
+  w->def = *def;
+  w->m = m;
+  w->coach = coach;
+  nq = m->nq;
+  nv = m->nv;
+
+  // the two structures are two states of one model, plus a candidate for each step
+  w->coach_d = mj_makeData(m);
+  w->coach_next_d = mj_makeData(m);
+  w->trainee_d = mj_makeData(m);
+  w->cand_d = mj_makeData(m);
+  w->q_coach = (mjtNum*)calloc((size_t)nq, sizeof(mjtNum));
+  w->q_next = (mjtNum*)calloc((size_t)nq, sizeof(mjtNum));
+  w->gap = (mjtNum*)calloc((size_t)nv, sizeof(mjtNum));
+  w->inc = (mjtNum*)calloc((size_t)nv, sizeof(mjtNum));
+  w->dz = (mjtNum*)calloc((size_t)nv, sizeof(mjtNum));
+  w->qvel = (mjtNum*)calloc((size_t)nv, sizeof(mjtNum));
+  w->jrow = (mjtNum*)calloc((size_t)nv, sizeof(mjtNum));
+  w->jscratch = (mjtNum*)calloc((size_t)(3 * nv), sizeof(mjtNum));
+  if (!w->coach_d || !w->coach_next_d || !w->trainee_d || !w->cand_d || !w->q_coach ||
+      !w->q_next || !w->gap || !w->inc || !w->dz || !w->qvel || !w->jrow || !w->jscratch ||
+      ct_correct_ws_init(&w->cws, nv) != CT_OK || ct_loop_ws_init(&w->lws, nv) != CT_OK) {
+    ct_walk_free(w);
+    snprintf(err, (size_t)err_sz, "walk: out of memory");
+    return CT_ERR_NOMEM;
+  }
+
+  // per leg: the two chains and the four points
+  for (int side = 0; side < 2; side++) {
+    ct_walk_leg* leg = &w->leg[side];
+    if ((s = ct_chain_from_joints(&leg->chain_ankle, m, leg_joints[side], 6, err, err_sz)) !=
+            CT_OK ||
+        (s = ct_chain_from_joints(&leg->chain_toe, m, leg_joints[side], 7, err, err_sz)) != CT_OK) {
+      ct_walk_free(w);
+      return s;
+    }
+    // the four sites as points of their bodies, then the vertices of the two sole boxes
+    leg->npts = 0;
+    for (int k = 0; k < 4; k++) {
+      int site = w->map.site[side][k];
+      ct_body_point* bp = &leg->pt[leg->npts];
+      bp->body = m->site_bodyid[site];
+      bp->axis = 2;
+      for (int i = 0; i < 3; i++) bp->pos[i] = m->site_pos[3 * site + i];
+      leg->pt_toes[leg->npts++] = bp->body == w->map.toes_body[side];
+    }
+    if (def->points == CT_POINTS_CORNERS) {
+      const int geoms[2] = {w->map.foot_geom[side], w->map.toes_geom[side]};
+      for (int g = 0; g < 2; g++) {
+        int id = geoms[g];
+        mjtNum R[9];
+        if (m->geom_type[id] != mjGEOM_BOX || m->geom_bodyid[id] < 0) {
+          snprintf(err, (size_t)err_sz, "walk: the corner points need box geoms for the feet");
+          ct_walk_free(w);
+          return CT_ERR_MODEL;
+        }
+        mju_quat2Mat(R, m->geom_quat + 4 * id);
+        for (int c = 0; c < 8; c++) {
+          ct_body_point* bp = &leg->pt[leg->npts];
+          const mjtNum* hs = m->geom_size + 3 * id;
+          double v[3] = {(c & 1 ? 1 : -1) * hs[0], (c & 2 ? 1 : -1) * hs[1],
+                         (c & 4 ? 1 : -1) * hs[2]};
+          bp->body = m->geom_bodyid[id];
+          bp->axis = 2;
+          for (int i = 0; i < 3; i++)
+            bp->pos[i] = m->geom_pos[3 * id + i] + R[3 * i] * v[0] + R[3 * i + 1] * v[1] +
+                         R[3 * i + 2] * v[2];
+          leg->pt_toes[leg->npts++] = bp->body == w->map.toes_body[side];
+        }
+      }
+    }
+    // the leg's joints and their ranges (the rows of joint_limits)
+    for (int j = 0; j < 7; j++) {
+      int id = mj_name2id(m, mjOBJ_JOINT, leg_joints[side][j]);
+      int t = m->jnt_type[id];
+      leg->jnt[j].joint = id;
+      leg->jnt_limited[j] = m->jnt_limited[id] && (t == mjJNT_HINGE || t == mjJNT_SLIDE) &&
+                            m->jnt_range[2 * id] < m->jnt_range[2 * id + 1];
+      leg->jnt_lo[j] = m->jnt_range[2 * id];
+      leg->jnt_hi[j] = m->jnt_range[2 * id + 1];
+    }
+    leg->nlimit = 0;
+    leg->state = CT_LEG_INVERSE;
+    leg->active = CT_POINT_HEEL;
+    leg->f = 0;
+  }
+
+  // the trainee starts on the coach
+  if ((s = ct_coach_sample(coach, 0.0, w->q_coach)) != CT_OK) {
+    snprintf(err, (size_t)err_sz, "walk: the coach failed at t = 0 (%s)", ct_strerror(s));
+    ct_walk_free(w);
+    return s;
+  }
+  mju_copy(w->coach_d->qpos, w->q_coach, nq);
+  mju_copy(w->trainee_d->qpos, w->q_coach, nq);
+  ct_kin_forward(m, w->coach_d);
+  ct_kin_forward(m, w->trainee_d);
+  w->diag.kin_evals += 2;
+  w->t = 0;
+  w->dt = def->dt_max;
+  if (def->mode == CT_WALK_COACH) return CT_OK;
+  // every corrected mode starts from the coach's first pose made valid by the strict loop,
+  // with each leg's automaton in contact (INVERSE) when a point lies on the floor
+  if ((s = loop_frame(w)) != CT_OK) return s;
+  if (def->mode != CT_WALK_LOOP)
+    for (int side = 0; side < 2; side++) {
+      ct_walk_leg* leg = &w->leg[side];
+      double z = point_z(w, w->trainee_d, side, lowest_point(w, w->trainee_d, side));
+      leg->state = z <= def->floor_z + 10 * def->tol ? CT_LEG_INVERSE : CT_LEG_DIRECT;
+      leg->f = leg->state == CT_LEG_INVERSE ? 1.0 : 0.0;
+      leg->tr.f = leg->f;
+    }
+  return CT_OK;
+}
+
+// ---------------------------------------------------------------- per-step pieces
+
+// height of a candidate point of a leg in state d (after forward kinematics)
+static double point_z(const ct_walk* w, const mjData* d, int side, int k) {
+  double p[3];
+  ct_body_point_pos(d, &w->leg[side].pt[k], p);
+  return p[2];
+}
+
+// the lowest of the candidate points of a leg
+static int lowest_point(const ct_walk* w, const mjData* d, int side) {
+  int best = 0;
+  for (int k = 1; k < w->leg[side].npts; k++)
+    if (point_z(w, d, side, k) < point_z(w, d, side, best)) best = k;
+  return best;
+}
+
+// zone thickness a leg uses in its current state and the run's mode
+static double leg_thickness(const ct_walk* w, const ct_walk_leg* leg) {
+  switch (w->def.mode) {
+    case CT_WALK_NONE: return 0.0;
+    case CT_WALK_SYMMETRIC: return w->def.thickness;
+    case CT_WALK_DISSYMMETRIC: return leg->state == CT_LEG_INVERSE ? w->def.thickness : 0.0;
+    default: return 0.0;
+  }
+}
+
+// the floor constraint on one point of a leg
+static void floor_row(const ct_walk* w, const ct_walk_leg* leg, int point, double thickness,
+                      ct_con* row) {
+  row->kind = CT_CON_INEQ;
+  row->ineq = ct_default_ineq_def();
+  row->ineq.ti = w->def.floor_z;
+  row->ineq.thickness = thickness;
+  row->ineq.side = 1;
+  row->ineq.tol = w->def.tol;
+  row->ineq.coach_hold = w->def.strict == CT_STRICT_COACH;
+  row->eq = ct_default_eq_def();
+  row->measure = ct_measure_body_point(&leg->pt[point]);
+}
+
+// index of the toe joint in a leg's joint list (only in the toe chain)
+#define LEG_TOE_JOINT 6
+
+// the joint-limit rows of a leg after its floor row: one inequality per limited joint whose
+// trainee value q is within limit_zone of a limit or beyond it (x >= lo with TD = lo + zone,
+// or x <= hi with TD = hi - zone; the nearer limit if both qualify). At most max_rows rows:
+// if more joints qualify, the nearest to their limits (smallest signed margin) are kept; with
+// the walker's 7 leg joints and CT_CORRECT_MAX_ROWS = 8 this never truncates. *need_toe is
+// set when the toe joint gets a row (the chain must then hold the toe dof).
+static int limit_rows(const ct_walk* w, const ct_walk_leg* leg, const mjData* d, ct_con* rows,
+                      int max_rows, int* need_toe) {
+  double margin[7];
+  int side[7], cand[7], ncand = 0, n = 0;
+  const double zone = w->def.limit_zone;
+  *need_toe = 0;
+  for (int j = 0; j < 7; j++) {
+    double q, mlo, mhi;
+    if (!leg->jnt_limited[j]) continue;
+    q = d->qpos[w->m->jnt_qposadr[leg->jnt[j].joint]];
+    mlo = q - leg->jnt_lo[j];
+    mhi = leg->jnt_hi[j] - q;
+    if (mlo >= zone && mhi >= zone) continue;
+    side[j] = mlo <= mhi ? 1 : -1;
+    margin[j] = fmin(mlo, mhi);
+    cand[ncand++] = j;
+  }
+  // the nearest first (insertion sort of at most 7)
+  for (int a = 1; a < ncand; a++)
+    for (int b = a; b > 0 && margin[cand[b]] < margin[cand[b - 1]]; b--) {
+      int t = cand[b];
+      cand[b] = cand[b - 1];
+      cand[b - 1] = t;
+    }
+  for (int a = 0; a < ncand && n < max_rows; a++) {
+    int j = cand[a];
+    ct_con* row = &rows[n++];
+    row->kind = CT_CON_INEQ;
+    row->ineq = ct_default_ineq_def();
+    row->ineq.side = side[j];
+    row->ineq.ti = side[j] > 0 ? leg->jnt_lo[j] : leg->jnt_hi[j];
+    row->ineq.thickness = zone;
+    row->ineq.tol = w->def.limit_tol;
+    row->eq = ct_default_eq_def();
+    row->measure = ct_measure_joint(&leg->jnt[j]);
+    if (j == LEG_TOE_JOINT) *need_toe = 1;
+  }
+  return n;
+}
+
+// 1 if a leg joint of state d is beyond its range by more than limit_tol
+static int limits_violated(const ct_walk* w, const mjData* d) {
+  for (int side = 0; side < 2; side++) {
+    const ct_walk_leg* leg = &w->leg[side];
+    for (int j = 0; j < 7; j++) {
+      double q;
+      if (!leg->jnt_limited[j]) continue;
+      q = d->qpos[w->m->jnt_qposadr[leg->jnt[j].joint]];
+      if (!(q >= leg->jnt_lo[j] - w->def.limit_tol && q <= leg->jnt_hi[j] + w->def.limit_tol))
+        return 1;
+    }
+  }
+  return 0;
+}
+
+// one attempt of a step of length h from the accepted state; fills cand_d and per-leg results
+// (nlim: the joint-limit rows of each leg)
+static ct_status attempt(ct_walk* w, double h, int active[2], ct_transition tr[2], int nlim[2],
+                         int* violated) {
+  const mjModel* m = w->m;
+  const mjData* goal_coach;
+  ct_status s;
+  ct_correct_diag cd;
+
+  // 1. the coach at t + h, and the secondary task
+  if ((s = ct_coach_sample(w->coach, w->t + h, w->q_next)) != CT_OK) return s;
+  mju_copy(w->coach_next_d->qpos, w->q_next, m->nq);
+  ct_kin_forward(m, w->coach_next_d);
+  w->diag.kin_evals++;
+  ct_qpos_diff(m, w->gap, w->trainee_d->qpos, w->q_coach);
+  ct_qpos_diff(m, w->inc, w->q_coach, w->q_next);
+  ct_secondary_task(&w->def.secondary, w->dz, w->gap, w->inc, m->nv, h);
+  mju_copy(w->qvel, w->dz, m->nv);
+
+  // 2-4. per leg: the lowest point drives the correction of its chain, its goal set by the
+  // coach of the reading (goal_time)
+  goal_coach = w->def.goal_time == CT_GOAL_STEP_START ? w->coach_d : w->coach_next_d;
+  for (int side = 0; side < 2; side++) {
+    ct_walk_leg* leg = &w->leg[side];
+    ct_con rows[CT_CORRECT_MAX_ROWS];
+    double f_over[CT_CORRECT_MAX_ROWS];
+    int k = lowest_point(w, w->trainee_d, side), nrows = 1, need_toe = 0, over = 0;
+    const ct_chain* chain;
+    floor_row(w, leg, k, leg_thickness(w, leg), &rows[0]);
+    // mode separating: the constraint holds (f = 1, goal the floor) when the secondary
+    // task's own motion of the point over the step, J dz, would end on or below the floor,
+    // and lets go (f = 0) when that motion ends above it
+    if (w->def.mode == CT_WALK_SEPARATING) {
+      double xt, jdz = 0;
+      rows[0].measure.fn(rows[0].measure.ctx, m, w->trainee_d, &xt, w->jrow, w->jscratch);
+      for (int v = 0; v < m->nv; v++) jdz += w->jrow[v] * w->qvel[v];
+      f_over[0] = xt + jdz < w->def.floor_z + w->def.tol ? 1.0 : 0.0;
+      for (int i = 1; i < CT_CORRECT_MAX_ROWS; i++) f_over[i] = -1;
+      over = 1;
+    }
+    // the joint limits join the floor row (the vectorial solution of section 4); a toe row
+    // puts the toe dof in the chain (its column is zero in the heel's floor row)
+    if (w->def.joint_limits)
+      nrows += limit_rows(w, leg, w->trainee_d, rows + 1, CT_CORRECT_MAX_ROWS - 1, &need_toe);
+    nlim[side] = nrows - 1;
+    chain = leg->pt_toes[k] || need_toe ? &leg->chain_toe : &leg->chain_ankle;
+    s = ct_correct_chain(&w->cws, &w->def.correct, m, goal_coach, w->trainee_d, chain, rows,
+                         nrows, over ? f_over : NULL, w->qvel, &cd);
+    if (s == CT_ERR_NUMERIC) {
+      w->diag.numeric_errors++;
+    } else if (s != CT_OK) {
+      return s;
+    }
+    if (cd.pinv.damped > 0 || cd.pinv.rank < 1) w->diag.singular_steps++;
+    active[side] = k;
+    tr[side] = cd.tr[0];
+    if (over) tr[side].f = cd.f[0];   // the automaton reads the f actually used
+  }
+
+  // the whole body integrated once
+  mju_copy(w->cand_d->qpos, w->trainee_d->qpos, m->nq);
+  ct_qpos_integrate(m, w->cand_d->qpos, w->qvel);
+  ct_kin_forward(m, w->cand_d);
+  w->diag.kin_evals++;
+
+  // 5. verification: a leg whose lowest point is still below the floor means f = 1 again
+  *violated = 0;
+  for (int side = 0; side < 2; side++) {
+    int k = lowest_point(w, w->cand_d, side);
+    if (point_z(w, w->cand_d, side, k) < w->def.floor_z - w->def.tol) *violated = 1;
+  }
+  // and, with the joint limits, a leg joint still beyond its range
+  if (w->def.joint_limits && limits_violated(w, w->cand_d)) {
+    if (!*violated) w->diag.limit_rejections++;
+    *violated = 1;
+  }
+  return CT_OK;
+}
+
+// the lowest of the four sites of a leg in state d (after forward kinematics)
+static double lowest_site_z(const ct_walk* w, const mjData* d, int side) {
+  double z = d->site_xpos[3 * w->map.site[side][0] + 2];
+  for (int k = 1; k < 4; k++) z = fmin(z, d->site_xpos[3 * w->map.site[side][k] + 2]);
+  return z;
+}
+
+// one entry of the step trace: the accepted trainee and the coach at w->t
+static void trace_record(ct_walk* w) {
+  ct_walk_trace* tr = w->trace;
+  int i;
+  if (!tr) return;
+  if (tr->n >= tr->cap) {
+    tr->truncated = 1;
+    return;
+  }
+  i = tr->n++;
+  tr->t[i] = w->t;
+  for (int side = 0; side < 2; side++) {
+    tr->z[4 * i + side] = lowest_site_z(w, w->trainee_d, side);
+    tr->z[4 * i + 2 + side] = lowest_site_z(w, w->coach_d, side);
+  }
+}
+
+void ct_walk_attach_trace(ct_walk* w, ct_walk_trace* trace) {
+  w->trace = trace;
+  if (!trace) return;
+  trace->n = 0;
+  trace->truncated = 0;
+  trace_record(w);
+}
+
+// accept the candidate: swap states, advance the automata
+static void accept(ct_walk* w, double h, const int active[2], const ct_transition tr[2],
+                   const int nlim[2]) {
+  mjData* tmp = w->trainee_d;
+  w->trainee_d = w->cand_d;
+  w->cand_d = tmp;
+  tmp = w->coach_d;
+  w->coach_d = w->coach_next_d;   // the coach at the accepted time
+  w->coach_next_d = tmp;
+  mju_copy(w->q_coach, w->q_next, w->m->nq);
+  w->t += h;
+  w->diag.steps++;
+  for (int side = 0; side < 2; side++) {
+    ct_walk_leg* leg = &w->leg[side];
+    leg->active = active[side];
+    leg->nlimit = nlim[side];
+    w->diag.limit_rows += nlim[side];
+    leg->tr = tr[side];
+    leg->f = tr[side].f;
+    if (w->def.mode != CT_WALK_DISSYMMETRIC) {
+      // without the automaton the state only reports whether the leg is under IK
+      leg->state = leg->f > 0 ? CT_LEG_INVERSE : CT_LEG_DIRECT;
+    } else if (leg->state == CT_LEG_DIRECT && leg->f >= 1.0) {
+      leg->state = CT_LEG_INVERSE;  // heel strike: strict switch
+      w->diag.transitions[side][0]++;
+    } else if (leg->state == CT_LEG_INVERSE &&
+               (w->def.leave_inverse == CT_LEAVE_F_BELOW_ONE ? leg->f < 1.0 : leg->f <= 0.0)) {
+      leg->state = CT_LEG_DIRECT;   // toe-off completed through the zone
+      w->diag.transitions[side][1]++;
+    }
+  }
+  trace_record(w);
+}
+
+// the baseline: the coach pose at w->t corrected by the loop, per leg
+static ct_status loop_frame(ct_walk* w) {
+  const mjModel* m = w->m;
+  ct_loop_result res;
+  ct_status s = CT_OK;
+  mju_copy(w->trainee_d->qpos, w->q_coach, m->nq);
+  for (int side = 0; side < 2; side++) {
+    ct_walk_leg* leg = &w->leg[side];
+    ct_con rows[CT_LOOP_MAX_ROWS];
+    ct_status ls;
+    int nrows = 0, used[CT_WALK_MAX_POINTS] = {0};
+    // the candidates, lowest first, as many as the loop holds (all four in the paper's set)
+    mj_kinematics(m, w->trainee_d);
+    while (nrows < CT_LOOP_MAX_ROWS && nrows < leg->npts) {
+      int best = -1;
+      for (int k = 0; k < leg->npts; k++)
+        if (!used[k] && (best < 0 || point_z(w, w->trainee_d, side, k) <
+                                         point_z(w, w->trainee_d, side, best)))
+          best = k;
+      used[best] = 1;
+      floor_row(w, leg, best, 0.0, &rows[nrows++]);
+    }
+    ls = ct_loop_correct(&w->lws, &w->def.loop, m, w->trainee_d, w->q_coach, &leg->chain_toe,
+                         rows, nrows, &res);
+    w->diag.loop_iterations += res.iterations;
+    w->diag.kin_evals += res.kinematics_evals;
+    if (ls == CT_ERR_NOT_CONVERGED) {
+      w->diag.loop_nonconverged++;
+    } else if (ls != CT_OK) {
+      s = ls;
+    }
+    leg->active = lowest_point(w, w->trainee_d, side);
+    leg->f = res.iterations > 0 ? 1.0 : 0.0;
+    leg->state = res.iterations > 0 ? CT_LEG_INVERSE : CT_LEG_DIRECT;
+    memset(&leg->tr, 0, sizeof(leg->tr));
+    leg->tr.f = leg->f;
+  }
+  ct_kin_forward(m, w->trainee_d);
+  w->diag.kin_evals++;
+  return s;
+}
+
+// ---------------------------------------------------------------- advancing to a frame
+
+ct_status ct_walk_advance(ct_walk* w, double t_frame) {
+  const mjModel* m = w->m;
+  ct_status s;
+  if (!(t_frame > w->t)) return CT_ERR_ARG;
+
+  // coach and loop modes evaluate the coach at the frame time only
+  if (w->def.mode == CT_WALK_COACH || w->def.mode == CT_WALK_LOOP) {
+    if ((s = ct_coach_sample(w->coach, t_frame, w->q_coach)) != CT_OK) return s;
+    mju_copy(w->coach_d->qpos, w->q_coach, m->nq);
+    ct_kin_forward(m, w->coach_d);
+    w->diag.kin_evals++;
+    w->t = t_frame;
+    w->diag.steps++;
+    if (w->def.mode == CT_WALK_LOOP) {
+      s = loop_frame(w);
+      trace_record(w);
+      return s;
+    }
+    mju_copy(w->trainee_d->qpos, w->q_coach, m->nq);
+    ct_kin_forward(m, w->trainee_d);
+    w->diag.kin_evals++;
+    for (int side = 0; side < 2; side++) {
+      w->leg[side].active = lowest_point(w, w->trainee_d, side);
+      w->leg[side].f = 0;
+      w->leg[side].state = CT_LEG_DIRECT;
+    }
+    trace_record(w);
+    return CT_OK;
+  }
+
+  // internal steps until the frame time, the last one cut to land on it exactly
+  while (w->t < t_frame) {
+    double h = w->dt;
+    int shortened = 0;
+    int active[2], nlim[2];
+    ct_transition tr[2];
+    int violated;
+    if (w->t + h >= t_frame - 1e-9) h = t_frame - w->t;
+    for (;;) {
+      if ((s = attempt(w, h, active, tr, nlim, &violated)) != CT_OK) return s;
+      if (!violated) break;
+      if (h <= w->def.dt_min) {
+        w->diag.unresolved++;
+        break;
+      }
+      // redo both legs with a shorter step
+      h = fmax(h * w->def.shorten, w->def.dt_min);
+      w->diag.shortenings++;
+      shortened = 1;
+    }
+    accept(w, h, active, tr, nlim);
+    if (t_frame - w->t < 1e-9) w->t = t_frame;  // frame time synchronisation
+    w->dt = fmin((shortened ? h : w->dt) * w->def.lengthen, w->def.dt_max);
+  }
+
+  // coach_d holds the coach at the last step's time, which is t_frame
+  return CT_OK;
+}

@@ -1,0 +1,62 @@
+#include "ct/walk/ct_walkcoach.h"
+
+#include <math.h>
+#include <stdio.h>
+
+#include "ct/kin/ct_kin.h"
+
+static ct_status walkcoach_sample(const ct_coach* coach, double t, mjtNum* qpos) {
+  const ct_walkcoach* wc = (const ct_walkcoach*)coach->ctx;
+  ct_gait_pose pose;
+  ct_status s = wc->pose(wc->src, t, &pose);
+  if (s != CT_OK) return s;
+  ct_walker_pose_qpos(&wc->map, coach->model, &pose, wc->pelvis_z, qpos);
+  return CT_OK;
+}
+
+ct_status ct_walkcoach_init(ct_walkcoach* wc, const mjModel* m, ct_pose_fn pose, const void* src,
+                            double pelvis_z, const char* name, char* err, int err_sz) {
+  ct_status s;
+  if (!wc || !m || !pose) return CT_ERR_ARG;
+  if ((s = ct_walker_map_init(&wc->map, m, err, err_sz)) != CT_OK) return s;
+  wc->pose = pose;
+  wc->src = src;
+  wc->pelvis_z = pelvis_z;
+  wc->coach.name = name;
+  wc->coach.model = m;
+  wc->coach.sample = walkcoach_sample;
+  wc->coach.ctx = wc;
+  wc->coach.duration = INFINITY;
+  return CT_OK;
+}
+
+ct_status ct_walkcoach_calibrate(const mjModel* m, ct_pose_fn pose, const void* src,
+                                 double period, int nsamples, double floor_z, double* pelvis_z,
+                                 char* err, int err_sz) {
+  ct_walker_map map;
+  ct_gait_pose p;
+  mjData* d;
+  double lowest = INFINITY;
+  ct_status s;
+  if (!(period > 0) || nsamples < 2) return CT_ERR_ARG;
+  if ((s = ct_walker_map_init(&map, m, err, err_sz)) != CT_OK) return s;
+  if (!(d = mj_makeData(m))) return CT_ERR_NOMEM;
+  // lowest foot point over one cycle with the pelvis at z = 0 (feet far below the floor)
+  for (int i = 0; i < nsamples && s == CT_OK; i++) {
+    if ((s = pose(src, period * i / nsamples, &p)) != CT_OK) break;
+    ct_walker_pose_qpos(&map, m, &p, 0.0, d->qpos);
+    mj_kinematics(m, d);
+    for (int side = 0; side < 2; side++)
+      for (int k = 0; k < 4; k++) {
+        double z = d->site_xpos[3 * map.site[side][k] + 2];
+        if (z < lowest) lowest = z;
+      }
+  }
+  mj_deleteData(d);
+  if (s != CT_OK) {
+    snprintf(err, (size_t)err_sz, "coach calibration: the pose source failed (%s)", ct_strerror(s));
+    return s;
+  }
+  *pelvis_z = floor_z - lowest;
+  return CT_OK;
+}

@@ -1,0 +1,569 @@
+// ct_walker.c: the generated full-body walker (MJCF text), its dimensions, the lookup of its
+// names and the mapping of a ct_gait_pose onto its qpos. See docs/walker.md.
+#include "ct/walk/ct_walker.h"
+
+#include <math.h>
+#include <stdarg.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "ct/kin/ct_model.h"
+
+// ---------------------------------------------------------------- proportions
+// fractions of the body height H (shared/docs/walking-model.md, after Drillis and Contini)
+#define F_THIGH 0.245          // hip joint to knee joint
+#define F_SHANK 0.246          // knee joint to ankle joint
+#define F_FOOT 0.143           // heel to toe tip
+#define F_HIP_HALF 0.0955      // half distance between the hip joints
+#define F_ANKLE 0.039          // ankle joint above the sole
+#define F_TORSO 0.288          // hip joints to shoulder joints
+#define F_LUMBAR 0.05          // lumbar joint above the hip joints (a choice, ~L5/S1)
+#define F_NECK 0.052           // shoulder joints to the chin
+#define F_HEAD 0.130           // chin to the top of the head
+#define F_SHOULDER_HALF 0.1295 // half distance between the shoulder joints
+#define F_UPPER_ARM 0.188
+#define F_FOREARM 0.152
+#define F_HAND 0.108
+
+// the foot, as fractions of its length L (heel to toe tip): heel | ankle | toe joint | tip
+#define L_HEEL 0.20            // heel behind the ankle
+#define L_FORWARD 0.53         // toe joint (metatarsal heads) ahead of the ankle
+#define L_TOES 0.27            // toe joint to toe tip
+#define L_WIDTH 0.38           // foot width
+#define A_TOE 0.30             // toe joint above the sole, fraction of the ankle height
+#define T_BASE 0.15            // toe_base ahead of the toe joint, fraction of the toe length
+
+// radii of the visual capsules and spheres, fractions of H
+#define R_PELVIS 0.05
+#define R_TORSO 0.07
+#define R_SHOULDERS 0.035
+#define R_NECK 0.025
+#define R_HEAD 0.065
+#define R_UPPER_ARM 0.025
+#define R_FOREARM 0.02
+#define R_HAND 0.02
+#define R_THIGH 0.04
+#define R_SHANK 0.028
+
+// joint ranges, degrees (docs/walker.md gives the norms they come from)
+#define HIP_FLEX_LO -30.0
+#define HIP_FLEX_HI 120.0
+#define HIP_ABD_LO -30.0
+#define HIP_ABD_HI 45.0
+#define HIP_ROT_LO -45.0
+#define HIP_ROT_HI 45.0
+#define KNEE_LO 0.0
+#define KNEE_HI 150.0
+#define ANKLE_FLEX_LO -50.0
+#define ANKLE_FLEX_HI 30.0
+#define ANKLE_INV_LO -15.0
+#define ANKLE_INV_HI 35.0
+#define TOE_LO -45.0
+#define TOE_HI 70.0
+#define LUMBAR_LO -25.0
+#define LUMBAR_HI 80.0
+#define THORAX_LO -45.0
+#define THORAX_HI 45.0
+#define SHOULDER_LO -60.0
+#define SHOULDER_HI 180.0
+#define ELBOW_LO 0.0
+#define ELBOW_HI 150.0
+
+#define DENSITY 1000.0         // kg/m^3, every geom (the model is kinematic; masses ~ human)
+
+// ---------------------------------------------------------------- definition
+ct_walker_def ct_default_walker_def(void) {
+  ct_walker_def d;
+  d.height = 1.75;
+  d.leg_scale = 1.0;
+  d.thigh_shank = F_THIGH / F_SHANK;
+  d.foot_scale = 1.0;
+  d.margin = 0.05;
+  return d;
+}
+
+// true if lo <= v <= hi (false for NaN)
+static int in_range(double v, double lo, double hi) { return v >= lo && v <= hi; }
+
+ct_status ct_walker_check(const ct_walker_def* def, char* err, int err_sz) {
+  const char* field = NULL;
+  double v = 0, lo = 0, hi = 0;
+  if (!def) {
+    if (err && err_sz > 0) snprintf(err, (size_t)err_sz, "walker: no definition given");
+    return CT_ERR_ARG;
+  }
+  // the first field out of its range names the error
+  if (!in_range(def->height, 1.0, 2.5)) {
+    field = "height"; v = def->height; lo = 1.0; hi = 2.5;
+  } else if (!in_range(def->leg_scale, 0.5, 2.0)) {
+    field = "leg_scale"; v = def->leg_scale; lo = 0.5; hi = 2.0;
+  } else if (!in_range(def->thigh_shank, 0.5, 2.0)) {
+    field = "thigh_shank"; v = def->thigh_shank; lo = 0.5; hi = 2.0;
+  } else if (!in_range(def->foot_scale, 0.5, 2.0)) {
+    field = "foot_scale"; v = def->foot_scale; lo = 0.5; hi = 2.0;
+  } else if (!in_range(def->margin, 0.0, 0.5)) {
+    field = "margin"; v = def->margin; lo = 0.0; hi = 0.5;
+  }
+  if (!field) return CT_OK;
+  if (err && err_sz > 0)
+    snprintf(err, (size_t)err_sz, "walker.%s = %g is outside [%g, %g]", field, v, lo, hi);
+  return CT_ERR_RANGE;
+}
+
+void ct_walker_dimensions(const ct_walker_def* def, ct_walker_dims* dims) {
+  double H = def->height, r = def->thigh_shank;
+  double L = F_FOOT * H * def->foot_scale;
+
+  // the legs: the sum thigh + shank scaled by leg_scale, split by the ratio
+  dims->leg = (F_THIGH + F_SHANK) * H * def->leg_scale;
+  dims->thigh = dims->leg * r / (1.0 + r);
+  dims->shank = dims->leg / (1.0 + r);
+
+  // the feet: lengths scaled by foot_scale, width and heights nominal
+  dims->foot = L;
+  dims->heel_back = L_HEEL * L;
+  dims->foot_forward = L_FORWARD * L;
+  dims->toes = L_TOES * L;
+  dims->toe_base_forward = T_BASE * dims->toes;
+  dims->foot_width = L_WIDTH * F_FOOT * H;
+  dims->ankle_height = F_ANKLE * H;
+  dims->toe_height = A_TOE * dims->ankle_height;
+
+  dims->hip_half_width = F_HIP_HALF * H;
+  dims->standing_pelvis_z = dims->leg + dims->ankle_height;
+}
+
+// ---------------------------------------------------------------- MJCF text
+typedef struct {
+  char* buf;
+  int sz;
+  int len;
+  int overflow;
+} ct_wr_;
+
+static void wr(ct_wr_* w, const char* fmt, ...) __attribute__((format(printf, 2, 3)));
+
+// append formatted text; remember an overflow instead of writing past the end
+static void wr(ct_wr_* w, const char* fmt, ...) {
+  va_list ap;
+  int n;
+  if (w->overflow) return;
+  va_start(ap, fmt);
+  n = vsnprintf(w->buf + w->len, (size_t)(w->sz - w->len), fmt, ap);
+  va_end(ap);
+  if (n < 0 || n >= w->sz - w->len) {
+    w->overflow = 1;
+    return;
+  }
+  w->len += n;
+}
+
+// +0 for a zero of either sign, so that "-0" never appears in the text
+static double nz(double v) { return v == 0.0 ? 0.0 : v; }
+
+static double rad(double deg) { return deg * mjPI / 180.0; }
+
+#define G "%.10g"
+
+// a limited hinge
+static void wr_hinge(ct_wr_* w, const char* indent, const char* side, const char* name,
+                     const char* axis, double lo_deg, double hi_deg) {
+  wr(w, "%s<joint name=\"%s%s\" axis=\"%s\" range=\"" G " " G "\"/>\n", indent, side, name, axis,
+     nz(rad(lo_deg)), nz(rad(hi_deg)));
+}
+
+// a visual capsule along z from z0 to z1 at (x, y)
+static void wr_capsule_z(ct_wr_* w, const char* indent, const char* name, double x, double y,
+                         double z0, double z1, double r) {
+  wr(w, "%s<geom name=\"%s\" type=\"capsule\" fromto=\"" G " " G " " G " " G " " G " " G
+        "\" size=\"" G "\"/>\n",
+     indent, name, nz(x), nz(y), nz(z0), nz(x), nz(y), nz(z1), r);
+}
+
+// one leg from the hip down; side CT_RIGHT or CT_LEFT
+static void wr_leg(ct_wr_* w, const ct_walker_dims* d, double H, int side) {
+  const char* p = side == CT_RIGHT ? "r_" : "l_";
+  double s = side == CT_RIGHT ? -1.0 : 1.0;   // y of this side's hip
+  // mirrored axes, so that the signs hold on both sides: abduction moves the foot away from
+  // the midline, external rotation turns the toes outward, inversion turns the sole inward
+  const char* abd_axis = side == CT_RIGHT ? "-1 0 0" : "1 0 0";
+  const char* rot_axis = side == CT_RIGHT ? "0 0 -1" : "0 0 1";
+  const char* inv_axis = side == CT_RIGHT ? "1 0 0" : "-1 0 0";
+  double ah = d->ankle_height, th = d->toe_height, hw = 0.5 * d->foot_width;
+  char name[32];
+
+  // thigh: flexion about -y (forward), then abduction, then rotation about the thigh's axis
+  wr(w, "      <body name=\"%sthigh\" pos=\"0 " G " 0\">\n", p, s * d->hip_half_width);
+  wr_hinge(w, "        ", p, "hip_flex", "0 -1 0", HIP_FLEX_LO, HIP_FLEX_HI);
+  wr_hinge(w, "        ", p, "hip_abd", abd_axis, HIP_ABD_LO, HIP_ABD_HI);
+  wr_hinge(w, "        ", p, "hip_rot", rot_axis, HIP_ROT_LO, HIP_ROT_HI);
+  snprintf(name, sizeof(name), "%sthigh", p);
+  wr_capsule_z(w, "        ", name, 0, 0, 0, -d->thigh, R_THIGH * H);
+
+  // shank: knee flexion about +y (the foot goes back)
+  wr(w, "        <body name=\"%sshank\" pos=\"0 0 " G "\">\n", p, -d->thigh);
+  wr_hinge(w, "          ", p, "knee", "0 1 0", KNEE_LO, KNEE_HI);
+  snprintf(name, sizeof(name), "%sshank", p);
+  wr_capsule_z(w, "          ", name, 0, 0, 0, -d->shank, R_SHANK * H);
+
+  // foot: origin at the ankle joint; dorsiflexion about -y (toes up), then inversion about
+  // the foot's long axis; the box spans heel to toe joint, sole to ankle height
+  wr(w, "          <body name=\"%sfoot\" pos=\"0 0 " G "\">\n", p, -d->shank);
+  wr_hinge(w, "            ", p, "ankle_flex", "0 -1 0", ANKLE_FLEX_LO, ANKLE_FLEX_HI);
+  wr_hinge(w, "            ", p, "ankle_inv", inv_axis, ANKLE_INV_LO, ANKLE_INV_HI);
+  wr(w, "            <geom name=\"%sfoot\" class=\"sole\" pos=\"" G " 0 " G "\" size=\"" G " " G
+        " " G "\"/>\n",
+     p, nz(0.5 * (d->foot_forward - d->heel_back)), -0.5 * ah,
+     0.5 * (d->foot_forward + d->heel_back), hw, 0.5 * ah);
+  wr(w, "            <site name=\"%sheel\" pos=\"" G " 0 " G "\"/>\n", p, -d->heel_back, -ah);
+  wr(w, "            <site name=\"%sfoot_base\" pos=\"" G " 0 " G "\"/>\n", p, d->foot_forward,
+     -ah);
+
+  // toes: origin at the toe joint, toe_height above the sole; extension about -y (tip up);
+  // the box is centred on the joint's axis, its underside on the sole
+  wr(w, "            <body name=\"%stoes\" pos=\"" G " 0 " G "\">\n", p, d->foot_forward,
+     -ah + th);
+  wr_hinge(w, "              ", p, "toe", "0 -1 0", TOE_LO, TOE_HI);
+  wr(w, "              <geom name=\"%stoes\" class=\"sole\" pos=\"" G " 0 0\" size=\"" G " " G
+        " " G "\"/>\n",
+     p, 0.5 * d->toes, 0.5 * d->toes, hw, th);
+  wr(w, "              <site name=\"%stoe_base\" pos=\"" G " 0 " G "\"/>\n", p,
+     d->toe_base_forward, -th);
+  wr(w, "              <site name=\"%stoe_tip\" pos=\"" G " 0 " G "\"/>\n", p, d->toes, -th);
+  wr(w, "            </body>\n");
+  wr(w, "          </body>\n");
+  wr(w, "        </body>\n");
+  wr(w, "      </body>\n");
+}
+
+// one arm from the shoulder down
+static void wr_arm(ct_wr_* w, double H, double shoulder_z, int side) {
+  const char* p = side == CT_RIGHT ? "r_" : "l_";
+  double s = side == CT_RIGHT ? -1.0 : 1.0;
+  double ua = F_UPPER_ARM * H, fa = F_FOREARM * H, rh = R_HAND * H;
+  char name[32];
+
+  // shoulder and elbow flexion about -y: the arm / the hand forward
+  wr(w, "        <body name=\"%supper_arm\" pos=\"0 " G " " G "\">\n", p, s * F_SHOULDER_HALF * H,
+     shoulder_z);
+  wr_hinge(w, "          ", p, "shoulder_flex", "0 -1 0", SHOULDER_LO, SHOULDER_HI);
+  snprintf(name, sizeof(name), "%supper_arm", p);
+  wr_capsule_z(w, "          ", name, 0, 0, 0, -ua, R_UPPER_ARM * H);
+  wr(w, "          <body name=\"%sforearm\" pos=\"0 0 " G "\">\n", p, -ua);
+  wr_hinge(w, "            ", p, "elbow", "0 -1 0", ELBOW_LO, ELBOW_HI);
+  snprintf(name, sizeof(name), "%sforearm", p);
+  wr_capsule_z(w, "            ", name, 0, 0, 0, -fa, R_FOREARM * H);
+  snprintf(name, sizeof(name), "%shand", p);
+  wr_capsule_z(w, "            ", name, 0, 0, -fa - rh, -fa - F_HAND * H + rh, rh);
+  wr(w, "          </body>\n");
+  wr(w, "        </body>\n");
+}
+
+int ct_walker_mjcf(const ct_walker_def* def, char* buf, int buf_sz) {
+  ct_wr_ w;
+  ct_walker_dims d;
+  double H, shoulder_z, margin;
+
+  if (!buf || buf_sz <= 0) return -1;
+  buf[0] = '\0';
+  if (ct_walker_check(def, NULL, 0) != CT_OK) return -1;
+  w.buf = buf;
+  w.sz = buf_sz;
+  w.len = 0;
+  w.overflow = 0;
+  ct_walker_dimensions(def, &d);
+  H = def->height;
+  margin = def->margin;
+  shoulder_z = (F_TORSO - F_LUMBAR) * H;   // shoulder joints in the torso frame
+
+  // header: what generated the text, and with which definition
+  wr(&w, "<!-- ct walker: generated by ct_walker_mjcf (solver/src/walk/ct_walker.c); do not edit.\n");
+  wr(&w, "     height " G " m, leg_scale " G ", thigh_shank " G ", foot_scale " G
+         ", margin " G " m.\n",
+     def->height, def->leg_scale, def->thigh_shank, def->foot_scale, def->margin);
+  wr(&w, "     standing pelvis (hip joints) height " G " m. docs/walker.md explains the model;\n",
+     d.standing_pelvis_z);
+  wr(&w, "     mujoco_models/walker.xml is regenerated by CT_WRITE_MODELS=1 tests/test_walker. -->\n");
+  wr(&w, "<mujoco model=\"ct_walker\">\n");
+  wr(&w, "  <compiler angle=\"radian\" inertiafromgeom=\"true\"/>\n");
+  wr(&w, "  <option timestep=\"0.002\" gravity=\"0 0 -9.81\"/>\n");
+  wr(&w, "  <visual>\n    <global offwidth=\"1280\" offheight=\"720\"/>\n  </visual>\n");
+  wr(&w, "  <asset>\n");
+  wr(&w, "    <texture name=\"grid\" type=\"2d\" builtin=\"checker\" rgb1=\".85 .85 .85\""
+         " rgb2=\".7 .7 .7\" width=\"64\" height=\"64\"/>\n");
+  wr(&w, "    <material name=\"grid\" texture=\"grid\" texrepeat=\"2 2\" texuniform=\"true\"/>\n");
+  wr(&w, "  </asset>\n");
+
+  // defaults: nothing collides but the soles (class sole: contype 2, conaffinity 1) and the
+  // floor (contype 1, conaffinity 2); a pair collides if contype & conaffinity of the other
+  // is nonzero, so soles meet only the floor; margin = gap reports near contacts, unused
+  wr(&w, "  <default>\n");
+  wr(&w, "    <joint limited=\"true\"/>\n");
+  wr(&w, "    <geom contype=\"0\" conaffinity=\"0\" group=\"1\" density=\"" G
+         "\" rgba=\".75 .6 .5 1\"/>\n",
+     DENSITY);
+  wr(&w, "    <site size=\"" G "\" group=\"2\" rgba=\"1 .1 .1 1\"/>\n", 0.005 * H);
+  wr(&w, "    <default class=\"sole\">\n");
+  wr(&w, "      <geom type=\"box\" contype=\"2\" conaffinity=\"1\" group=\"0\" margin=\"" G
+         "\" gap=\"" G "\" rgba=\".35 .35 .45 1\"/>\n",
+     margin, margin);
+  wr(&w, "    </default>\n");
+  wr(&w, "  </default>\n");
+
+  wr(&w, "  <worldbody>\n");
+  wr(&w, "    <light name=\"sun\" directional=\"true\" pos=\"0 0 4\" dir=\"0 0 -1\"/>\n");
+  wr(&w, "    <geom name=\"floor\" type=\"plane\" size=\"20 20 0.05\" material=\"grid\""
+         " contype=\"1\" conaffinity=\"2\" group=\"0\" rgba=\"1 1 1 1\"/>\n");
+
+  // pelvis: origin midway between the hip joints, standing height
+  wr(&w, "    <body name=\"pelvis\" pos=\"0 0 " G "\">\n", d.standing_pelvis_z);
+  wr(&w, "      <freejoint name=\"root\"/>\n");
+  wr(&w, "      <camera name=\"side\" mode=\"trackcom\" pos=\"0 -4 0.2\""
+         " xyaxes=\"1 0 0 0 0 1\"/>\n");
+  wr(&w, "      <geom name=\"pelvis\" type=\"capsule\" fromto=\"0 " G " " G " 0 " G " " G
+         "\" size=\"" G "\"/>\n",
+     -d.hip_half_width, 0.5 * F_LUMBAR * H, d.hip_half_width, 0.5 * F_LUMBAR * H,
+     R_PELVIS * H);
+
+  // upper body: lumbar tilt about +y (forward), then torsion about the trunk's axis (-z, so
+  // that thorax_torsion > 0 is the encoding's rotz(-thorax))
+  wr(&w, "      <body name=\"torso\" pos=\"0 0 " G "\">\n", F_LUMBAR * H);
+  wr_hinge(&w, "        ", "", "lumbar_tilt", "0 1 0", LUMBAR_LO, LUMBAR_HI);
+  wr_hinge(&w, "        ", "", "thorax_torsion", "0 0 -1", THORAX_LO, THORAX_HI);
+  wr_capsule_z(&w, "        ", "torso", 0, 0, R_TORSO * H, shoulder_z - R_TORSO * H,
+               R_TORSO * H);
+  wr(&w, "        <geom name=\"shoulders\" type=\"capsule\" fromto=\"0 " G " " G " 0 " G " " G
+         "\" size=\"" G "\"/>\n",
+     -F_SHOULDER_HALF * H, shoulder_z, F_SHOULDER_HALF * H, shoulder_z, R_SHOULDERS * H);
+  wr(&w, "        <body name=\"head\" pos=\"0 0 " G "\">\n", shoulder_z);
+  wr_capsule_z(&w, "          ", "neck", 0, 0, 0, F_NECK * H, R_NECK * H);
+  wr(&w, "          <geom name=\"head\" type=\"sphere\" pos=\"0 0 " G "\" size=\"" G "\"/>\n",
+     (F_NECK + 0.5 * F_HEAD) * H, R_HEAD * H);
+  wr(&w, "        </body>\n");
+  wr_arm(&w, H, shoulder_z, CT_RIGHT);
+  wr_arm(&w, H, shoulder_z, CT_LEFT);
+  wr(&w, "      </body>\n");
+
+  wr_leg(&w, &d, H, CT_RIGHT);
+  wr_leg(&w, &d, H, CT_LEFT);
+  wr(&w, "    </body>\n");
+  wr(&w, "  </worldbody>\n");
+
+  // foot and toes of one side touch at the toe joint: never a pair
+  wr(&w, "  <contact>\n");
+  wr(&w, "    <exclude body1=\"r_foot\" body2=\"r_toes\"/>\n");
+  wr(&w, "    <exclude body1=\"l_foot\" body2=\"l_toes\"/>\n");
+  wr(&w, "  </contact>\n");
+  wr(&w, "</mujoco>\n");
+
+  if (w.overflow) {
+    buf[0] = '\0';
+    return -1;
+  }
+  return w.len;
+}
+
+ct_status ct_walker_write_mjcf(const ct_walker_def* def, const char* path, char* err,
+                               int err_sz) {
+  ct_status st;
+  char* buf;
+  FILE* fp;
+  int n;
+  size_t written;
+
+  if ((st = ct_walker_check(def, err, err_sz)) != CT_OK) return st;
+  if (!path) {
+    if (err && err_sz > 0) snprintf(err, (size_t)err_sz, "walker: no output path given");
+    return CT_ERR_ARG;
+  }
+  buf = (char*)malloc(CT_WALKER_MJCF_MAX);
+  if (!buf) return CT_ERR_NOMEM;
+  n = ct_walker_mjcf(def, buf, CT_WALKER_MJCF_MAX);
+  if (n < 0) {
+    free(buf);
+    if (err && err_sz > 0)
+      snprintf(err, (size_t)err_sz, "walker: MJCF text longer than CT_WALKER_MJCF_MAX");
+    return CT_ERR_SIZE;
+  }
+  fp = fopen(path, "wb");
+  if (!fp) {
+    free(buf);
+    if (err && err_sz > 0) snprintf(err, (size_t)err_sz, "%s: cannot open for writing", path);
+    return CT_ERR_IO;
+  }
+  written = fwrite(buf, 1, (size_t)n, fp);
+  free(buf);
+  if (fclose(fp) != 0 || written != (size_t)n) {
+    if (err && err_sz > 0) snprintf(err, (size_t)err_sz, "%s: write failed", path);
+    return CT_ERR_IO;
+  }
+  return CT_OK;
+}
+
+mjModel* ct_walker_load(const ct_walker_def* def, char* err, int err_sz) {
+  mjModel* m;
+  char* buf;
+  if (ct_walker_check(def, err, err_sz) != CT_OK) return NULL;
+  buf = (char*)malloc(CT_WALKER_MJCF_MAX);
+  if (!buf) {
+    if (err && err_sz > 0) snprintf(err, (size_t)err_sz, "walker: out of memory");
+    return NULL;
+  }
+  if (ct_walker_mjcf(def, buf, CT_WALKER_MJCF_MAX) < 0) {
+    free(buf);
+    if (err && err_sz > 0)
+      snprintf(err, (size_t)err_sz, "walker: MJCF text longer than CT_WALKER_MJCF_MAX");
+    return NULL;
+  }
+  m = ct_model_from_string(buf, err, err_sz);
+  free(buf);
+  return m;
+}
+
+// ---------------------------------------------------------------- the model's layout
+const char* ct_walker_point_name(int point) {
+  switch (point) {
+    case CT_POINT_HEEL: return "heel";
+    case CT_POINT_FOOT_BASE: return "foot_base";
+    case CT_POINT_TOE_BASE: return "toe_base";
+    case CT_POINT_TOE_TIP: return "toe_tip";
+    default: return "unknown";
+  }
+}
+
+// the lookup state: the model and the message of every missing name so far
+typedef struct {
+  const mjModel* m;
+  char* err;
+  int err_sz;
+  int nmissing;
+} ct_lookup_;
+
+// append one message to the list (separated by "; ")
+static void lookup_fail(ct_lookup_* lk, const char* msg) {
+  size_t len;
+  if (lk->err && lk->err_sz > 0) {
+    len = lk->nmissing ? strlen(lk->err) : 0;
+    if (len + 1 < (size_t)lk->err_sz)
+      snprintf(lk->err + len, (size_t)lk->err_sz - len, "%s%s", lk->nmissing ? "; " : "", msg);
+  }
+  lk->nmissing++;
+}
+
+// id of a named object, or -1 (recorded as missing when required)
+static int lookup_id(ct_lookup_* lk, int type, const char* side, const char* base,
+                     int required) {
+  char name[64], msg[128];
+  const char* what = type == mjOBJ_JOINT  ? "joint"
+                     : type == mjOBJ_SITE ? "site"
+                     : type == mjOBJ_GEOM ? "geom"
+                                          : "body";
+  int id;
+  snprintf(name, sizeof(name), "%s%s", side, base);
+  id = mj_name2id(lk->m, type, name);
+  if (id < 0 && required) {
+    snprintf(msg, sizeof(msg), "model has no %s '%s'", what, name);
+    lookup_fail(lk, msg);
+  }
+  return id;
+}
+
+// qpos address of a named joint of the given type, or -1 (missing when required; a joint of
+// another type is always an error)
+static int lookup_qadr(ct_lookup_* lk, const char* side, const char* base, int jtype,
+                       int required) {
+  char msg[128];
+  int id = lookup_id(lk, mjOBJ_JOINT, side, base, required);
+  if (id < 0) return -1;
+  if (lk->m->jnt_type[id] != jtype) {
+    snprintf(msg, sizeof(msg), "joint '%s%s' is not a %s", side, base,
+             jtype == mjJNT_FREE ? "free joint" : "hinge");
+    lookup_fail(lk, msg);
+    return -1;
+  }
+  return lk->m->jnt_qposadr[id];
+}
+
+ct_status ct_walker_map_init(ct_walker_map* map, const mjModel* m, char* err, int err_sz) {
+  static const char* const sides[2] = {"r_", "l_"};
+  static const char* const points[4] = {"heel", "foot_base", "toe_base", "toe_tip"};
+  ct_lookup_ lk;
+  if (!map || !m) {
+    if (err && err_sz > 0) snprintf(err, (size_t)err_sz, "walker map: no model given");
+    return CT_ERR_ARG;
+  }
+  lk.m = m;
+  lk.err = err;
+  lk.err_sz = err_sz;
+  lk.nmissing = 0;
+  if (err && err_sz > 0) err[0] = '\0';
+
+  // the trunk: root required, upper body optional
+  map->root_qadr = lookup_qadr(&lk, "", "root", mjJNT_FREE, 1);
+  map->lumbar_qadr = lookup_qadr(&lk, "", "lumbar_tilt", mjJNT_HINGE, 0);
+  map->thorax_qadr = lookup_qadr(&lk, "", "thorax_torsion", mjJNT_HINGE, 0);
+  map->pelvis_body = lookup_id(&lk, mjOBJ_BODY, "", "pelvis", 1);
+  map->floor_geom = lookup_id(&lk, mjOBJ_GEOM, "", "floor", 1);
+
+  // per side: the leg's joints, bodies, geoms and points required, the arm optional
+  for (int s = 0; s < 2; s++) {
+    const char* p = sides[s];
+    map->hip_flex_qadr[s] = lookup_qadr(&lk, p, "hip_flex", mjJNT_HINGE, 1);
+    map->hip_abd_qadr[s] = lookup_qadr(&lk, p, "hip_abd", mjJNT_HINGE, 1);
+    map->hip_rot_qadr[s] = lookup_qadr(&lk, p, "hip_rot", mjJNT_HINGE, 1);
+    map->knee_qadr[s] = lookup_qadr(&lk, p, "knee", mjJNT_HINGE, 1);
+    map->ankle_flex_qadr[s] = lookup_qadr(&lk, p, "ankle_flex", mjJNT_HINGE, 1);
+    map->ankle_inv_qadr[s] = lookup_qadr(&lk, p, "ankle_inv", mjJNT_HINGE, 1);
+    map->toe_qadr[s] = lookup_qadr(&lk, p, "toe", mjJNT_HINGE, 1);
+    map->shoulder_qadr[s] = lookup_qadr(&lk, p, "shoulder_flex", mjJNT_HINGE, 0);
+    map->elbow_qadr[s] = lookup_qadr(&lk, p, "elbow", mjJNT_HINGE, 0);
+    for (int k = 0; k < 4; k++) map->site[s][k] = lookup_id(&lk, mjOBJ_SITE, p, points[k], 1);
+    map->foot_geom[s] = lookup_id(&lk, mjOBJ_GEOM, p, "foot", 1);
+    map->toes_geom[s] = lookup_id(&lk, mjOBJ_GEOM, p, "toes", 1);
+    map->thigh_body[s] = lookup_id(&lk, mjOBJ_BODY, p, "thigh", 1);
+    map->shank_body[s] = lookup_id(&lk, mjOBJ_BODY, p, "shank", 1);
+    map->foot_body[s] = lookup_id(&lk, mjOBJ_BODY, p, "foot", 1);
+    map->toes_body[s] = lookup_id(&lk, mjOBJ_BODY, p, "toes", 1);
+  }
+  return lk.nmissing ? CT_ERR_MODEL : CT_OK;
+}
+
+// set one hinge if the model has it
+static void set_q(mjtNum* qpos, int adr, double v) {
+  if (adr >= 0) qpos[adr] = v;
+}
+
+void ct_walker_pose_qpos(const ct_walker_map* map, const mjModel* m, const ct_gait_pose* pose,
+                         double pelvis_z, mjtNum* qpos) {
+  static const mjtNum ax[3] = {1, 0, 0}, ay[3] = {0, 1, 0}, az[3] = {0, 0, 1};
+  mjtNum qz[4], qx[4], qy[4], qzx[4];
+  mjtNum* root = qpos + map->root_qadr;
+
+  mju_copy(qpos, m->qpos0, m->nq);
+
+  // root: position, then R = Rz(-torsion) Rx(list) Ry(tilt)
+  root[0] = pose->pelvis_pos[0];
+  root[1] = pose->pelvis_pos[1];
+  root[2] = pose->pelvis_pos[2] + pelvis_z;
+  mju_axisAngle2Quat(qz, az, -pose->pelvis_torsion);
+  mju_axisAngle2Quat(qx, ax, pose->pelvis_list);
+  mju_axisAngle2Quat(qy, ay, pose->pelvis_tilt);
+  mju_mulQuat(qzx, qz, qx);
+  mju_mulQuat(root + 3, qzx, qy);
+
+  // every joint axis carries the pose's sign: a plain copy
+  set_q(qpos, map->lumbar_qadr, pose->trunk_tilt);
+  set_q(qpos, map->thorax_qadr, pose->thorax_torsion);
+  for (int s = 0; s < 2; s++) {
+    set_q(qpos, map->hip_flex_qadr[s], pose->hip_flex[s]);
+    set_q(qpos, map->hip_abd_qadr[s], pose->hip_abd[s]);
+    set_q(qpos, map->hip_rot_qadr[s], pose->hip_rot[s]);
+    set_q(qpos, map->knee_qadr[s], pose->knee_flex[s]);
+    set_q(qpos, map->ankle_flex_qadr[s], pose->ankle_flex[s]);
+    set_q(qpos, map->ankle_inv_qadr[s], pose->ankle_inv[s]);
+    set_q(qpos, map->toe_qadr[s], pose->toe_flex[s]);
+    set_q(qpos, map->shoulder_qadr[s], pose->shoulder_flex[s]);
+    set_q(qpos, map->elbow_qadr[s], pose->elbow_flex[s]);
+  }
+}
