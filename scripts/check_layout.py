@@ -1,0 +1,121 @@
+"""scripts/check-layout [ROOT]: the layout rules of docs/architecture.md, checked on solver/.
+
+- Layers: solver/src/<layer>/ and solver/include/ct/<layer>/ hold the modules of one layer; a
+  file includes ("ct/<layer>/...") only its own layer or a lower one. Order, lowest first:
+  base, math, motion, kin, correct, then walk and glass (side by side: neither includes the
+  other), then exp; solver/cli and solver/bench may include every layer.
+- Size: no file of solver/ over 600 lines, no function over 120 lines (a function runs from a
+  line at column 0 that opens it with `{` to the next `}` at column 0).
+Prints every breach, one a line, and exits 1 if there is any. Standard library only.
+"""
+import os
+import re
+import sys
+
+RANK = {"base": 0, "math": 1, "motion": 2, "kin": 3, "correct": 4, "walk": 5, "glass": 5,
+        "exp": 6}
+TOP = 7   # solver/cli, solver/bench
+MAX_FILE, MAX_FUNC = 600, 120
+INCLUDE = re.compile(r'^\s*#\s*include\s+"ct/([a-z]+)/[^"]+"')
+
+
+def layer_of(rel):
+    parts = rel.split("/")
+    if parts[:2] == ["solver", "src"] and len(parts) > 3:
+        return parts[2]
+    if parts[:3] == ["solver", "include", "ct"] and len(parts) > 4:
+        return parts[3]
+    return None
+
+
+def strip_code(line, state):
+    """the line without strings, characters and comments; state[0]: inside a /* comment"""
+    out, i, n = [], 0, len(line)
+    while i < n:
+        if state[0]:
+            j = line.find("*/", i)
+            if j < 0:
+                return "".join(out)
+            state[0], i = False, j + 2
+        elif line.startswith("/*", i):
+            state[0], i = True, i + 2
+        elif line.startswith("//", i):
+            break
+        elif line[i] in "\"'":
+            q, i = line[i], i + 1
+            while i < n and line[i] != q:
+                i += 2 if line[i] == "\\" else 1
+            i += 1
+        else:
+            out.append(line[i])
+            i += 1
+    return "".join(out)
+
+
+def functions(lines):
+    """(header, first line, length) of each function: a body opened at brace depth 0 whose
+    header (from the last line at column 0 before it) has a parenthesis and is not a type, an
+    initialiser or a macro, up to the line that closes it"""
+    out, depth, state, opened = [], 0, [False], None
+    for i, raw in enumerate(lines):
+        code = strip_code(raw, state)
+        for ch in code:
+            if ch == "{":
+                if depth == 0:
+                    k = i
+                    while k > 0 and (raw if k == i else lines[k])[:1] in (" ", "\t", ""):
+                        k -= 1
+                    head = " ".join(x.strip() for x in lines[k:i + 1])
+                    is_fn = ("(" in head and "=" not in head.split("(")[0]
+                             and not re.match(r"(typedef|struct|enum|union)\b", head)
+                             and not head.startswith("#"))
+                    opened = (k, head) if is_fn else None
+                depth += 1
+            elif ch == "}":
+                depth -= 1
+                if depth == 0 and opened:
+                    out.append((opened[1], opened[0] + 1, i - opened[0] + 1))
+                    opened = None
+    return out
+
+
+def main(argv):
+    root = argv[1] if len(argv) > 1 else os.path.join(os.path.dirname(__file__), "..")
+    bad = []
+    for d, _, files in os.walk(os.path.join(root, "solver")):
+        for f in sorted(files):
+            if not f.endswith((".c", ".h", ".cpp")):
+                continue
+            path = os.path.join(d, f)
+            rel = os.path.relpath(path, root).replace(os.sep, "/")
+            with open(path, encoding="utf-8") as fp:
+                lines = fp.read().split("\n")
+            if lines and lines[-1] == "":
+                lines.pop()
+            if len(lines) > MAX_FILE:
+                bad.append("%s: %d lines (at most %d)" % (rel, len(lines), MAX_FILE))
+            for head, first, n in functions(lines):
+                if n > MAX_FUNC:
+                    bad.append("%s:%d: function of %d lines (at most %d): %s"
+                               % (rel, first, n, MAX_FUNC, head[:60]))
+            me = layer_of(rel)
+            rank = RANK.get(me, TOP) if me or rel.startswith("solver/") else TOP
+            if me is not None and me not in RANK:
+                bad.append("%s: unknown layer %s" % (rel, me))
+            for k, line in enumerate(lines):
+                m = INCLUDE.match(line)
+                if not m:
+                    continue
+                other = m.group(1)
+                if other not in RANK:
+                    bad.append("%s:%d: includes unknown layer %s" % (rel, k + 1, other))
+                elif RANK[other] > rank or (RANK[other] == rank and other != me and me):
+                    bad.append("%s:%d: layer %s includes layer %s" % (rel, k + 1, me, other))
+    for b in bad:
+        print(b)
+    print("check-layout: %s" % ("%d breaches" % len(bad) if bad else "ok"))
+    return 1 if bad else 0
+
+
+if __name__ == "__main__":
+    sys.exit(main(sys.argv))
