@@ -1,5 +1,8 @@
 #include "ct/motion/ct_bvh.h"
 
+#include "ct/base/ct_clock.h"
+#include "ct/math/ct_mat3.h"
+
 #include <errno.h>
 #include <math.h>
 #include <stdarg.h>
@@ -7,7 +10,6 @@
 #include <stdlib.h>
 #include <string.h>
 
-#define CT_PI 3.14159265358979323846
 
 static const char* const channel_names[6] = {"Xposition", "Yposition", "Zposition",
                                              "Xrotation", "Yrotation", "Zrotation"};
@@ -392,14 +394,6 @@ int ct_bvh_find(const ct_bvh* b, const char* name) {
 double ct_bvh_duration(const ct_bvh* b) { return (b->nframe - 1) * b->frame_time; }
 
 // ---------------------------------------------------------------- rotations
-
-void ctu_mat3_mul(double out[9], const double a[9], const double c[9]) {
-  double t[9];
-  for (int i = 0; i < 3; i++)
-    for (int k = 0; k < 3; k++)
-      t[3 * i + k] = a[3 * i] * c[k] + a[3 * i + 1] * c[3 + k] + a[3 * i + 2] * c[6 + k];
-  memcpy(out, t, sizeof(t));
-}
 
 static void mat_axis(double out[9], int axis, double angle) {
   double c = cos(angle), s = sin(angle);

@@ -1,5 +1,7 @@
 #include "ct/motion/ct_bvhcoach.h"
 
+#include "ct/math/ct_mat3.h"
+
 #include <math.h>
 #include <stdio.h>
 #include <string.h>

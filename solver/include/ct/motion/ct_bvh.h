@@ -79,7 +79,4 @@ void ct_bvh_local(const ct_bvh* b, double t, ct_bvh_interp interp,
 void ct_bvh_global(const ct_bvh* b, double t, ct_bvh_interp interp,
                    double R[][9], double p[][3]);
 
-// out = a b for 3x3 row-major rotation matrices (out may alias a or b). Pure math.
-void ctu_mat3_mul(double out[9], const double a[9], const double b[9]);
-
 #endif
