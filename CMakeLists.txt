@@ -67,37 +67,44 @@ target_link_libraries(ct_cli PRIVATE ct)
 # ---------------------------------------------------------------- rendering (ct render, optional)
 # `ct render` draws a run with MuJoCo's renderer, which needs an OpenGL context: a hidden GLFW
 # window (libglfw3-dev), OpenGL (libgl-dev) and libpng (libpng-dev) for the images. Only
-# solver/cli/cli_render.c uses them; without them (or with -DCT_RENDER=OFF) `ct render` says
-# it was built without. (Debian's MuJoCo config already requires OpenGL itself.)
+# solver/cli/cli_render.c and its parts solver/cli/render_*.c use them; without them (or with
+# -DCT_RENDER=OFF) the parts are not compiled and `ct render` says it was built without.
+# (Debian's MuJoCo config already requires OpenGL itself.)
 option(CT_RENDER "Build ct render when GLFW, libpng and OpenGL are found" ON)
 if(CT_RENDER)
   pkg_check_modules(GLFW IMPORTED_TARGET glfw3)
   pkg_check_modules(PNG IMPORTED_TARGET libpng)
   find_package(OpenGL)
 endif()
+file(GLOB CT_RENDER_PARTS CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/solver/cli/render_*.c)
 if(CT_RENDER AND GLFW_FOUND AND PNG_FOUND AND OPENGL_FOUND AND TARGET OpenGL::GL)
-  set_source_files_properties(${CMAKE_SOURCE_DIR}/solver/cli/cli_render.c PROPERTIES
-                              COMPILE_DEFINITIONS CT_HAVE_RENDER=1)
+  set_source_files_properties(${CMAKE_SOURCE_DIR}/solver/cli/cli_render.c ${CT_RENDER_PARTS}
+                              PROPERTIES COMPILE_DEFINITIONS CT_HAVE_RENDER=1)
   target_link_libraries(ct_cli PRIVATE PkgConfig::GLFW PkgConfig::PNG OpenGL::GL)
   message(STATUS "ct render: enabled (GLFW ${GLFW_VERSION}, libpng ${PNG_VERSION}, OpenGL)")
 else()
+  set_source_files_properties(${CT_RENDER_PARTS} PROPERTIES HEADER_FILE_ONLY ON)
   message(STATUS "ct render: disabled (CT_RENDER=${CT_RENDER}; needs glfw3, libpng and OpenGL: libglfw3-dev libpng-dev libgl-dev)")
 endif()
 
 # ---------------------------------------------------------------- benchmarks (solver/bench/bench_*.c)
+# one executable per solver/bench/bench_<x>.c, with its parts solver/bench/<x>_*.c (bench_step:
+# step_*.c) and, when KDL is found, its KDL side solver/bench/bench_<x>_kdl.cpp
 file(GLOB CT_BENCH_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/solver/bench/bench_*.c)
 pkg_check_modules(KDL IMPORTED_TARGET orocos-kdl)
 foreach(src ${CT_BENCH_SOURCES})
   get_filename_component(name ${src} NAME_WE)
-  set(extra "")
+  string(REGEX REPLACE "^bench_" "" part ${name})
+  file(GLOB parts CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/solver/bench/${part}_*.c)
+  set(kdl "")
   if(CT_BENCH_KDL AND KDL_FOUND AND EXISTS ${CMAKE_SOURCE_DIR}/solver/bench/${name}_kdl.cpp)
-    set(extra ${CMAKE_SOURCE_DIR}/solver/bench/${name}_kdl.cpp)
+    set(kdl ${CMAKE_SOURCE_DIR}/solver/bench/${name}_kdl.cpp)
   endif()
-  add_executable(${name} ${src} ${extra})
+  add_executable(${name} ${src} ${parts} ${kdl})
   set_target_properties(${name} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
   target_compile_options(${name} PRIVATE $<$<COMPILE_LANGUAGE:C>:${CT_CWARN}>)
   target_link_libraries(${name} PRIVATE ct)
-  if(extra)
+  if(kdl)
     target_compile_definitions(${name} PRIVATE CT_HAVE_KDL=1)
     target_link_libraries(${name} PRIVATE PkgConfig::KDL)
   endif()

@@ -9,13 +9,80 @@
 # default readings and a 2 cm zone as reference values, and says why it has no close-ups; a
 # goal_time sweep with trajectories gets readings_closeups.png and the artifact figure with the
 # separating column; a directory without metrics.json is refused. Fig. 6 is drawn from the data
-# (--render never: no X server needed).
+# (--render never: no X server needed). The schema: the figures read the rules of the C code
+# from `ct schema` (until the ct under test has that subcommand, from the fixture below, passed
+# with --schema); its metric keys are those of run.json, in order; a ct without the subcommand
+# is refused with a message naming it and what to build; a schema without a metric the figures
+# use is refused; the figures' event rule is the schema's.
 set -uo pipefail
 CT="$1/ct"
 T=$(mktemp -d)
 trap 'rm -rf "$T"' EXIT
 fails=0
 fail() { echo "FAIL: $*" >&2; fails=$((fails + 1)); }
+
+# the schema: `ct schema` when the ct under test has it, else the fixture (the JSON that
+# `ct schema` prints, docs/figures.md), passed with --schema
+unset CT_SCHEMA
+SCHEMA_OPT=()
+if "$CT" schema > "$T/schema.json" 2> /dev/null; then
+  echo "cli_figures: the schema of \`$CT schema\`"
+else
+  cat > "$T/schema.json" <<'JSON'
+{"events": {"min_stance_s": 0.05, "min_swing_s": 0.1, "match_s": 0.25,
+            "contact_height_m": 0.005, "window_s": 0.05, "band_top_m": 0.03,
+            "band_bottom_m": 0.001, "lag_threshold_m": 0.001, "lag_span_s": 0.3},
+ "metrics": [
+  {"key": "penetration_max_mm", "label": "geometry penetration, max", "unit": "mm"},
+  {"key": "penetration_mean_mm", "label": "geometry penetration, mean", "unit": "mm"},
+  {"key": "coach_penetration_max_mm", "label": "coach geometry penetration, max", "unit": "mm"},
+  {"key": "coach_penetration_mean_mm", "label": "coach geometry penetration, mean", "unit": "mm"},
+  {"key": "points_penetration_max_mm", "label": "four-point penetration, max", "unit": "mm"},
+  {"key": "hidden_penetration_frames", "label": "frames with hidden penetration", "unit": "frames"},
+  {"key": "float_mean_mm", "label": "float above the floor in stance, mean", "unit": "mm"},
+  {"key": "coach_float_mean_mm", "label": "coach float in stance, mean", "unit": "mm"},
+  {"key": "skate_mean_mm", "label": "foot skating, mean", "unit": "mm"},
+  {"key": "coach_skate_mean_mm", "label": "coach foot skating, mean", "unit": "mm"},
+  {"key": "skating_ratio", "label": "skating ratio", "unit": ""},
+  {"key": "coach_skating_ratio", "label": "coach skating ratio", "unit": ""},
+  {"key": "liftoff_delay_ms", "label": "lift-off delay, trainee - coach", "unit": "ms"},
+  {"key": "liftoff_accel_ratio", "label": "lift-off acceleration ratio, trainee / coach", "unit": ""},
+  {"key": "touchdown_speed_ratio", "label": "touchdown speed ratio, trainee / coach", "unit": ""},
+  {"key": "touchdown_lag_mm", "label": "touchdown lag height", "unit": "mm"},
+  {"key": "liftoff_events", "label": "matched lift-offs", "unit": "events"},
+  {"key": "touchdown_events", "label": "matched touchdowns", "unit": "events"},
+  {"key": "liftoff_delay_crossing_ms", "label": "lift-off delay from the floor crossing", "unit": "ms"},
+  {"key": "liftoff_snap_ratio", "label": "lift-off snap ratio, trainee / coach", "unit": ""},
+  {"key": "touchdown_slowdown_ratio", "label": "touchdown slowdown ratio, coach / trainee", "unit": ""},
+  {"key": "liftoff_crossing_events", "label": "lift-offs with a floor crossing", "unit": "events"},
+  {"key": "snap_events", "label": "lift-offs with a snap measure", "unit": "events"},
+  {"key": "slowdown_events", "label": "touchdowns with a slowdown measure", "unit": "events"},
+  {"key": "joint_rms_deg", "label": "joint RMS, trainee - coach", "unit": "deg"},
+  {"key": "joint_max_deg", "label": "joint difference, max", "unit": "deg"},
+  {"key": "joint_rms_direct_deg", "label": "joint RMS in direct kinematics", "unit": "deg"},
+  {"key": "joint_vel_jump_max_deg_s", "label": "largest joint velocity jump", "unit": "deg/s"},
+  {"key": "direct_fraction", "label": "fraction of frames in direct kinematics", "unit": ""},
+  {"key": "joint_limit_violations", "label": "joint limit violations", "unit": "frames"},
+  {"key": "step_shortenings", "label": "step shortenings", "unit": "steps"},
+  {"key": "unresolved_steps", "label": "unresolved steps", "unit": "steps"},
+  {"key": "steps_per_frame", "label": "internal steps per frame", "unit": ""},
+  {"key": "kin_evals_per_frame", "label": "kinematics evaluations per frame", "unit": ""},
+  {"key": "loop_iterations_per_frame", "label": "loop iterations per frame", "unit": ""},
+  {"key": "loop_nonconverged_frames", "label": "frames where the loop did not converge", "unit": "frames"},
+  {"key": "frames", "label": "frames", "unit": "frames"},
+  {"key": "us_per_frame", "label": "time per frame", "unit": "us"},
+  {"key": "frame_cost_vs_kinematics", "label": "frame cost over one kinematics evaluation", "unit": ""}],
+ "modes": ["coach", "loop", "none", "symmetric", "dissymmetric", "separating"],
+ "readings": {
+  "correction.goal_time": {"values": ["step_start", "step_end"], "default": "step_start"},
+  "correction.strict_switch": {"values": ["coach", "limit"], "default": "coach"},
+  "correction.leave_inverse": {"values": ["f_zero", "f_below_one"], "default": "f_zero"}}}
+JSON
+  SCHEMA_OPT=(--schema "$T/schema.json")
+  echo "cli_figures: $CT has no \`schema\` command yet: the figures read the fixture (--schema)"
+fi
+# figures ARGS...: scripts/figures with that schema
+figures() { ./scripts/figures "$@" ${SCHEMA_OPT[@]+"${SCHEMA_OPT[@]}"}; }
 
 # check_report DIR: every link of DIR/report.md names a file that exists and is not empty
 check_report() {
@@ -43,7 +110,7 @@ cat > "$T/tiny.json" <<'JSON'
 JSON
 "$CT" sweep "$T/tiny.json" -o "$T/tiny" -j 2 -q > /dev/null 2> "$T/sweep.err" \
   || fail "sweep: exit $? ($(cat "$T/sweep.err"))"
-./scripts/figures "$T/tiny" --ct "$CT" --render never --quiet > "$T/fig.out" 2> "$T/fig.err" \
+figures "$T/tiny" --ct "$CT" --render never --quiet > "$T/fig.out" 2> "$T/fig.err" \
   || fail "figures: exit $? ($(cat "$T/fig.err"))"
 for f in artifacts fig1_correction_loop fig2_transition_zone fig3_transition_variables \
          fig4_transition_surface fig5_automaton fig6_foot_points sweep_penetration \
@@ -88,7 +155,7 @@ ls "$T"/tiny/figures/*.tmp* "$T"/tiny/*.tmp* > /dev/null 2>&1 && fail "temporary
 # a second invocation reuses the replays (same run.json, not rewritten)
 before=$(stat -c %Y.%s "$T"/tiny/figure-data/*-mode=loop/run.json)
 sleep 1
-./scripts/figures "$T/tiny" --ct "$CT" --render never --quiet --only fig1 > /dev/null \
+figures "$T/tiny" --ct "$CT" --render never --quiet --only fig1 > /dev/null \
   2> "$T/fig2.err" \
   || fail "figures again: exit $? ($(cat "$T/fig2.err"))"
 [ "$(stat -c %Y.%s "$T"/tiny/figure-data/*-mode=loop/run.json)" = "$before" ] \
@@ -96,12 +163,12 @@ sleep 1
 grep -qF "Partial report: only the figures fig1" "$T/tiny/report.md" || fail "--only not reported"
 [ "$(grep -c '^!\[' "$T/tiny/report.md")" -eq 1 ] || fail "--only fig1: other figures in the report"
 # --select picks other reference runs
-./scripts/figures "$T/tiny" --ct "$CT" --render never --quiet --only fig1 \
+figures "$T/tiny" --ct "$CT" --render never --quiet --only fig1 \
   --select coach.speed=1.1 --select correction.thickness=0.02 > /dev/null 2> "$T/fig3.err" \
   || fail "figures --select: exit $? ($(cat "$T/fig3.err"))"
 grep -qF "at coach.speed = 1.1, correction.thickness = 0.02" "$T/tiny/report.md" \
   || fail "--select: reference runs not reported"
-./scripts/figures "$T/tiny" --ct "$CT" --render never --quiet --select coach.speed=9 \
+figures "$T/tiny" --ct "$CT" --render never --quiet --select coach.speed=9 \
   > /dev/null 2> "$T/sel.err" && fail "--select with a value outside the sweep accepted"
 grep -qF "not one of the sweep's values" "$T/sel.err" || fail "--select message: $(cat "$T/sel.err")"
 
@@ -113,7 +180,7 @@ cat > "$T/one.json" <<'JSON'
 JSON
 "$CT" sweep "$T/one.json" -o "$T/one" -j 2 -q > /dev/null 2> "$T/sweep1.err" \
   || fail "one-setting sweep: exit $? ($(cat "$T/sweep1.err"))"
-./scripts/figures "$T/one" --ct "$CT" --render never --quiet --only artifacts,fig1,fig5,maps \
+figures "$T/one" --ct "$CT" --render never --quiet --only artifacts,fig1,fig5,maps \
   > /dev/null 2> "$T/one.err" || fail "figures on the one-setting sweep: exit $? ($(cat "$T/one.err"))"
 for f in artifacts fig1_correction_loop fig5_automaton; do
   [ -s "$T/one/figures/$f.png" ] || fail "one-setting sweep: $f.png missing"
@@ -138,7 +205,7 @@ cat > "$T/rd.json" <<'JSON'
 JSON
 "$CT" sweep "$T/rd.json" -o "$T/rd" -j 2 -q > /dev/null 2> "$T/sweeprd.err" \
   || fail "readings sweep: exit $? ($(cat "$T/sweeprd.err"))"
-./scripts/figures "$T/rd" --ct "$CT" --render never --quiet --only readings,readings_closeups \
+figures "$T/rd" --ct "$CT" --render never --quiet --only readings,readings_closeups \
   > /dev/null 2> "$T/rd.err" || fail "figures on the readings sweep: exit $? ($(cat "$T/rd.err"))"
 png_ok "$T/rd/figures/readings.png" || fail "readings sweep: readings.png missing or not a PNG"
 grep -qF "](figures/readings.png)" "$T/rd/report.md" || fail "report does not embed readings.png"
@@ -193,7 +260,7 @@ cat > "$T/cu.json" <<'JSON'
 JSON
 "$CT" sweep "$T/cu.json" -o "$T/cu" -j 2 -q > /dev/null 2> "$T/sweepcu.err" \
   || fail "close-up sweep: exit $? ($(cat "$T/sweepcu.err"))"
-./scripts/figures "$T/cu" --ct "$CT" --render never --quiet \
+figures "$T/cu" --ct "$CT" --render never --quiet \
   --only artifacts,readings,readings_closeups > /dev/null 2> "$T/cu.err" \
   || fail "figures on the close-up sweep: exit $? ($(cat "$T/cu.err"))"
 for f in artifacts readings_closeups; do
@@ -228,9 +295,67 @@ assert "goal_time step_start, strict_switch coach (default reading)" in art
 PY
 check_report "$T/cu" > /dev/null || fail "close-up report links"
 
+# ---------------------------------------------------------------- the schema
+# its metric keys are run.json's, in order; its events are numbers; the modes and readings the
+# figures name are in it
+python3 - "$T/schema.json" "$T"/tiny/runs/*/run.json <<'PY' || fail "the schema"
+import json, sys
+sch = json.load(open(sys.argv[1]))
+for p in sys.argv[2:]:
+    keys = list(json.load(open(p))["metrics"])
+    assert [m["key"] for m in sch["metrics"]] == keys, "schema metrics are not run.json's: " + p
+assert all(set(m) == {"key", "label", "unit"} for m in sch["metrics"])
+for k in ("min_stance_s", "min_swing_s", "match_s", "contact_height_m", "window_s",
+          "band_top_m", "band_bottom_m", "lag_threshold_m", "lag_span_s"):
+    assert isinstance(sch["events"][k], (int, float)), k
+for m in ("coach", "loop", "none", "symmetric", "dissymmetric", "separating"):
+    assert m in sch["modes"], m
+for k in ("correction.goal_time", "correction.strict_switch", "correction.leave_inverse"):
+    assert sch["readings"][k]["default"] in sch["readings"][k]["values"], k
+PY
+# a ct without the schema subcommand is refused, naming it and what to build; no report
+cat > "$T/oldct" <<'SH'
+#!/bin/sh
+echo "ct: unknown command '$1'" >&2
+exit 2
+SH
+chmod +x "$T/oldct"
+cp -r "$T/one" "$T/one-old"
+rm -f "$T/one-old/report.md"
+./scripts/figures "$T/one-old" --ct "$T/oldct" --render never --quiet > /dev/null \
+  2> "$T/old.err" && fail "a ct without \`ct schema\` accepted"
+grep -qF "\`$T/oldct schema\` failed" "$T/old.err" || fail "no-schema message: $(cat "$T/old.err")"
+grep -qF "./scripts/build" "$T/old.err" || fail "no-schema message does not say what to build"
+[ ! -e "$T/one-old/report.md" ] || fail "a report was written without a schema"
+# a schema without a metric the figures use is refused, naming it
+python3 - "$T/schema.json" "$T/nosnap.json" <<'PY'
+import json, sys
+s = json.load(open(sys.argv[1]))
+s["metrics"] = [m for m in s["metrics"] if m["key"] != "liftoff_snap_ratio"]
+json.dump(s, open(sys.argv[2], "w"))
+PY
+./scripts/figures "$T/one-old" --ct "$CT" --schema "$T/nosnap.json" --render never --quiet \
+  > /dev/null 2> "$T/nosnap.err" && fail "a schema without liftoff_snap_ratio accepted"
+grep -qF "no metric liftoff_snap_ratio" "$T/nosnap.err" \
+  || fail "missing-metric message: $(cat "$T/nosnap.err")"
+# the figures' event rule is the schema's: with stances of at least 10 s the coach has no
+# touchdown for Fig. 5's window to start from, which then starts at the first frame
+python3 - "$T/schema.json" "$T/longstance.json" <<'PY'
+import json, sys
+s = json.load(open(sys.argv[1]))
+s["events"]["min_stance_s"] = 10.0
+json.dump(s, open(sys.argv[2], "w"))
+PY
+./scripts/figures "$T/one-old" --ct "$CT" --schema "$T/longstance.json" --render never \
+  --quiet --only fig5 > /dev/null 2> "$T/long.err" \
+  || fail "figures with 10 s stances: exit $? ($(cat "$T/long.err"))"
+grep -qF "from t = 0 to " "$T/one-old/report.md" \
+  || fail "Fig. 5 does not follow the schema's event rule"
+grep -qF "from t = 0 to " "$T/one/report.md" && fail "Fig. 5 starts at t = 0 with the usual rule"
+
 # ---------------------------------------------------------------- no finished sweep
 mkdir -p "$T/empty"
-./scripts/figures "$T/empty" --ct "$CT" --quiet > /dev/null 2> "$T/empty.err" \
+figures "$T/empty" --ct "$CT" --quiet > /dev/null 2> "$T/empty.err" \
   && fail "a directory without metrics.json accepted"
 grep -qF "metrics.json" "$T/empty.err" || fail "no-sweep message: $(cat "$T/empty.err")"
 [ ! -e "$T/empty/report.md" ] || fail "a report was written without a sweep"

@@ -5,7 +5,7 @@
 #include <stdio.h>
 #include <string.h>
 
-#include "ct/glass/ct_glass.h"
+#include "ct/exp/ct_glassexp.h"
 #include "ct/exp/ct_run.h"
 #include "ct_test.h"
 

@@ -7,5 +7,6 @@ int ct_cli_transition(int argc, char** argv);
 int ct_cli_run(int argc, char** argv);
 int ct_cli_sweep(int argc, char** argv);
 int ct_cli_render(int argc, char** argv);
+int ct_cli_schema(int argc, char** argv);
 
 #endif

@@ -4,7 +4,7 @@
 
 #include "cli.h"
 #include "ct/exp/ct_run.h"
-#include "ct/exp/ct_sweep.h"
+#include "ct/base/ct_json.h"
 
 static void usage(FILE* out) {
   fprintf(out,

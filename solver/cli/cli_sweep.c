@@ -169,138 +169,168 @@ static int parse_jobs(const char* s, int* out) {
   return 1;
 }
 
-int ct_cli_sweep(int argc, char** argv) {
-  const char* config_path = NULL;
-  const char* outdir = NULL;
-  int quiet = 0, dry = 0, merge = 0;
-  char err[2048];
-  ct_sweep sw;
-  ct_sweep_stats stats;
-  ct_sweep_exec_opts opts = ct_default_sweep_exec_opts();
-  progress_state prog;
-  ct_status st;
+// the command line of ct sweep
+typedef struct {
+  const char* config_path;
+  const char* outdir;
+  int quiet, dry, merge;
+} sweep_args;
 
-  // arguments
+// read argv into a and opts; returns -1 to go on, else the exit status (help, usage error)
+static int parse_args(int argc, char** argv, sweep_args* a, ct_sweep_exec_opts* opts) {
+  memset(a, 0, sizeof(*a));
   for (int i = 1; i < argc; i++) {
-    const char* a = argv[i];
+    const char* arg = argv[i];
     const char* v = NULL;
-    if (!strcmp(a, "-h") || !strcmp(a, "--help")) {
+    if (!strcmp(arg, "-h") || !strcmp(arg, "--help")) {
       usage(stdout);
       return 0;
     } else if (option_value(argc, argv, &i, "-o", "--out", &v)) {
       if (!v) return usage_error("-o needs a directory");
-      outdir = v;
+      a->outdir = v;
     } else if (option_value(argc, argv, &i, "-j", "--jobs", &v)) {
-      if (!v || !parse_jobs(v, &opts.jobs))
+      if (!v || !parse_jobs(v, &opts->jobs))
         return usage_error("-j needs a number of workers from 1 to 4096");
-    } else if (!strcmp(a, "-q") || !strcmp(a, "--quiet")) {
-      quiet = 1;
-    } else if (!strcmp(a, "-n") || !strcmp(a, "--dry-run")) {
-      dry = 1;
-    } else if (!strcmp(a, "--merge")) {
-      merge = 1;
-    } else if (!strcmp(a, "--shard") || !strncmp(a, "--shard=", 8)) {
-      v = a[7] == '=' ? a + 8 : (i + 1 < argc ? argv[++i] : NULL);
-      if (!v || !parse_shard(v, &opts.shard, &opts.nshards)) {
+    } else if (!strcmp(arg, "-q") || !strcmp(arg, "--quiet")) {
+      a->quiet = 1;
+    } else if (!strcmp(arg, "-n") || !strcmp(arg, "--dry-run")) {
+      a->dry = 1;
+    } else if (!strcmp(arg, "--merge")) {
+      a->merge = 1;
+    } else if (!strcmp(arg, "--shard") || !strncmp(arg, "--shard=", 8)) {
+      v = arg[7] == '=' ? arg + 8 : (i + 1 < argc ? argv[++i] : NULL);
+      if (!v || !parse_shard(v, &opts->shard, &opts->nshards)) {
         fprintf(stderr, "ct sweep: --shard needs K/N with 1 <= K <= N (got '%s')\n",
                 v ? v : "nothing");
         return usage_error(NULL);
       }
-    } else if (a[0] == '-' && a[1]) {
-      fprintf(stderr, "ct sweep: unknown option '%s'\n", a);
+    } else if (arg[0] == '-' && arg[1]) {
+      fprintf(stderr, "ct sweep: unknown option '%s'\n", arg);
       return usage_error(NULL);
-    } else if (config_path) {
-      fprintf(stderr, "ct sweep: more than one config ('%s', '%s')\n", config_path, a);
+    } else if (a->config_path) {
+      fprintf(stderr, "ct sweep: more than one config ('%s', '%s')\n", a->config_path, arg);
       return usage_error(NULL);
     } else {
-      config_path = a;
+      a->config_path = arg;
     }
   }
-  if (!config_path) return usage_error("no CONFIG given");
-  if (!dry && (!outdir || !outdir[0])) return usage_error("no output directory (-o DIR)");
-  if (merge && (dry || opts.shard > 0))
+  if (!a->config_path) return usage_error("no CONFIG given");
+  if (!a->dry && (!a->outdir || !a->outdir[0]))
+    return usage_error("no output directory (-o DIR)");
+  if (a->merge && (a->dry || opts->shard > 0))
     return usage_error("--merge runs nothing: it takes neither --shard nor --dry-run");
+  return -1;
+}
 
-  // read and check every run before anything is written
-  if (ct_sweep_load(&sw, config_path, err, (int)sizeof(err)) != CT_OK ||
-      ct_sweep_validate(&sw, err, (int)sizeof(err)) != CT_OK) {
+// --dry-run: the run ids (of the shard)
+static int dry_run(const ct_sweep* sw, const ct_sweep_exec_opts* opts) {
+  char id[CT_SWEEP_ID_SZ];
+  for (int i = 0; i < sw->nruns; i++) {
+    if (opts->shard > 0 && !ct_sweep_in_shard(i, opts->shard, opts->nshards)) continue;
+    ct_sweep_run_id(sw, i, id, (int)sizeof(id));
+    printf("%s\n", id);
+  }
+  return 0;
+}
+
+// --merge: the results of a sweep whose runs are all finished in outdir
+static int merge_results(const ct_sweep* sw, const char* outdir) {
+  char err[2048];
+  int nmissing = 0;
+  ct_status st = ct_sweep_merge(sw, outdir, NULL, 0, &nmissing, err, (int)sizeof(err));
+  if (st != CT_OK) {
     fprintf(stderr, "ct sweep: %s\n", err);
-    ct_sweep_free(&sw);
-    return 1;
+    if (nmissing > 0)
+      fprintf(stderr, "ct sweep: metrics.json not written; run the missing shards (same "
+                      "command with --shard K/N), then --merge again\n");
+  } else {
+    printf("sweep %s: %d runs finished in %s: metrics.json and summary.csv written\n", sw->name,
+           sw->nruns, outdir);
   }
-  if (dry) {
-    char id[CT_SWEEP_ID_SZ];
-    for (int i = 0; i < sw.nruns; i++) {
-      if (opts.shard > 0 && !ct_sweep_in_shard(i, opts.shard, opts.nshards)) continue;
-      ct_sweep_run_id(&sw, i, id, (int)sizeof(id));
-      printf("%s\n", id);
-    }
-    ct_sweep_free(&sw);
-    return 0;
-  }
-  if (merge) {
-    int nmissing = 0;
-    st = ct_sweep_merge(&sw, outdir, NULL, 0, &nmissing, err, (int)sizeof(err));
-    if (st != CT_OK) {
-      fprintf(stderr, "ct sweep: %s\n", err);
-      if (nmissing > 0)
-        fprintf(stderr, "ct sweep: metrics.json not written; run the missing shards (same "
-                        "command with --shard K/N), then --merge again\n");
-    } else {
-      printf("sweep %s: %d runs finished in %s: metrics.json and summary.csv written\n",
-             sw.name, sw.nruns, outdir);
-    }
-    ct_sweep_free(&sw);
-    return st == CT_OK ? 0 : 1;
-  }
+  return st == CT_OK ? 0 : 1;
+}
 
-  // run
+// the summary of a sweep that ran to its end (not interrupted)
+static void print_summary(const ct_sweep* sw, const ct_sweep_exec_opts* opts,
+                          const ct_sweep_stats* stats, const char* outdir) {
+  if (opts->shard > 0) {
+    // the shard's runs, then where the whole sweep stands
+    printf("sweep %s: shard %d/%d (runs i %% %d == %d): %d of %d runs: %d done, %d skipped, "
+           "%d failed, wall %.2f s (-j %d) -> %s\n",
+           sw->name, opts->shard, opts->nshards, opts->nshards, opts->shard - 1, stats->nruns,
+           sw->nruns, stats->ndone, stats->nskipped, stats->nfailed, stats->wall_s, opts->jobs,
+           outdir);
+    if (stats->wrote_results)
+      printf("sweep %s: all %d runs finished: metrics.json and summary.csv written\n", sw->name,
+             sw->nruns);
+    else
+      printf("sweep %s: %d of %d runs remain: metrics.json not written (the last shard to "
+             "finish writes it; --merge checks)\n",
+             sw->name, stats->nremaining, sw->nruns);
+  } else {
+    printf("sweep %s: %d runs: %d done, %d skipped, %d failed, wall %.2f s (-j %d) -> %s\n",
+           sw->name, stats->nruns, stats->ndone, stats->nskipped, stats->nfailed, stats->wall_s,
+           opts->jobs, outdir);
+  }
+}
+
+// run the sweep with progress; returns the exit status (frees sw; an interrupted sweep ends
+// the process by the signal it received)
+static int run_sweep(ct_sweep* sw, ct_sweep_exec_opts* opts, const char* outdir, int quiet) {
+  char err[2048];
+  ct_sweep_stats stats;
+  progress_state prog;
+  ct_status st;
   prog.tty = isatty(STDERR_FILENO);
   prog.quiet = quiet;
   prog.line_open = 0;
-  prog.jobs = opts.jobs;
-  opts.progress = on_progress;
-  opts.user = &prog;
-  st = ct_sweep_execute(&sw, &opts, outdir, &stats, err, (int)sizeof(err));
+  prog.jobs = opts->jobs;
+  opts->progress = on_progress;
+  opts->user = &prog;
+  st = ct_sweep_execute(sw, opts, outdir, &stats, err, (int)sizeof(err));
   clear_line(&prog);
   if (st != CT_OK) {
     fprintf(stderr, "ct sweep: %s\n", err);
-    ct_sweep_free(&sw);
+    ct_sweep_free(sw);
     return 1;
   }
   if (stats.interrupted) {
     int sig = stats.interrupted;
     printf("sweep %s: interrupted by %s: %d done, %d skipped, %d failed, %d not run, wall %.2f s\n",
-           sw.name, sig == SIGINT ? "SIGINT" : "SIGTERM", stats.ndone, stats.nskipped,
+           sw->name, sig == SIGINT ? "SIGINT" : "SIGTERM", stats.ndone, stats.nskipped,
            stats.nfailed, stats.nruns - stats.ndone - stats.nskipped - stats.nfailed,
            stats.wall_s);
     fprintf(stderr, "ct sweep: interrupted; the same command resumes the sweep\n");
     fflush(NULL);
-    ct_sweep_free(&sw);
+    ct_sweep_free(sw);
     // end by the same signal, so that the caller sees what happened
     signal(sig, SIG_DFL);
     raise(sig);
     return 128 + sig;
   }
-  if (opts.shard > 0) {
-    // the shard's runs, then where the whole sweep stands
-    printf("sweep %s: shard %d/%d (runs i %% %d == %d): %d of %d runs: %d done, %d skipped, "
-           "%d failed, wall %.2f s (-j %d) -> %s\n",
-           sw.name, opts.shard, opts.nshards, opts.nshards, opts.shard - 1, stats.nruns,
-           sw.nruns, stats.ndone, stats.nskipped, stats.nfailed, stats.wall_s, opts.jobs,
-           outdir);
-    if (stats.wrote_results)
-      printf("sweep %s: all %d runs finished: metrics.json and summary.csv written\n", sw.name,
-             sw.nruns);
-    else
-      printf("sweep %s: %d of %d runs remain: metrics.json not written (the last shard to "
-             "finish writes it; --merge checks)\n",
-             sw.name, stats.nremaining, sw.nruns);
-  } else {
-    printf("sweep %s: %d runs: %d done, %d skipped, %d failed, wall %.2f s (-j %d) -> %s\n",
-           sw.name, stats.nruns, stats.ndone, stats.nskipped, stats.nfailed, stats.wall_s,
-           opts.jobs, outdir);
-  }
-  ct_sweep_free(&sw);
+  print_summary(sw, opts, &stats, outdir);
+  ct_sweep_free(sw);
   return stats.nfailed ? 1 : 0;
+}
+
+int ct_cli_sweep(int argc, char** argv) {
+  char err[2048];
+  sweep_args a;
+  ct_sweep sw;
+  ct_sweep_exec_opts opts = ct_default_sweep_exec_opts();
+  int rc = parse_args(argc, argv, &a, &opts);
+  if (rc >= 0) return rc;
+  // read and check every run before anything is written
+  if (ct_sweep_load(&sw, a.config_path, err, (int)sizeof(err)) != CT_OK ||
+      ct_sweep_validate(&sw, err, (int)sizeof(err)) != CT_OK) {
+    fprintf(stderr, "ct sweep: %s\n", err);
+    ct_sweep_free(&sw);
+    return 1;
+  }
+  if (a.dry || a.merge) {
+    rc = a.dry ? dry_run(&sw, &opts) : merge_results(&sw, a.outdir);
+    ct_sweep_free(&sw);
+    return rc;
+  }
+  return run_sweep(&sw, &opts, a.outdir, a.quiet);
 }

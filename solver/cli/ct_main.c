@@ -16,6 +16,7 @@ static const ct_subcommand subcommands[] = {
   {"run",        ct_cli_run,        "run one experiment from a JSON config into DIR/run.json"},
   {"sweep",      ct_cli_sweep,      "run a parameter sweep (Cartesian product) on N workers"},
   {"render",     ct_cli_render,     "draw a walk run (coach ghost over trainee): stills, video"},
+  {"schema",     ct_cli_schema,     "print the event constants, metric keys and names as JSON"},
 };
 static const int nsubcommands = (int)(sizeof(subcommands) / sizeof(subcommands[0]));
 

@@ -1,38 +1,90 @@
+// ct_io.c: the atomic writer, whole-file reads, mkdir -p (ct_io.h).
 #define _POSIX_C_SOURCE 200809L
 #include "ct/base/ct_io.h"
 
 #include <errno.h>
+#include <fcntl.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 #include <sys/stat.h>
 #include <unistd.h>
 
-ct_status ct_write_atomic(const char* path, const char* data, size_t len, char* err, int err_sz) {
-  char tmp[4096];
-  FILE* fp;
-  size_t wrote;
-  if (snprintf(tmp, sizeof(tmp), "%s.tmp.%ld", path, (long)getpid()) >= (int)sizeof(tmp)) {
-    snprintf(err, (size_t)err_sz, "%s: path too long", path);
-    return CT_ERR_IO;
+// the host name, with what is not safe in a file name replaced by '_'
+static void host_name(char* out, size_t out_sz) {
+  if (gethostname(out, out_sz) != 0) snprintf(out, out_sz, "host");
+  out[out_sz - 1] = 0;
+  for (char* p = out; *p; p++) {
+    char c = *p;
+    int ok = (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') ||
+             c == '.' || c == '_' || c == '+' || c == '-';
+    if (!ok) *p = '_';
   }
-  fp = fopen(tmp, "wb");
-  if (!fp) {
-    snprintf(err, (size_t)err_sz, "%s: cannot write: %s", path, strerror(errno));
-    return CT_ERR_IO;
+}
+
+// open the temporary file of path into tmp (tmp_sz bytes); -1 with err set on failure.
+// shared: "<path>.tmp.<host>.<pid>.<n>", created exclusively; else "<path>.tmp.<pid>"
+static int open_tmp(const char* path, int shared, char* tmp, size_t tmp_sz, char* err,
+                    int err_sz) {
+  static unsigned counter = 0;
+  char host[64];
+  int fd = -1;
+  if (!shared) {
+    if (snprintf(tmp, tmp_sz, "%s.tmp.%ld", path, (long)getpid()) >= (int)tmp_sz) {
+      snprintf(err, (size_t)err_sz, "%s: path too long", path);
+      return -1;
+    }
+    fd = open(tmp, O_WRONLY | O_CREAT | O_TRUNC, 0666);
+  } else {
+    host_name(host, sizeof(host));
+    for (int attempt = 0; attempt < 100 && fd < 0; attempt++) {
+      if (snprintf(tmp, tmp_sz, "%s.tmp.%s.%ld.%u", path, host, (long)getpid(), counter++) >=
+          (int)tmp_sz) {
+        snprintf(err, (size_t)err_sz, "%s: path too long", path);
+        return -1;
+      }
+      fd = open(tmp, O_WRONLY | O_CREAT | O_EXCL, 0666);
+      if (fd < 0 && errno != EEXIST) break;
+    }
   }
-  wrote = fwrite(data, 1, len, fp);
-  if (fclose(fp) != 0 || wrote != len) {
+  if (fd < 0) snprintf(err, (size_t)err_sz, "%s: cannot write: %s", path, strerror(errno));
+  return fd;
+}
+
+// the one writer: data to a temporary file beside path, renamed over it once complete
+static ct_status write_atomic(const char* path, const char* data, size_t len, int shared,
+                              char* err, int err_sz) {
+  char tmp[4400];
+  size_t off = 0;
+  int fd = open_tmp(path, shared, tmp, sizeof(tmp), err, err_sz);
+  if (fd < 0) return CT_ERR_IO;
+  while (off < len) {
+    ssize_t n = write(fd, data + off, len - off);
+    if (n < 0 && errno == EINTR) continue;
+    if (n <= 0) break;
+    off += (size_t)n;
+  }
+  if (close(fd) != 0 || off != len) {
     snprintf(err, (size_t)err_sz, "%s: write failed: %s", path, strerror(errno));
-    remove(tmp);
+    unlink(tmp);
     return CT_ERR_IO;
   }
   if (rename(tmp, path) != 0) {
-    snprintf(err, (size_t)err_sz, "%s: cannot rename the temporary file: %s", path, strerror(errno));
-    remove(tmp);
+    snprintf(err, (size_t)err_sz, "%s: cannot rename the temporary file: %s", path,
+             strerror(errno));
+    unlink(tmp);
     return CT_ERR_IO;
   }
   return CT_OK;
+}
+
+ct_status ct_write_atomic(const char* path, const char* data, size_t len, char* err, int err_sz) {
+  return write_atomic(path, data, len, 0, err, err_sz);
+}
+
+ct_status ct_write_atomic_shared(const char* path, const char* data, size_t len, char* err,
+                                 int err_sz) {
+  return write_atomic(path, data, len, 1, err, err_sz);
 }
 
 char* ct_read_file(const char* path, size_t* len, char* err, int err_sz) {

@@ -1,9 +1,13 @@
+// ct_walk.c: the walking case study of paper section 5: set-up, one attempted step, the
+// verification and the automata, the baseline loop, advancing to a frame (ct_walk.h).
 #include "ct/walk/ct_walk.h"
 
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+
+#include "ct/base/ct_clock.h"
 
 const char* const ct_walk_mode_names[] = {"coach",        "loop",       "none", "symmetric",
                                           "dissymmetric", "separating", NULL};
@@ -23,7 +27,7 @@ ct_walk_def ct_default_walk_def(void) {
   d.shorten = 0.5;
   d.lengthen = 1.5;
   d.joint_limits = 0;
-  d.limit_zone = 5.0 * 3.14159265358979323846 / 180.0;
+  d.limit_zone = 5.0 * CT_PI / 180.0;
   d.limit_tol = 1e-4;
   d.secondary = ct_default_secondary_def();
   d.correct = ct_default_correct_def();
@@ -32,10 +36,6 @@ ct_walk_def ct_default_walk_def(void) {
 }
 
 // ---------------------------------------------------------------- set-up
-
-static const char* const leg_joints[2][7] = {
-    {"r_hip_flex", "r_hip_abd", "r_hip_rot", "r_knee", "r_ankle_flex", "r_ankle_inv", "r_toe"},
-    {"l_hip_flex", "l_hip_abd", "l_hip_rot", "l_knee", "l_ankle_flex", "l_ankle_inv", "l_toe"}};
 
 void ct_walk_free(ct_walk* w) {
   if (!w) return;
@@ -71,7 +71,7 @@ static ct_status check_def(const ct_walk_def* d, char* err, int err_sz) {
   if (!(d->thickness >= 0) || !isfinite(d->thickness) || !(d->tol >= 0) ||
       !(d->dt_min > 0) || !(d->dt_max >= d->dt_min) || !(d->shorten > 0 && d->shorten < 1) ||
       !(d->lengthen >= 1) || !isfinite(d->floor_z) || !(d->limit_zone >= 0) ||
-      !(d->limit_zone <= 0.25 * 3.14159265358979323846 + 1e-12) || !(d->limit_tol >= 0) ||
+      !(d->limit_zone <= 0.25 * CT_PI + 1e-12) || !(d->limit_tol >= 0) ||
       !isfinite(d->limit_tol)) {
     snprintf(err, (size_t)err_sz,
              "walk: invalid definition (thickness >= 0, tol >= 0, 0 < dt_min <= dt_max, "
@@ -85,6 +85,69 @@ static ct_status check_def(const ct_walk_def* d, char* err, int err_sz) {
 static ct_status loop_frame(ct_walk* w);
 static double point_z(const ct_walk* w, const mjData* d, int side, int k);
 static int lowest_point(const ct_walk* w, const mjData* d, int side);
+
+// one leg's chains (hip to ankle, hip to toe), candidate points (the four sites as points of
+// their bodies, then with CT_POINTS_CORNERS the vertices of the two sole boxes), joints and
+// ranges (the rows of joint_limits), and its starting state
+static ct_status leg_init(ct_walk* w, int side, char* err, int err_sz) {
+  const mjModel* m = w->m;
+  const char* const* names = ct_walker_leg_joint_names[side];
+  ct_walk_leg* leg = &w->leg[side];
+  ct_status s;
+  // chain_ankle: every joint before the toe; chain_toe: all seven
+  if ((s = ct_chain_from_joints(&leg->chain_ankle, m, names, CT_LEG_TOE, err, err_sz)) !=
+          CT_OK ||
+      (s = ct_chain_from_joints(&leg->chain_toe, m, names, CT_LEG_NJOINT, err, err_sz)) !=
+          CT_OK)
+    return s;
+  leg->npts = 0;
+  for (int k = 0; k < 4; k++) {
+    int site = w->map.site[side][k];
+    ct_body_point* bp = &leg->pt[leg->npts];
+    bp->body = m->site_bodyid[site];
+    bp->axis = 2;
+    for (int i = 0; i < 3; i++) bp->pos[i] = m->site_pos[3 * site + i];
+    leg->pt_toes[leg->npts++] = bp->body == w->map.toes_body[side];
+  }
+  if (w->def.points == CT_POINTS_CORNERS) {
+    const int geoms[2] = {w->map.foot_geom[side], w->map.toes_geom[side]};
+    for (int g = 0; g < 2; g++) {
+      int id = geoms[g];
+      mjtNum R[9];
+      if (m->geom_type[id] != mjGEOM_BOX || m->geom_bodyid[id] < 0) {
+        snprintf(err, (size_t)err_sz, "walk: the corner points need box geoms for the feet");
+        return CT_ERR_MODEL;
+      }
+      mju_quat2Mat(R, m->geom_quat + 4 * id);
+      for (int c = 0; c < 8; c++) {
+        ct_body_point* bp = &leg->pt[leg->npts];
+        const mjtNum* hs = m->geom_size + 3 * id;
+        double v[3] = {(c & 1 ? 1 : -1) * hs[0], (c & 2 ? 1 : -1) * hs[1],
+                       (c & 4 ? 1 : -1) * hs[2]};
+        bp->body = m->geom_bodyid[id];
+        bp->axis = 2;
+        for (int i = 0; i < 3; i++)
+          bp->pos[i] = m->geom_pos[3 * id + i] + R[3 * i] * v[0] + R[3 * i + 1] * v[1] +
+                       R[3 * i + 2] * v[2];
+        leg->pt_toes[leg->npts++] = bp->body == w->map.toes_body[side];
+      }
+    }
+  }
+  for (int j = 0; j < CT_LEG_NJOINT; j++) {
+    int id = mj_name2id(m, mjOBJ_JOINT, names[j]);
+    int t = m->jnt_type[id];
+    leg->jnt[j].joint = id;
+    leg->jnt_limited[j] = m->jnt_limited[id] && (t == mjJNT_HINGE || t == mjJNT_SLIDE) &&
+                          m->jnt_range[2 * id] < m->jnt_range[2 * id + 1];
+    leg->jnt_lo[j] = m->jnt_range[2 * id];
+    leg->jnt_hi[j] = m->jnt_range[2 * id + 1];
+  }
+  leg->nlimit = 0;
+  leg->state = CT_LEG_INVERSE;
+  leg->active = CT_POINT_HEEL;
+  leg->f = 0;
+  return CT_OK;
+}
 
 ct_status ct_walk_init(ct_walk* w, const ct_walk_def* def, const mjModel* m,
                        const ct_coach* coach, char* err, int err_sz) {
@@ -121,65 +184,12 @@ ct_status ct_walk_init(ct_walk* w, const ct_walk_def* def, const mjModel* m,
     return CT_ERR_NOMEM;
   }
 
-  // per leg: the two chains and the four points
-  for (int side = 0; side < 2; side++) {
-    ct_walk_leg* leg = &w->leg[side];
-    if ((s = ct_chain_from_joints(&leg->chain_ankle, m, leg_joints[side], 6, err, err_sz)) !=
-            CT_OK ||
-        (s = ct_chain_from_joints(&leg->chain_toe, m, leg_joints[side], 7, err, err_sz)) != CT_OK) {
+  // per leg: the two chains, the candidate points, the joints and their ranges
+  for (int side = 0; side < 2; side++)
+    if ((s = leg_init(w, side, err, err_sz)) != CT_OK) {
       ct_walk_free(w);
       return s;
     }
-    // the four sites as points of their bodies, then the vertices of the two sole boxes
-    leg->npts = 0;
-    for (int k = 0; k < 4; k++) {
-      int site = w->map.site[side][k];
-      ct_body_point* bp = &leg->pt[leg->npts];
-      bp->body = m->site_bodyid[site];
-      bp->axis = 2;
-      for (int i = 0; i < 3; i++) bp->pos[i] = m->site_pos[3 * site + i];
-      leg->pt_toes[leg->npts++] = bp->body == w->map.toes_body[side];
-    }
-    if (def->points == CT_POINTS_CORNERS) {
-      const int geoms[2] = {w->map.foot_geom[side], w->map.toes_geom[side]};
-      for (int g = 0; g < 2; g++) {
-        int id = geoms[g];
-        mjtNum R[9];
-        if (m->geom_type[id] != mjGEOM_BOX || m->geom_bodyid[id] < 0) {
-          snprintf(err, (size_t)err_sz, "walk: the corner points need box geoms for the feet");
-          ct_walk_free(w);
-          return CT_ERR_MODEL;
-        }
-        mju_quat2Mat(R, m->geom_quat + 4 * id);
-        for (int c = 0; c < 8; c++) {
-          ct_body_point* bp = &leg->pt[leg->npts];
-          const mjtNum* hs = m->geom_size + 3 * id;
-          double v[3] = {(c & 1 ? 1 : -1) * hs[0], (c & 2 ? 1 : -1) * hs[1],
-                         (c & 4 ? 1 : -1) * hs[2]};
-          bp->body = m->geom_bodyid[id];
-          bp->axis = 2;
-          for (int i = 0; i < 3; i++)
-            bp->pos[i] = m->geom_pos[3 * id + i] + R[3 * i] * v[0] + R[3 * i + 1] * v[1] +
-                         R[3 * i + 2] * v[2];
-          leg->pt_toes[leg->npts++] = bp->body == w->map.toes_body[side];
-        }
-      }
-    }
-    // the leg's joints and their ranges (the rows of joint_limits)
-    for (int j = 0; j < 7; j++) {
-      int id = mj_name2id(m, mjOBJ_JOINT, leg_joints[side][j]);
-      int t = m->jnt_type[id];
-      leg->jnt[j].joint = id;
-      leg->jnt_limited[j] = m->jnt_limited[id] && (t == mjJNT_HINGE || t == mjJNT_SLIDE) &&
-                            m->jnt_range[2 * id] < m->jnt_range[2 * id + 1];
-      leg->jnt_lo[j] = m->jnt_range[2 * id];
-      leg->jnt_hi[j] = m->jnt_range[2 * id + 1];
-    }
-    leg->nlimit = 0;
-    leg->state = CT_LEG_INVERSE;
-    leg->active = CT_POINT_HEEL;
-    leg->f = 0;
-  }
 
   // the trainee starts on the coach
   if ((s = ct_coach_sample(coach, 0.0, w->q_coach)) != CT_OK) {
@@ -250,9 +260,6 @@ static void floor_row(const ct_walk* w, const ct_walk_leg* leg, int point, doubl
   row->measure = ct_measure_body_point(&leg->pt[point]);
 }
 
-// index of the toe joint in a leg's joint list (only in the toe chain)
-#define LEG_TOE_JOINT 6
-
 // the joint-limit rows of a leg after its floor row: one inequality per limited joint whose
 // trainee value q is within limit_zone of a limit or beyond it (x >= lo with TD = lo + zone,
 // or x <= hi with TD = hi - zone; the nearer limit if both qualify). At most max_rows rows:
@@ -261,11 +268,11 @@ static void floor_row(const ct_walk* w, const ct_walk_leg* leg, int point, doubl
 // set when the toe joint gets a row (the chain must then hold the toe dof).
 static int limit_rows(const ct_walk* w, const ct_walk_leg* leg, const mjData* d, ct_con* rows,
                       int max_rows, int* need_toe) {
-  double margin[7];
-  int side[7], cand[7], ncand = 0, n = 0;
+  double margin[CT_LEG_NJOINT];
+  int side[CT_LEG_NJOINT], cand[CT_LEG_NJOINT], ncand = 0, n = 0;
   const double zone = w->def.limit_zone;
   *need_toe = 0;
-  for (int j = 0; j < 7; j++) {
+  for (int j = 0; j < CT_LEG_NJOINT; j++) {
     double q, mlo, mhi;
     if (!leg->jnt_limited[j]) continue;
     q = d->qpos[w->m->jnt_qposadr[leg->jnt[j].joint]];
@@ -294,7 +301,7 @@ static int limit_rows(const ct_walk* w, const ct_walk_leg* leg, const mjData* d,
     row->ineq.tol = w->def.limit_tol;
     row->eq = ct_default_eq_def();
     row->measure = ct_measure_joint(&leg->jnt[j]);
-    if (j == LEG_TOE_JOINT) *need_toe = 1;
+    if (j == CT_LEG_TOE) *need_toe = 1;
   }
   return n;
 }
@@ -303,7 +310,7 @@ static int limit_rows(const ct_walk* w, const ct_walk_leg* leg, const mjData* d,
 static int limits_violated(const ct_walk* w, const mjData* d) {
   for (int side = 0; side < 2; side++) {
     const ct_walk_leg* leg = &w->leg[side];
-    for (int j = 0; j < 7; j++) {
+    for (int j = 0; j < CT_LEG_NJOINT; j++) {
       double q;
       if (!leg->jnt_limited[j]) continue;
       q = d->qpos[w->m->jnt_qposadr[leg->jnt[j].joint]];

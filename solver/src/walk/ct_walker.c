@@ -11,20 +11,7 @@
 #include "ct/kin/ct_model.h"
 
 // ---------------------------------------------------------------- proportions
-// fractions of the body height H (shared/docs/walking-model.md, after Drillis and Contini)
-#define F_THIGH 0.245          // hip joint to knee joint
-#define F_SHANK 0.246          // knee joint to ankle joint
-#define F_FOOT 0.143           // heel to toe tip
-#define F_HIP_HALF 0.0955      // half distance between the hip joints
-#define F_ANKLE 0.039          // ankle joint above the sole
-#define F_TORSO 0.288          // hip joints to shoulder joints
-#define F_LUMBAR 0.05          // lumbar joint above the hip joints (a choice, ~L5/S1)
-#define F_NECK 0.052           // shoulder joints to the chin
-#define F_HEAD 0.130           // chin to the top of the head
-#define F_SHOULDER_HALF 0.1295 // half distance between the shoulder joints
-#define F_UPPER_ARM 0.188
-#define F_FOREARM 0.152
-#define F_HAND 0.108
+// the fractions of the body height H: CT_WALKER_F_* (ct_walker.h)
 
 // the foot, as fractions of its length L (heel to toe tip): heel | ankle | toe joint | tip
 #define L_HEEL 0.20            // heel behind the ankle
@@ -72,12 +59,23 @@
 
 #define DENSITY 1000.0         // kg/m^3, every geom (the model is kinematic; masses ~ human)
 
+// ---------------------------------------------------------------- the leg joints
+#define SHORT_(id, name) name,
+#define RIGHT_(id, name) "r_" name,
+#define LEFT_(id, name) "l_" name,
+const char* const ct_walker_leg_joint_short[CT_LEG_NJOINT] = {CT_LEG_JOINT_LIST(SHORT_)};
+const char* const ct_walker_leg_joint_names[2][CT_LEG_NJOINT] = {
+    {CT_LEG_JOINT_LIST(RIGHT_)}, {CT_LEG_JOINT_LIST(LEFT_)}};
+#undef SHORT_
+#undef RIGHT_
+#undef LEFT_
+
 // ---------------------------------------------------------------- definition
 ct_walker_def ct_default_walker_def(void) {
   ct_walker_def d;
   d.height = 1.75;
   d.leg_scale = 1.0;
-  d.thigh_shank = F_THIGH / F_SHANK;
+  d.thigh_shank = CT_WALKER_F_THIGH / CT_WALKER_F_SHANK;
   d.foot_scale = 1.0;
   d.margin = 0.05;
   return d;
@@ -113,10 +111,10 @@ ct_status ct_walker_check(const ct_walker_def* def, char* err, int err_sz) {
 
 void ct_walker_dimensions(const ct_walker_def* def, ct_walker_dims* dims) {
   double H = def->height, r = def->thigh_shank;
-  double L = F_FOOT * H * def->foot_scale;
+  double L = CT_WALKER_F_FOOT * H * def->foot_scale;
 
   // the legs: the sum thigh + shank scaled by leg_scale, split by the ratio
-  dims->leg = (F_THIGH + F_SHANK) * H * def->leg_scale;
+  dims->leg = CT_WALKER_F_LEG * H * def->leg_scale;
   dims->thigh = dims->leg * r / (1.0 + r);
   dims->shank = dims->leg / (1.0 + r);
 
@@ -126,11 +124,11 @@ void ct_walker_dimensions(const ct_walker_def* def, ct_walker_dims* dims) {
   dims->foot_forward = L_FORWARD * L;
   dims->toes = L_TOES * L;
   dims->toe_base_forward = T_BASE * dims->toes;
-  dims->foot_width = L_WIDTH * F_FOOT * H;
-  dims->ankle_height = F_ANKLE * H;
+  dims->foot_width = L_WIDTH * CT_WALKER_F_FOOT * H;
+  dims->ankle_height = CT_WALKER_F_ANKLE * H;
   dims->toe_height = A_TOE * dims->ankle_height;
 
-  dims->hip_half_width = F_HIP_HALF * H;
+  dims->hip_half_width = CT_WALKER_F_HIP_HALF * H;
   dims->standing_pelvis_z = dims->leg + dims->ankle_height;
 }
 
@@ -181,6 +179,9 @@ static void wr_capsule_z(ct_wr_* w, const char* indent, const char* name, double
      indent, name, nz(x), nz(y), nz(z0), nz(x), nz(y), nz(z1), r);
 }
 
+// the name of a leg joint without its side prefix (CT_LEG_JOINT_LIST)
+#define LEG_JOINT(id) ct_walker_leg_joint_short[CT_LEG_##id]
+
 // one leg from the hip down; side CT_RIGHT or CT_LEFT
 static void wr_leg(ct_wr_* w, const ct_walker_dims* d, double H, int side) {
   const char* p = side == CT_RIGHT ? "r_" : "l_";
@@ -195,23 +196,23 @@ static void wr_leg(ct_wr_* w, const ct_walker_dims* d, double H, int side) {
 
   // thigh: flexion about -y (forward), then abduction, then rotation about the thigh's axis
   wr(w, "      <body name=\"%sthigh\" pos=\"0 " G " 0\">\n", p, s * d->hip_half_width);
-  wr_hinge(w, "        ", p, "hip_flex", "0 -1 0", HIP_FLEX_LO, HIP_FLEX_HI);
-  wr_hinge(w, "        ", p, "hip_abd", abd_axis, HIP_ABD_LO, HIP_ABD_HI);
-  wr_hinge(w, "        ", p, "hip_rot", rot_axis, HIP_ROT_LO, HIP_ROT_HI);
+  wr_hinge(w, "        ", p, LEG_JOINT(HIP_FLEX), "0 -1 0", HIP_FLEX_LO, HIP_FLEX_HI);
+  wr_hinge(w, "        ", p, LEG_JOINT(HIP_ABD), abd_axis, HIP_ABD_LO, HIP_ABD_HI);
+  wr_hinge(w, "        ", p, LEG_JOINT(HIP_ROT), rot_axis, HIP_ROT_LO, HIP_ROT_HI);
   snprintf(name, sizeof(name), "%sthigh", p);
   wr_capsule_z(w, "        ", name, 0, 0, 0, -d->thigh, R_THIGH * H);
 
   // shank: knee flexion about +y (the foot goes back)
   wr(w, "        <body name=\"%sshank\" pos=\"0 0 " G "\">\n", p, -d->thigh);
-  wr_hinge(w, "          ", p, "knee", "0 1 0", KNEE_LO, KNEE_HI);
+  wr_hinge(w, "          ", p, LEG_JOINT(KNEE), "0 1 0", KNEE_LO, KNEE_HI);
   snprintf(name, sizeof(name), "%sshank", p);
   wr_capsule_z(w, "          ", name, 0, 0, 0, -d->shank, R_SHANK * H);
 
   // foot: origin at the ankle joint; dorsiflexion about -y (toes up), then inversion about
   // the foot's long axis; the box spans heel to toe joint, sole to ankle height
   wr(w, "          <body name=\"%sfoot\" pos=\"0 0 " G "\">\n", p, -d->shank);
-  wr_hinge(w, "            ", p, "ankle_flex", "0 -1 0", ANKLE_FLEX_LO, ANKLE_FLEX_HI);
-  wr_hinge(w, "            ", p, "ankle_inv", inv_axis, ANKLE_INV_LO, ANKLE_INV_HI);
+  wr_hinge(w, "            ", p, LEG_JOINT(ANKLE_FLEX), "0 -1 0", ANKLE_FLEX_LO, ANKLE_FLEX_HI);
+  wr_hinge(w, "            ", p, LEG_JOINT(ANKLE_INV), inv_axis, ANKLE_INV_LO, ANKLE_INV_HI);
   wr(w, "            <geom name=\"%sfoot\" class=\"sole\" pos=\"" G " 0 " G "\" size=\"" G " " G
         " " G "\"/>\n",
      p, nz(0.5 * (d->foot_forward - d->heel_back)), -0.5 * ah,
@@ -224,7 +225,7 @@ static void wr_leg(ct_wr_* w, const ct_walker_dims* d, double H, int side) {
   // the box is centred on the joint's axis, its underside on the sole
   wr(w, "            <body name=\"%stoes\" pos=\"" G " 0 " G "\">\n", p, d->foot_forward,
      -ah + th);
-  wr_hinge(w, "              ", p, "toe", "0 -1 0", TOE_LO, TOE_HI);
+  wr_hinge(w, "              ", p, LEG_JOINT(TOE), "0 -1 0", TOE_LO, TOE_HI);
   wr(w, "              <geom name=\"%stoes\" class=\"sole\" pos=\"" G " 0 0\" size=\"" G " " G
         " " G "\"/>\n",
      p, 0.5 * d->toes, 0.5 * d->toes, hw, th);
@@ -241,12 +242,12 @@ static void wr_leg(ct_wr_* w, const ct_walker_dims* d, double H, int side) {
 static void wr_arm(ct_wr_* w, double H, double shoulder_z, int side) {
   const char* p = side == CT_RIGHT ? "r_" : "l_";
   double s = side == CT_RIGHT ? -1.0 : 1.0;
-  double ua = F_UPPER_ARM * H, fa = F_FOREARM * H, rh = R_HAND * H;
+  double ua = CT_WALKER_F_UPPER_ARM * H, fa = CT_WALKER_F_FOREARM * H, rh = R_HAND * H;
   char name[32];
 
   // shoulder and elbow flexion about -y: the arm / the hand forward
-  wr(w, "        <body name=\"%supper_arm\" pos=\"0 " G " " G "\">\n", p, s * F_SHOULDER_HALF * H,
-     shoulder_z);
+  wr(w, "        <body name=\"%supper_arm\" pos=\"0 " G " " G "\">\n", p,
+     s * CT_WALKER_F_SHOULDER_HALF * H, shoulder_z);
   wr_hinge(w, "          ", p, "shoulder_flex", "0 -1 0", SHOULDER_LO, SHOULDER_HI);
   snprintf(name, sizeof(name), "%supper_arm", p);
   wr_capsule_z(w, "          ", name, 0, 0, 0, -ua, R_UPPER_ARM * H);
@@ -255,7 +256,7 @@ static void wr_arm(ct_wr_* w, double H, double shoulder_z, int side) {
   snprintf(name, sizeof(name), "%sforearm", p);
   wr_capsule_z(w, "            ", name, 0, 0, 0, -fa, R_FOREARM * H);
   snprintf(name, sizeof(name), "%shand", p);
-  wr_capsule_z(w, "            ", name, 0, 0, -fa - rh, -fa - F_HAND * H + rh, rh);
+  wr_capsule_z(w, "            ", name, 0, 0, -fa - rh, -fa - CT_WALKER_F_HAND * H + rh, rh);
   wr(w, "          </body>\n");
   wr(w, "        </body>\n");
 }
@@ -275,7 +276,7 @@ int ct_walker_mjcf(const ct_walker_def* def, char* buf, int buf_sz) {
   ct_walker_dimensions(def, &d);
   H = def->height;
   margin = def->margin;
-  shoulder_z = (F_TORSO - F_LUMBAR) * H;   // shoulder joints in the torso frame
+  shoulder_z = (CT_WALKER_F_TORSO - CT_WALKER_F_LUMBAR) * H;   // shoulder joints in the torso frame
 
   // header: what generated the text, and with which definition
   wr(&w, "<!-- ct walker: generated by ct_walker_mjcf (solver/src/walk/ct_walker.c); do not edit.\n");
@@ -323,23 +324,24 @@ int ct_walker_mjcf(const ct_walker_def* def, char* buf, int buf_sz) {
          " xyaxes=\"1 0 0 0 0 1\"/>\n");
   wr(&w, "      <geom name=\"pelvis\" type=\"capsule\" fromto=\"0 " G " " G " 0 " G " " G
          "\" size=\"" G "\"/>\n",
-     -d.hip_half_width, 0.5 * F_LUMBAR * H, d.hip_half_width, 0.5 * F_LUMBAR * H,
-     R_PELVIS * H);
+     -d.hip_half_width, 0.5 * CT_WALKER_F_LUMBAR * H, d.hip_half_width,
+     0.5 * CT_WALKER_F_LUMBAR * H, R_PELVIS * H);
 
   // upper body: lumbar tilt about +y (forward), then torsion about the trunk's axis (-z, so
   // that thorax_torsion > 0 is the encoding's rotz(-thorax))
-  wr(&w, "      <body name=\"torso\" pos=\"0 0 " G "\">\n", F_LUMBAR * H);
+  wr(&w, "      <body name=\"torso\" pos=\"0 0 " G "\">\n", CT_WALKER_F_LUMBAR * H);
   wr_hinge(&w, "        ", "", "lumbar_tilt", "0 1 0", LUMBAR_LO, LUMBAR_HI);
   wr_hinge(&w, "        ", "", "thorax_torsion", "0 0 -1", THORAX_LO, THORAX_HI);
   wr_capsule_z(&w, "        ", "torso", 0, 0, R_TORSO * H, shoulder_z - R_TORSO * H,
                R_TORSO * H);
   wr(&w, "        <geom name=\"shoulders\" type=\"capsule\" fromto=\"0 " G " " G " 0 " G " " G
          "\" size=\"" G "\"/>\n",
-     -F_SHOULDER_HALF * H, shoulder_z, F_SHOULDER_HALF * H, shoulder_z, R_SHOULDERS * H);
+     -CT_WALKER_F_SHOULDER_HALF * H, shoulder_z, CT_WALKER_F_SHOULDER_HALF * H, shoulder_z,
+     R_SHOULDERS * H);
   wr(&w, "        <body name=\"head\" pos=\"0 0 " G "\">\n", shoulder_z);
-  wr_capsule_z(&w, "          ", "neck", 0, 0, 0, F_NECK * H, R_NECK * H);
+  wr_capsule_z(&w, "          ", "neck", 0, 0, 0, CT_WALKER_F_NECK * H, R_NECK * H);
   wr(&w, "          <geom name=\"head\" type=\"sphere\" pos=\"0 0 " G "\" size=\"" G "\"/>\n",
-     (F_NECK + 0.5 * F_HEAD) * H, R_HEAD * H);
+     (CT_WALKER_F_NECK + 0.5 * CT_WALKER_F_HEAD) * H, R_HEAD * H);
   wr(&w, "        </body>\n");
   wr_arm(&w, H, shoulder_z, CT_RIGHT);
   wr_arm(&w, H, shoulder_z, CT_LEFT);
@@ -509,13 +511,16 @@ ct_status ct_walker_map_init(ct_walker_map* map, const mjModel* m, char* err, in
   // per side: the leg's joints, bodies, geoms and points required, the arm optional
   for (int s = 0; s < 2; s++) {
     const char* p = sides[s];
-    map->hip_flex_qadr[s] = lookup_qadr(&lk, p, "hip_flex", mjJNT_HINGE, 1);
-    map->hip_abd_qadr[s] = lookup_qadr(&lk, p, "hip_abd", mjJNT_HINGE, 1);
-    map->hip_rot_qadr[s] = lookup_qadr(&lk, p, "hip_rot", mjJNT_HINGE, 1);
-    map->knee_qadr[s] = lookup_qadr(&lk, p, "knee", mjJNT_HINGE, 1);
-    map->ankle_flex_qadr[s] = lookup_qadr(&lk, p, "ankle_flex", mjJNT_HINGE, 1);
-    map->ankle_inv_qadr[s] = lookup_qadr(&lk, p, "ankle_inv", mjJNT_HINGE, 1);
-    map->toe_qadr[s] = lookup_qadr(&lk, p, "toe", mjJNT_HINGE, 1);
+    int* q = map->leg_qadr[s];
+    for (int j = 0; j < CT_LEG_NJOINT; j++)
+      q[j] = lookup_qadr(&lk, p, ct_walker_leg_joint_short[j], mjJNT_HINGE, 1);
+    map->hip_flex_qadr[s] = q[CT_LEG_HIP_FLEX];
+    map->hip_abd_qadr[s] = q[CT_LEG_HIP_ABD];
+    map->hip_rot_qadr[s] = q[CT_LEG_HIP_ROT];
+    map->knee_qadr[s] = q[CT_LEG_KNEE];
+    map->ankle_flex_qadr[s] = q[CT_LEG_ANKLE_FLEX];
+    map->ankle_inv_qadr[s] = q[CT_LEG_ANKLE_INV];
+    map->toe_qadr[s] = q[CT_LEG_TOE];
     map->shoulder_qadr[s] = lookup_qadr(&lk, p, "shoulder_flex", mjJNT_HINGE, 0);
     map->elbow_qadr[s] = lookup_qadr(&lk, p, "elbow", mjJNT_HINGE, 0);
     for (int k = 0; k < 4; k++) map->site[s][k] = lookup_id(&lk, mjOBJ_SITE, p, points[k], 1);

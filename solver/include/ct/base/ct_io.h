@@ -1,14 +1,28 @@
 // ct_io.h: file output that never leaves a half-written result: data goes to a temporary
-// file beside the target, which is renamed over it once complete.
+// file beside the target, which is renamed over it once complete. The one atomic writer of
+// the project: every result file (run.json, trajectory.csv, the sweep's files, renders'
+// lists) goes through ct_write_atomic or ct_write_atomic_shared.
 #ifndef CT_IO_H
 #define CT_IO_H
 
 #include <stddef.h>
 #include "ct/base/ct_status.h"
 
-// Write len bytes to path atomically (temporary file + rename). err names the file.
+// ---------------------------------------------------------------- atomic writes
+// Write len bytes to path atomically: to the temporary file "<path>.tmp.<pid>" (a process
+// cleaning up after a worker finds them by that suffix), renamed over path once complete. On
+// failure the temporary file is removed and path is left as it was. err names the file.
 ct_status ct_write_atomic(const char* path, const char* data, size_t len, char* err, int err_sz);
 
+// Same, for a file that processes of several machines may write at the same moment (a sweep
+// directory shared by shards): the temporary file "<path>.tmp.<host>.<pid>.<n>" is named
+// after the host (sanitised), the pid and a per-process counter, and created exclusively, so
+// that two writers never share one even when two hosts run processes of the same pid; the
+// last rename wins (writers of one file are expected to write the same bytes).
+ct_status ct_write_atomic_shared(const char* path, const char* data, size_t len, char* err,
+                                 int err_sz);
+
+// ---------------------------------------------------------------- reading, directories
 // Read a whole file into a new NUL-terminated buffer (caller frees). err names the file.
 char* ct_read_file(const char* path, size_t* len, char* err, int err_sz);
 

@@ -1,17 +1,21 @@
 // ct_run.h: one experiment run, from a run config (JSON) to a result file.
 //
-// A run config is a JSON object whose "experiment" key names the experiment ("walk", the
-// walking case study, is the default; "selftest" is a trivial experiment used to test the
-// sweep machinery). The run writes, atomically, OUTDIR/run.json holding:
+// A run config is a JSON object whose "experiment" key names the experiment, looked up in the
+// table of experiments below ("walk", the walking case study, is the default; "glass", the
+// glass-holding arm; "selftest", a trivial experiment used to test the run and sweep
+// machinery). The run writes, atomically, OUTDIR/run.json holding:
 //   {"project": ..., "version": ..., "experiment": ..., "config": {effective config, every
 //    parameter with its default filled in}, "metrics": {...}, "diagnostics": {...}}
 // and, when the config asks for it, OUTDIR/trajectory.csv.
 #ifndef CT_RUN_H
 #define CT_RUN_H
 
+#include <stddef.h>
 #include <cjson/cJSON.h>
+#include "ct/base/ct_cfg.h"
 #include "ct/base/ct_status.h"
 
+// ---------------------------------------------------------------- running a config
 typedef struct ct_run_opts_ {
   const char* source;   // config file name, for messages ("<sweep>" when generated)
   int quiet;            // 1: no progress output on stderr
@@ -27,5 +31,42 @@ ct_status ct_run_validate(const cJSON* config, const ct_run_opts* opts, char* er
 // Run the experiment and write OUTDIR/run.json (created with its parents if needed).
 ct_status ct_run_experiment(const cJSON* config, const ct_run_opts* opts, const char* outdir,
                             char* err, int err_sz);
+
+// ---------------------------------------------------------------- the table of experiments
+#define CT_RUN_MAX_EXPERIMENTS 16   // built-in and registered experiments
+
+// What an experiment run gives back (each object owned by the caller once set).
+typedef struct ct_run_output_ {
+  cJSON* config;       // the effective config, every parameter included (required)
+  cJSON* metrics;      // the metrics object (required)
+  cJSON* diagnostics;  // the diagnostics object, or NULL when the experiment has none
+} ct_run_output;
+
+// One experiment: its name and how its definition is read from a run config and run.
+typedef struct ct_experiment_ {
+  const char* name;   // the value of the config's "experiment" key
+  size_t def_size;    // bytes of its definition struct (allocated zeroed by ct_run)
+  // Set def (def_size bytes) to the defaults, then read the experiment's keys of the root
+  // object strictly (ct_cfg.h: the "experiment" key is read already, ct_cfg_finish is called
+  // after). Returns 1 when c has not failed.
+  int (*read)(ct_cfg* c, ct_cfg_obj* root, void* def);
+  // Run def (files other than run.json, e.g. trajectory.csv, go to outdir; progress on
+  // stderr unless quiet) and fill out. On failure err says why; what was set in out is
+  // deleted by the caller.
+  ct_status (*run)(const void* def, const char* outdir, int quiet, ct_run_output* out,
+                   char* err, int err_sz);
+} ct_experiment;
+
+// The experiments in table order, the built-in ones first ("walk", the default, then
+// "selftest", "glass"), then the registered ones; *n receives their number.
+const ct_experiment* const* ct_run_experiments(int* n);
+
+// The experiment called name, NULL when there is none.
+const ct_experiment* ct_run_find_experiment(const char* name);
+
+// Add an experiment after those of the table (e points to storage that outlives its use; not
+// thread-safe: register before running). CT_ERR_ARG when e lacks a name, read or run or its
+// name is taken, CT_ERR_SIZE when the table already holds CT_RUN_MAX_EXPERIMENTS.
+ct_status ct_run_register_experiment(const ct_experiment* e);
 
 #endif

@@ -18,19 +18,18 @@
 //   ct_sweep_stats stats;
 //   ct_sweep_execute(&sw, &o, "out/", &stats, err, sizeof err);
 //   ct_sweep_free(&sw);
+//
+// Three files: the plan (ct_sweep.c: the config, the product, run ids, validation), the
+// worker pool (ct_sweep_pool.c: fork, signals, progress, ct_sweep_execute) and the result
+// files (ct_sweep_results.c: runs finished on disk, metrics.json, summary.csv, merge).
 #ifndef CT_SWEEP_H
 #define CT_SWEEP_H
 
 #include <cjson/cJSON.h>
+#include "ct/base/ct_json.h"    // ct_json_load: sweep configs and run.json are read with it
 #include "ct/base/ct_status.h"
 
-// ---------------------------------------------------------------- JSON files
-// Read and parse a JSON file (caller frees with cJSON_Delete). Syntax errors name the file,
-// the line and the column ("exp.json: line 3, column 14: invalid JSON near '...'"). When
-// text is not NULL, *text receives the raw file content (caller frees with free()).
-cJSON* ct_json_load(const char* path, char** text, char* err, int err_sz);
-
-// ---------------------------------------------------------------- the product
+// ---------------------------------------------------------------- the plan (ct_sweep.c)
 #define CT_SWEEP_MAX_KEYS 16        // sweep keys per config
 #define CT_SWEEP_MAX_RUNS 100000    // runs per sweep (size of the product)
 #define CT_SWEEP_ID_SZ 256          // bytes of a run id, NUL included
@@ -78,7 +77,7 @@ cJSON* ct_sweep_run_params(const ct_sweep* sw, int i);
 // "exp.json: $.base.x: ..." for the base.
 ct_status ct_sweep_validate(const ct_sweep* sw, char* err, int err_sz);
 
-// ---------------------------------------------------------------- execution
+// ---------------------------------------------------------------- execution (ct_sweep_pool.c)
 typedef enum ct_sweep_event_kind_ {
   CT_SWEEP_EV_BEGIN = 0,  // finished runs found, about to start the others
   CT_SWEEP_EV_START,      // a run was started on a worker
@@ -149,7 +148,8 @@ int ct_sweep_in_shard(int i, int k, int n);
 // end every run of the whole sweep is checked (as for resume) and metrics.json and
 // summary.csv are written only when all are finished, so the last shard to finish completes
 // the sweep (stats->wrote_results, stats->nremaining say which happened). Shards writing at
-// the same moment write the same bytes, each through its own temporary file.
+// the same moment write the same bytes, each through its own temporary file
+// (ct_write_atomic_shared).
 ct_status ct_sweep_execute(const ct_sweep* sw, const ct_sweep_exec_opts* opts,
                            const char* outdir, ct_sweep_stats* stats, char* err, int err_sz);
 

@@ -1,8 +1,12 @@
 // ct_walkexp.h: the walking experiment, from its config to its result: the walker (generated
-// with its caricatures, or an MJCF file with the walker's names), the coach (Boulic model or
-// gait data) calibrated on the nominal body, the correction (ct_walk.h) on every output frame,
-// MuJoCo's validation and the metrics (ct_walkmetrics.h), and the per-frame trajectory.
-// Config keys and units: docs/experiments.md.
+// with its caricatures, or an MJCF file with the walker's names), the coach (Boulic model,
+// gait data, a BVH clip or a blend) calibrated on the nominal body, the correction (ct_walk.h)
+// on every output frame, MuJoCo's validation and the metrics (ct_walkmetrics.h), and the
+// per-frame trajectory. Config keys and units: docs/experiments.md.
+//
+// Files: ct_walkexp.c (the definition and its config: read, effective config as JSON),
+// ct_walkrun.c (the run: the coach-source table, the frame loop, the metrics as JSON),
+// ct_walktraj.c (trajectory.csv), ct_walkschema.c (`ct schema`: what the figures read).
 #ifndef CT_WALKEXP_H
 #define CT_WALKEXP_H
 
@@ -15,9 +19,34 @@
 #include "ct/walk/ct_walk.h"
 #include "ct/walk/ct_walkmetrics.h"
 
+// The coach sources, (id, name of coach.source): the enum and the names come from this list,
+// the run's coach-source table (ct_walkrun.c) has one entry per id.
+#define CT_COACH_SOURCE_LIST(X)      \
+  X(CT_COACH_BOULIC, "boulic")       \
+  X(CT_COACH_GAITDATA, "gaitdata")   \
+  X(CT_COACH_BVH, "bvh")             \
+  X(CT_COACH_BLEND, "blend")
+
 typedef enum ct_coach_source_ {
-  CT_COACH_BOULIC = 0, CT_COACH_GAITDATA = 1, CT_COACH_BVH = 2, CT_COACH_BLEND = 3
+#define CT_COACH_SOURCE_ENUM_(id, name) id,
+  CT_COACH_SOURCE_LIST(CT_COACH_SOURCE_ENUM_)
+#undef CT_COACH_SOURCE_ENUM_
+  CT_COACH_NSOURCES
 } ct_coach_source;
+
+// Names of the coach sources in enum order, NULL-terminated.
+extern const char* const ct_coach_source_names[];
+
+// The readings of the paper that the config chooses (README, docs/transition.md): the three
+// keys of `correction` whose values are names of an enum of ct_walk_def.
+typedef struct ct_walkexp_reading_ {
+  const char* key;                        // "correction.goal_time", ...
+  const char* const* names;               // its values in enum order, NULL-terminated
+  int (*value)(const ct_walk_def* walk);  // the value (enum index) of a definition
+} ct_walkexp_reading;
+
+// goal_time, strict_switch, leave_inverse; ends with a NULL key.
+extern const ct_walkexp_reading ct_walkexp_readings[];
 
 typedef struct ct_walkexp_def_ {
   double duration;           // s of output; default 10
@@ -51,6 +80,13 @@ cJSON* ct_walkexp_config_json(const ct_walkexp_def* def);
 // so a consumer (renders, figures) can replay a run from its recorded config.
 typedef void (*ct_walkexp_frame_fn)(void* user, const mjModel* m, const mjData* coach,
                                     const mjData* trainee, const ct_walk_frame* frame);
+
+// The constants and names a reader of run.json needs (caller deletes), the output of `ct
+// schema`: {"events": the gait-event constants (ct_gaitevents.h) and the metric parameters'
+// defaults, "metrics": [{"key", "label", "unit"}, ...] every key of run.json's "metrics" in
+// its order (ct_walk_metric_table), "modes": the correction modes, "readings": {key:
+// {"values": [default first, then the others in enum order], "default"}}}.
+cJSON* ct_walkexp_schema(void);
 
 // Run and return the metrics and diagnostics objects (caller deletes); writes
 // outdir/trajectory.csv atomically when def->trajectory (outdir may be NULL otherwise).

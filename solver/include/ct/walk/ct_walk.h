@@ -38,7 +38,8 @@
 
 typedef enum ct_walk_mode_ {
   CT_WALK_COACH = 0,         // no correction: the trainee is the coach
-  CT_WALK_LOOP = 1,          // the Fig. 1a baseline: each frame's coach pose corrected by iterations
+  CT_WALK_LOOP = 1,          // the Fig. 1a baseline: each frame's coach pose corrected by
+                             // iterations
   CT_WALK_NONE = 2,          // zero-thickness zone: strict switch (magnetic shoes)
   CT_WALK_SYMMETRIC = 3,     // the zone at heel strike and at toe-off (mattress)
   CT_WALK_DISSYMMETRIC = 4,  // the paper's automaton
@@ -173,9 +174,10 @@ typedef struct ct_walk_leg_ {
                               // 4-11 foot box vertices, 12-19 toe box vertices)
   double f;                   // transition value of the last accepted step
   ct_transition tr;           // every transition variable of the last accepted step
-  ct_joint_coord jnt[7];      // the leg's joints, hip to toe (measures of the limit rows)
-  int jnt_limited[7];         // 1 if the joint has a range (jnt_limited, hinge or slide)
-  double jnt_lo[7], jnt_hi[7];   // its range, rad
+  ct_joint_coord jnt[CT_LEG_NJOINT];   // the leg's joints, hip to toe, in ct_leg_joint order
+                              // (ct_walker.h; the measures of the limit rows)
+  int jnt_limited[CT_LEG_NJOINT];   // 1 if the joint has a range (jnt_limited, hinge or slide)
+  double jnt_lo[CT_LEG_NJOINT], jnt_hi[CT_LEG_NJOINT];   // its range, rad
   int nlimit;                 // joint-limit rows of the last accepted step
 } ct_walk_leg;
 

@@ -25,8 +25,9 @@ ct_status ct_walkcoach_init(ct_walkcoach* wc, const mjModel* m, ct_pose_fn pose,
 
 // Pelvis height that puts the lowest of the eight foot points of model m (the nominal body)
 // exactly on z = floor_z at the lowest instant of one cycle of the source, sampled at nsamples
-// times over [0, period). Also returns the lowest point's height over the cycle at that height
-// for the highest stance foot (float_max, m; may be NULL).
+// times over [0, period) (with the pelvis at 0, floor_z minus the lowest point's height).
+// CT_ERR_ARG for period <= 0 or nsamples < 2, CT_ERR_MODEL for a model without the walker's
+// names, or the source's own status ("coach calibration: ..." in err).
 ct_status ct_walkcoach_calibrate(const mjModel* m, ct_pose_fn pose, const void* src,
                                  double period, int nsamples, double floor_z, double* pelvis_z,
                                  char* err, int err_sz);

@@ -18,6 +18,53 @@
 #include "ct/motion/ct_gait_pose.h"
 #include "ct/base/ct_status.h"
 
+// ---------------------------------------------------------------- body proportions
+// The one table of the walker's proportions: fractions of the body height H
+// (shared/docs/walking-model.md, after Drillis and Contini). The foot's own fractions, the
+// radii and the joint ranges are details of the generated MJCF (ct_walker.c).
+#define CT_WALKER_F_THIGH 0.245          // hip joint to knee joint
+#define CT_WALKER_F_SHANK 0.246          // knee joint to ankle joint
+#define CT_WALKER_F_LEG (CT_WALKER_F_THIGH + CT_WALKER_F_SHANK)
+                                         // thigh + shank = the hip height Ht of the walking
+                                         // model, 0.491 H (the sum is 0.491 exactly in double)
+#define CT_WALKER_F_FOOT 0.143           // heel to toe tip
+#define CT_WALKER_F_HIP_HALF 0.0955      // half distance between the hip joints
+#define CT_WALKER_F_ANKLE 0.039          // ankle joint above the sole
+#define CT_WALKER_F_TORSO 0.288          // hip joints to shoulder joints
+#define CT_WALKER_F_LUMBAR 0.05          // lumbar joint above the hip joints (a choice, ~L5/S1)
+#define CT_WALKER_F_NECK 0.052           // shoulder joints to the chin
+#define CT_WALKER_F_HEAD 0.130           // chin to the top of the head
+#define CT_WALKER_F_SHOULDER_HALF 0.1295 // half distance between the shoulder joints
+#define CT_WALKER_F_UPPER_ARM 0.188
+#define CT_WALKER_F_FOREARM 0.152
+#define CT_WALKER_F_HAND 0.108
+
+// ---------------------------------------------------------------- the leg joints
+// The seven joints of a leg, hip to toe: (index, name without the side prefix "r_" / "l_").
+// The one list of them: the chains and joint-limit rows of ct_walk, the leg angles of a
+// validated frame (ct_walkmetrics), the trajectory columns (ct_walkexp) come from it.
+#define CT_LEG_JOINT_LIST(X)              \
+  X(CT_LEG_HIP_FLEX, "hip_flex")          \
+  X(CT_LEG_HIP_ABD, "hip_abd")            \
+  X(CT_LEG_HIP_ROT, "hip_rot")            \
+  X(CT_LEG_KNEE, "knee")                  \
+  X(CT_LEG_ANKLE_FLEX, "ankle_flex")      \
+  X(CT_LEG_ANKLE_INV, "ankle_inv")        \
+  X(CT_LEG_TOE, "toe")
+
+typedef enum ct_leg_joint_ {
+#define CT_LEG_JOINT_ENUM_(id, name) id,
+  CT_LEG_JOINT_LIST(CT_LEG_JOINT_ENUM_)
+#undef CT_LEG_JOINT_ENUM_
+  CT_LEG_NJOINT                  // 7
+} ct_leg_joint;
+
+// The leg joints' names without the side prefix ("hip_flex", ..., "toe").
+extern const char* const ct_walker_leg_joint_short[CT_LEG_NJOINT];
+
+// The leg joints' model names by side, [0] right ("r_hip_flex", ...), [1] left.
+extern const char* const ct_walker_leg_joint_names[2][CT_LEG_NJOINT];
+
 // ---------------------------------------------------------------- definition
 typedef struct ct_walker_def_ {
   double height;        // body height H, m; default 1.75; valid [1.0, 2.5]
@@ -46,7 +93,8 @@ typedef struct ct_walker_dims_ {
   double standing_pelvis_z;            // pelvis (hip joints) height standing straight, feet flat
                                        // (= thigh + shank + ankle_height)
   // added by the walker module
-  double leg;                          // thigh + shank (the coach's Ht = 0.491 H when nominal)
+  double leg;                          // thigh + shank (the coach's Ht = CT_WALKER_F_LEG H when
+                                       // nominal)
   double foot_width;                   // width of the foot and toe boxes
   double toe_height;                   // toe joint above the sole (= half the toe box height)
   double toe_base_forward;             // toe_base site ahead of the toe joint
@@ -77,6 +125,7 @@ typedef struct ct_walker_map_ {
   int lumbar_qadr, thorax_qadr;  // lumbar_tilt, thorax_torsion; -1 if the model lacks them
   int hip_flex_qadr[2], hip_abd_qadr[2], hip_rot_qadr[2], knee_qadr[2];
   int ankle_flex_qadr[2], ankle_inv_qadr[2], toe_qadr[2];
+  int leg_qadr[2][CT_LEG_NJOINT];  // [side][ct_leg_joint] the same seven, in the list's order
   int shoulder_qadr[2], elbow_qadr[2];           // -1 if absent
   int site[2][4];                // [side][CT_POINT_*] site ids
   int foot_geom[2], toes_geom[2], floor_geom;

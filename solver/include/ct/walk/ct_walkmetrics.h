@@ -9,11 +9,10 @@
 #define CT_WALKMETRICS_H
 
 #include <mujoco/mujoco.h>
+#include "ct/walk/ct_walk.h"
 #include "ct/walk/ct_walker.h"
 
 enum { CT_BODY_TRAINEE = 0, CT_BODY_COACH = 1 };
-
-#define CT_LEG_NJOINT 7   // hip flex, abd, rot, knee, ankle flex, ankle inv, toe
 
 // One output frame, as validated.
 typedef struct ct_walk_frame_ {
@@ -22,7 +21,7 @@ typedef struct ct_walk_frame_ {
                                  // (negative = penetration; = margin when nothing is that close)
   double pz[2][2][4];            // [body][side][point] height of the four points, m
   double pxy[2][2][4][2];        // [body][side][point] horizontal position, m
-  double q[2][2][CT_LEG_NJOINT]; // [body][side][joint] leg joint angles, rad
+  double q[2][2][CT_LEG_NJOINT]; // [body][side][ct_leg_joint] leg joint angles, rad
   double f[2];                   // [side] transition value of the last step
   int state[2];                  // [side] CT_LEG_DIRECT / CT_LEG_INVERSE
   int active[2];                 // [side] CT_POINT_* driving the correction
@@ -53,34 +52,126 @@ void ct_walk_validate(const mjModel* m, mjData* d, const ct_walker_map* map, dou
 // Count the trainee joints of d outside their range (limited joints, by more than 1e-9).
 int ct_walk_limit_violations(const mjModel* m, const mjData* d);
 
-// The metrics of a run (see docs/metrics.md). Values in mm, ms, degrees, ratios.
+// ---------------------------------------------------------------- the metrics' field list
+// Every entry of run.json's "metrics", in its order (docs/metrics.md): the one list of them.
+// X(group, type, field, key, label, unit): the entry `key` is `field` of the struct of its
+// group, of C type `type`:
+//   FRAMES  ct_walk_metrics, computed from the output frames (ct_walk_metrics_compute);
+//   TRACE   ct_walk_artifacts, the artifact measures on the step trace
+//           (ct_walk_artifacts_compute);
+//   COST    ct_walk_cost, the run's diagnostics and timings per frame (ct_walk_cost_compute).
+// It generates the three structs, run.json's writer (ct_walkexp), the table of keys, labels
+// and units (ct_walk_metric_table) that `ct schema` prints for the figures. A new metric is
+// one line here and its computation.
+#define CT_WALK_METRIC_LIST(X)                                                               \
+  X(FRAMES, double, penetration_max_mm, penetration_max_mm,                                  \
+    "geometry penetration, max", "mm")                                                       \
+  X(FRAMES, double, penetration_mean_mm, penetration_mean_mm,                                \
+    "geometry penetration, mean over frames", "mm")                                          \
+  X(FRAMES, double, coach_penetration_max_mm, coach_penetration_max_mm,                      \
+    "coach geometry penetration, max", "mm")                                                 \
+  X(FRAMES, double, coach_penetration_mean_mm, coach_penetration_mean_mm,                    \
+    "coach geometry penetration, mean over frames", "mm")                                    \
+  X(FRAMES, double, points_penetration_max_mm, points_penetration_max_mm,                    \
+    "four-point penetration, max", "mm")                                                     \
+  X(FRAMES, int, hidden_penetration_frames, hidden_penetration_frames,                       \
+    "frames with the geometry below the floor and no point", "count")                        \
+  X(FRAMES, double, float_mean_mm, float_mean_mm,                                            \
+    "float above the floor, mean", "mm")                                                     \
+  X(FRAMES, double, coach_float_mean_mm, coach_float_mean_mm,                                \
+    "coach float above the floor, mean", "mm")                                               \
+  X(FRAMES, double, skate_mean_mm, skate_mean_mm,                                            \
+    "foot skate (PhysDiff), mean", "mm")                                                     \
+  X(FRAMES, double, coach_skate_mean_mm, coach_skate_mean_mm,                                \
+    "coach foot skate (PhysDiff), mean", "mm")                                               \
+  X(FRAMES, double, skating_ratio, skating_ratio,                                            \
+    "foot-skating ratio (GMD)", "fraction")                                                  \
+  X(FRAMES, double, coach_skating_ratio, coach_skating_ratio,                                \
+    "coach foot-skating ratio (GMD)", "fraction")                                            \
+  X(FRAMES, double, liftoff_delay_ms, liftoff_delay_ms,                                      \
+    "lift-off delay, trainee - coach", "ms")                                                 \
+  X(FRAMES, double, liftoff_accel_ratio, liftoff_accel_ratio,                                \
+    "lift-off acceleration ratio, trainee / coach", "ratio")                                 \
+  X(FRAMES, double, touchdown_speed_ratio, touchdown_speed_ratio,                            \
+    "touchdown speed ratio, trainee / coach", "ratio")                                       \
+  X(FRAMES, double, touchdown_lag_mm, touchdown_lag_mm,                                      \
+    "touchdown lag height", "mm")                                                            \
+  X(FRAMES, int, liftoff_events, liftoff_events,                                             \
+    "matched lift-offs on the frames", "count")                                              \
+  X(FRAMES, int, touchdown_events, touchdown_events,                                         \
+    "matched touchdowns on the frames", "count")                                             \
+  X(TRACE, double, liftoff_delay_crossing_ms, liftoff_delay_crossing_ms,                     \
+    "lift-off delay from the floor crossing", "ms")                                          \
+  X(TRACE, double, liftoff_snap_ratio, liftoff_snap_ratio,                                   \
+    "lift-off snap ratio, trainee / coach", "ratio")                                         \
+  X(TRACE, double, touchdown_slowdown_ratio, touchdown_slowdown_ratio,                       \
+    "touchdown slowdown ratio, coach / trainee", "ratio")                                    \
+  X(TRACE, int, liftoff_events, liftoff_crossing_events,                                     \
+    "matched lift-offs on the step trace", "count")                                          \
+  X(TRACE, int, snap_events, snap_events,                                                    \
+    "lift-offs of the snap ratio", "count")                                                  \
+  X(TRACE, int, slowdown_events, slowdown_events,                                            \
+    "touchdowns of the slowdown ratio", "count")                                             \
+  X(FRAMES, double, joint_rms_deg, joint_rms_deg,                                            \
+    "joint RMS, trainee - coach", "deg")                                                     \
+  X(FRAMES, double, joint_max_deg, joint_max_deg,                                            \
+    "joint deviation, max, trainee - coach", "deg")                                          \
+  X(FRAMES, double, joint_rms_direct_deg, joint_rms_direct_deg,                              \
+    "joint RMS under direct kinematics (f = 0)", "deg")                                      \
+  X(FRAMES, double, joint_vel_jump_max_deg_s, joint_vel_jump_max_deg_s,                      \
+    "largest joint velocity jump", "deg/s")                                                  \
+  X(FRAMES, double, direct_fraction, direct_fraction,                                        \
+    "(frame, leg) pairs under direct kinematics (f = 0)", "fraction")                        \
+  X(FRAMES, int, joint_limit_violations, joint_limit_violations,                             \
+    "(frame, joint) pairs out of range", "count")                                            \
+  X(COST, double, step_shortenings, step_shortenings,                                        \
+    "shortened steps", "count")                                                              \
+  X(COST, double, unresolved_steps, unresolved_steps,                                        \
+    "steps accepted at dt_min while violating", "count")                                     \
+  X(COST, double, steps_per_frame, steps_per_frame,                                          \
+    "internal steps per frame", "per frame")                                                 \
+  X(COST, double, kin_evals_per_frame, kin_evals_per_frame,                                  \
+    "forward-kinematics evaluations per frame", "per frame")                                 \
+  X(COST, double, loop_iterations_per_frame, loop_iterations_per_frame,                      \
+    "baseline loop iterations per frame", "per frame")                                       \
+  X(COST, double, loop_nonconverged_frames, loop_nonconverged_frames,                        \
+    "baseline loop frames not converged", "count")                                           \
+  X(FRAMES, int, frames, frames,                                                             \
+    "output frames", "count")                                                                \
+  X(COST, double, us_per_frame, us_per_frame,                                                \
+    "wall time per frame (not deterministic)", "us")                                         \
+  X(COST, double, frame_cost_vs_kinematics, frame_cost_vs_kinematics,                        \
+    "frame cost over one mj_kinematics (not deterministic)", "ratio")
+
+// the struct members of one group (the others expand to nothing)
+#define CT_WM_MEMBER_FRAMES_FRAMES(type, field) type field;
+#define CT_WM_MEMBER_FRAMES_TRACE(type, field)
+#define CT_WM_MEMBER_FRAMES_COST(type, field)
+#define CT_WM_MEMBER_TRACE_FRAMES(type, field)
+#define CT_WM_MEMBER_TRACE_TRACE(type, field) type field;
+#define CT_WM_MEMBER_TRACE_COST(type, field)
+#define CT_WM_MEMBER_COST_FRAMES(type, field)
+#define CT_WM_MEMBER_COST_TRACE(type, field)
+#define CT_WM_MEMBER_COST_COST(type, field) type field;
+#define CT_WM_FRAMES_(group, type, field, key, label, unit) CT_WM_MEMBER_FRAMES_##group(type, field)
+#define CT_WM_TRACE_(group, type, field, key, label, unit) CT_WM_MEMBER_TRACE_##group(type, field)
+#define CT_WM_COST_(group, type, field, key, label, unit) CT_WM_MEMBER_COST_##group(type, field)
+
+// The metrics of the output frames (docs/metrics.md; group FRAMES of the list). Values in
+// mm, ms, degrees, ratios: penetration (trainee geometry, coach geometry, the trainee's four
+// points), float, skate, the frame-based lift-off and touchdown measures and their event
+// counts, fidelity of the leg joints to the coach (all frames; the (frame, leg) pairs with
+// f = 0), the largest frame-to-frame joint velocity jump, the fraction of (frame, leg) pairs
+// with f = 0, the (frame, joint) pairs out of range, the number of frames.
 typedef struct ct_walk_metrics_ {
-  double penetration_max_mm, penetration_mean_mm;        // trainee geometry
-  double coach_penetration_max_mm, coach_penetration_mean_mm;
-  double points_penetration_max_mm;                      // trainee's four points
-  int hidden_penetration_frames;                         // geometry below, points not
-  double float_mean_mm, coach_float_mean_mm;
-  double skate_mean_mm, coach_skate_mean_mm;
-  double skating_ratio, coach_skating_ratio;
-  double liftoff_delay_ms;       // mean trainee - coach lift-off time
-  double liftoff_accel_ratio;    // mean peak |a_z| trainee / coach around lift-off
-  double touchdown_speed_ratio;  // mean |v_z| trainee at its touchdown / coach at its own
-  double touchdown_lag_mm;       // mean height at which the trainee starts lagging the coach
-  int liftoff_events, touchdown_events;
-  double joint_rms_deg, joint_max_deg;   // trainee vs coach, leg joints, all frames
-  double joint_rms_direct_deg;           // legs under pure direct kinematics (f = 0)
-  double joint_vel_jump_max_deg_s;       // largest frame-to-frame joint velocity jump
-  double direct_fraction;                // (frame, leg) pairs with f = 0
-  int joint_limit_violations;            // (frame, joint) pairs out of range
-  int frames;
+  CT_WALK_METRIC_LIST(CT_WM_FRAMES_)
 } ct_walk_metrics;
 
-// The artifact measures, taken on a trace of states at arbitrary increasing times (the
-// accepted internal steps of a run, ct_walk_trace) with the height of each foot's lowest point
-// linear between two states (docs/metrics.md, "Artifact measures"). Events:
-//   stance: the point at or below contact_height, interrupted less than 0.1 s (merged), at
-//   least 0.05 s long; its lift-off and touchdown are the interpolated crossings of
-//   contact_height; a trainee event is matched to the coach's nearest within 0.25 s.
+// The artifact measures (group TRACE of the list), taken on a trace of states at arbitrary
+// increasing times (the accepted internal steps of a run, ct_walk_trace) with the height of
+// each foot's lowest point linear between two states (docs/metrics.md, "Artifact measures").
+// Events: the trace rule of ct_gaitevents.h (stances at or below contact_height, lift-off and
+// touchdown the interpolated crossings of contact_height, matched to the coach's).
 // The times (delay, descent) are taken on both bodies clipped at the floor (z < 0 read as 0):
 // the coach clipped is the motion of a follower that only respects the floor, sampled at the
 // same states, so that a floor-respecting trainee sampled coarsely is not credited with a
@@ -98,13 +189,33 @@ typedef struct ct_walk_metrics_ {
 //   crossing of band_top before touchdown to the first crossing of band_bottom; 1 = the
 //   coach's descent, below 1 = slowed before contact (mattress).
 typedef struct ct_walk_artifacts_ {
-  double liftoff_delay_crossing_ms;
-  double liftoff_snap_ratio;
-  double touchdown_slowdown_ratio;
-  int liftoff_events;             // matched lift-offs (delay and snap)
-  int snap_events;                // of which with a coach dv > 1e-3 m/s (the snap's mean)
-  int slowdown_events;            // matched touchdowns through the whole band
+  CT_WALK_METRIC_LIST(CT_WM_TRACE_)
+  // liftoff_events: matched lift-offs (delay and snap); snap_events: of which with a coach
+  // dv > 1e-3 m/s (the snap's mean); slowdown_events: matched touchdowns through the whole band
 } ct_walk_artifacts;
+
+// The cost and diagnostics entries of the metrics (group COST of the list): the verification's
+// shortened and unresolved steps, internal steps, forward-kinematics evaluations and loop
+// iterations per frame, the loop's non-converged frames (all from ct_walk_diag), and the two
+// timings: the frame loop's wall time per frame, us, and its ratio to one mj_kinematics.
+typedef struct ct_walk_cost_ {
+  CT_WALK_METRIC_LIST(CT_WM_COST_)
+} ct_walk_cost;
+
+// One entry of the field list: its run.json key, a label for a figure, its unit.
+typedef struct ct_walk_metric_info_ {
+  const char* key;
+  const char* label;
+  const char* unit;   // "mm", "ms", "deg", "deg/s", "us", "ratio", "fraction", "count",
+                      // "per frame"
+} ct_walk_metric_info;
+
+#define CT_WM_COUNT_(group, type, field, key, label, unit) +1
+enum { CT_WALK_NMETRICS = 0 CT_WALK_METRIC_LIST(CT_WM_COUNT_) };
+#undef CT_WM_COUNT_
+
+// Every entry of the field list, in run.json's order.
+extern const ct_walk_metric_info ct_walk_metric_table[CT_WALK_NMETRICS];
 
 // Compute the artifact measures of a trace of n states: t (n) increasing, z (4 n) as in
 // ct_walk_trace ([i * 4 + body * 2 + side], body 0 trainee, 1 coach). A measure without an
@@ -115,5 +226,10 @@ void ct_walk_artifacts_compute(const ct_metrics_def* def, const double* t, const
 // Compute the metrics of n frames spaced by dt seconds.
 void ct_walk_metrics_compute(const ct_metrics_def* def, const ct_walk_frame* frames, int n,
                              double dt, ct_walk_metrics* out);
+
+// The cost entries of a run of `frames` output frames from its diagnostics, the wall time of
+// its frame loop per frame (us) and the time of one mj_kinematics (us; 0: unknown, ratio 0).
+void ct_walk_cost_compute(const ct_walk_diag* dg, int frames, double us_per_frame,
+                          double us_kin, ct_walk_cost* out);
 
 #endif

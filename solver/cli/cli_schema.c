@@ -1,0 +1,50 @@
+// ct schema: the constants and names a reader of a walk run.json needs, as JSON on stdout
+// (ct_walkexp_schema): the gait-event constants and the metric parameters' defaults, every
+// metric key with its label and unit in run.json's order, the correction modes, the
+// readings. scripts/figures.py reads them from here instead of typing them again.
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "cli.h"
+#include "ct/exp/ct_walkexp.h"
+
+static void usage(FILE* out) {
+  fprintf(out,
+          "usage: ct schema\n"
+          "\n"
+          "prints as JSON what a reader of a walk run.json must not retype:\n"
+          "  events    the gait-event rule's constants (min_stance_s, min_swing_s, match_s,\n"
+          "            lag_threshold_m, lag_span_s) and the defaults of the metric parameters\n"
+          "            (contact_height_m, window_s, band_top_m, band_bottom_m)\n"
+          "  metrics   every key of run.json's \"metrics\", in its order, with a label and a unit\n"
+          "  modes     the values of correction.mode\n"
+          "  readings  correction.goal_time, strict_switch, leave_inverse: values (the default\n"
+          "            first) and default\n"
+          "\n"
+          "exit status: 0 success, 1 runtime error, 2 usage error\n");
+}
+
+int ct_cli_schema(int argc, char** argv) {
+  cJSON* schema;
+  char* text;
+  for (int i = 1; i < argc; i++) {
+    if (!strcmp(argv[i], "--help") || !strcmp(argv[i], "-h")) {
+      usage(stdout);
+      return 0;
+    }
+    fprintf(stderr, "ct schema: unknown argument '%s'\n", argv[i]);
+    usage(stderr);
+    return 2;
+  }
+  schema = ct_walkexp_schema();
+  text = schema ? cJSON_Print(schema) : NULL;
+  cJSON_Delete(schema);
+  if (!text) {
+    fprintf(stderr, "ct schema: out of memory\n");
+    return 1;
+  }
+  printf("%s\n", text);
+  free(text);
+  return fflush(stdout) == 0 ? 0 : 1;
+}

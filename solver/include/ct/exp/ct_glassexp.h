@@ -1,0 +1,74 @@
+// ct_glassexp.h: the glass experiment of paper section 3.3: its config (read strictly from
+// the run config, written back as the effective config), the run (the coach's arm motion
+// corrected frame by frame so that the glass's two tilt angles stay in a band) and its
+// metrics. The arm: ct/glass/ct_glassmodel.h; the measures and the coach: ct/glass/ct_glass.h.
+// Config keys, metrics and measured numbers: docs/glass.md.
+#ifndef CT_GLASSEXP_H
+#define CT_GLASSEXP_H
+
+#include <cjson/cJSON.h>
+#include "ct/base/ct_cfg.h"
+#include "ct/base/ct_status.h"
+#include "ct/math/ct_secondary.h"
+#include "ct/correct/ct_correct.h"
+#include "ct/glass/ct_glass.h"
+
+// ---------------------------------------------------------------- the config
+typedef enum ct_glass_mode_ { CT_GLASS_MODE_COACH = 0, CT_GLASS_MODE_CORRECTED = 1 } ct_glass_mode;
+
+// Mode names as in the config ("coach", "corrected"), NULL-terminated.
+extern const char* const ct_glass_mode_names[];
+
+typedef struct ct_glass_def_ {
+  double duration;             // s of output; default 8
+  double fps;                  // output frames per second = correction steps per s; default 100
+  double band_deg;             // half-width of the allowed band of each angle, deg; default 5
+  double thickness_deg;        // transition zone inside the band, deg, <= band; default 3
+  double tol_deg;              // tolerance of band_violation_frames, deg; default 0.1
+  ct_glass_mode mode;          // default CT_GLASS_MODE_CORRECTED
+  ct_secondary_def secondary;  // gap_rate (rad/s) of dz; default 1
+  ct_correct_def correct;      // damping of the pseudo-inverse (library defaults)
+  ct_glass_coach_def coach;    // period and amplitude scale
+  ct_glass_arm_def arm;        // the structure (defaults; not in the config)
+} ct_glass_def;
+
+// Default experiment.
+ct_glass_def ct_default_glass_def(void);
+
+// Read the glass keys of a run config (the root object) into def, strictly.
+int ct_glass_read(ct_cfg* c, ct_cfg_obj* root, ct_glass_def* def);
+
+// The effective config, every parameter included (caller deletes).
+cJSON* ct_glass_config_json(const ct_glass_def* def);
+
+// ---------------------------------------------------------------- the run and its metrics
+// Metrics of a run (angles in deg over every output frame; f over the corrected steps).
+typedef struct ct_glass_result_ {
+  int frames;
+  double glass_tilt_max_deg;         // trainee: max over frames of max(|alpha1|, |alpha2|)
+  double glass_tilt_mean_deg;        // trainee: mean of the same
+  double coach_glass_tilt_max_deg;   // the same on the coach
+  double coach_glass_tilt_mean_deg;
+  double alpha_max_deg[2];           // trainee max |alpha_k|
+  double coach_alpha_max_deg[2];     // coach max |alpha_k|
+  double axis_tilt_max_deg;          // trainee: max angle between n and world z
+  int band_violation_frames;         // frames with some |alpha_k| > band + tol
+  double joint_rms_deg;              // trainee - coach over the 7 joints and every frame
+  double joint_max_deg;
+  double direct_fraction[2];         // fraction of steps with f_k = 0
+  double f_mean[2];                  // mean f_k over the steps
+  double f_min[2], f_max[2];         // range of f_k (in [0,1])
+  double hand_position_rms_mm;       // |hand(trainee) - hand(coach)| RMS over frames
+  double hand_position_max_mm;
+  int numeric_errors;                // steps where ct_correct_chain failed (chain kept dz)
+  int mujoco_warnings;               // MuJoCo's warning counters, summed
+  double us_per_frame;               // wall time per frame (not reproducible)
+} ct_glass_result;
+
+// Run (no file written). Allocation happens before the frame loop only.
+ct_status ct_glass_run(const ct_glass_def* def, ct_glass_result* res, char* err, int err_sz);
+
+// The metrics object of a result (caller deletes).
+cJSON* ct_glass_metrics_json(const ct_glass_result* res);
+
+#endif

@@ -1,0 +1,466 @@
+// ct_walkrun.c: the walk experiment's run (ct_walkexp_run, ct_walkexp.h): the structure and
+// the nominal body, the coach from the coach-source table, calibrated on the nominal body, the
+// frame loop (correction, MuJoCo's validation, the step trace, the trajectory), the metrics
+// and diagnostics as JSON.
+#define _POSIX_C_SOURCE 200809L
+#include "ct/exp/ct_walkexp.h"
+
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <unistd.h>
+
+#include "ct/base/ct_clock.h"
+#include "ct/base/ct_io.h"
+#include "ct/exp/ct_walktraj.h"
+#include "ct/kin/ct_kin.h"
+#include "ct/kin/ct_model.h"
+#include "ct/walk/ct_walkcoach.h"
+
+// ---------------------------------------------------------------- the coach sources
+
+// the coach source of a run: its pose function and state, the same source without
+// personification for the calibration, and the calibration's span
+typedef struct coach_src_ {
+  ct_boulic boulic, boulic_nominal;
+  ct_gaitdata gd, gd_nominal;
+  ct_gaitdata_table* table;     // normative curves (gait data, a blend with gait data)
+  ct_bvh* bvh;                  // the clip (source bvh)
+  ct_bvhcoach bvhcoach;
+  ct_blend* blend;
+  ct_pose_fn pose, pose_nominal;
+  const void *src, *src_nominal;
+  double cycle;                 // s, the calibration spans [0, cycle)
+  int nsamples;                 // calibration samples over it
+  double duration;              // s, how long the coach is defined (INFINITY: periodic)
+} coach_src;
+
+// set up one source from the definition (nframes output frames); err says what failed
+typedef ct_status (*coach_src_fn)(coach_src* cs, const ct_walkexp_def* def, int nframes,
+                                  char* err, int err_sz);
+
+static ct_status gaitdata_pose_fn(const void* src, double t, ct_gait_pose* out) {
+  ct_gaitdata_pose((const ct_gaitdata*)src, t, out);
+  return CT_OK;
+}
+
+// the normative curves of the shared data set (or coach.data)
+static ct_status load_table(coach_src* cs, const ct_walkexp_def* def, char* err, int err_sz) {
+  if (!(cs->table = (ct_gaitdata_table*)calloc(1, sizeof(*cs->table)))) return CT_ERR_NOMEM;
+  return ct_gaitdata_load(cs->table, def->gait_csv, err, err_sz);
+}
+
+// the Boulic walking model; calibrated without its personification gains
+static ct_status boulic_source(coach_src* cs, const ct_walkexp_def* def, int nframes, char* err,
+                               int err_sz) {
+  ct_boulic_def bn = def->boulic;
+  ct_status s;
+  (void)nframes;
+  bn.hip_gain = bn.knee_gain = bn.ankle_gain = bn.step_gain = 1.0;
+  if ((s = ct_boulic_init(&cs->boulic, &def->boulic, err, err_sz)) != CT_OK ||
+      (s = ct_boulic_init(&cs->boulic_nominal, &bn, err, err_sz)) != CT_OK)
+    return s;
+  cs->pose = ct_boulic_pose_fn;
+  cs->src = &cs->boulic;
+  cs->src_nominal = &cs->boulic_nominal;
+  cs->cycle = cs->boulic.dc;
+  return CT_OK;
+}
+
+// the normative gait curves; calibrated without the gains
+static ct_status gaitdata_source(coach_src* cs, const ct_walkexp_def* def, int nframes,
+                                 char* err, int err_sz) {
+  ct_gaitdata_def gn = def->gaitdata;
+  ct_status s;
+  (void)nframes;
+  gn.hip_gain = gn.knee_gain = gn.ankle_gain = 1.0;
+  if ((s = load_table(cs, def, err, err_sz)) != CT_OK ||
+      (s = ct_gaitdata_init(&cs->gd, cs->table, &def->gaitdata, err, err_sz)) != CT_OK ||
+      (s = ct_gaitdata_init(&cs->gd_nominal, cs->table, &gn, err, err_sz)) != CT_OK)
+    return s;
+  cs->pose = gaitdata_pose_fn;
+  cs->src = &cs->gd;
+  cs->src_nominal = &cs->gd_nominal;
+  cs->cycle = cs->gd.cycle_duration;
+  return CT_OK;
+}
+
+// the BVH clip retargeted on the nominal leg length (no personification gains); not
+// periodic: the calibration spans the whole clip at its own frame rate
+static ct_status bvh_source(coach_src* cs, const ct_walkexp_def* def, int nframes, char* err,
+                            int err_sz) {
+  ct_bvhcoach_def bd = ct_default_bvhcoach_def();
+  ct_status s;
+  bd.start = def->bvh_start;
+  bd.leg_length = CT_WALKER_F_LEG * def->walker.height;
+  if (!(cs->bvh = (ct_bvh*)calloc(1, sizeof(*cs->bvh)))) return CT_ERR_NOMEM;
+  if ((s = ct_bvh_load(cs->bvh, def->bvh, err, err_sz)) != CT_OK ||
+      (s = ct_bvhcoach_init(&cs->bvhcoach, cs->bvh, &bd, err, err_sz)) != CT_OK)
+    return s;
+  if ((double)(nframes - 1) / def->fps > cs->bvhcoach.duration + 1e-9) {
+    snprintf(err, (size_t)err_sz,
+             "$.duration: %g s is longer than the BVH clip after coach.bvh_start: %g s (%s)",
+             def->duration, cs->bvhcoach.duration, def->bvh);
+    return CT_ERR_RANGE;
+  }
+  cs->pose = ct_bvhcoach_pose_fn;
+  cs->src = cs->src_nominal = &cs->bvhcoach;
+  cs->cycle = cs->bvhcoach.duration;
+  cs->nsamples = cs->bvh->nframe;
+  cs->duration = cs->bvhcoach.duration;
+  return CT_OK;
+}
+
+// a blend of two sources; calibrated on source A's nominal cycle (w = 0 at t = 0), so the
+// transition to B brings its own penetration or float that the correction must handle
+static ct_status blend_source(coach_src* cs, const ct_walkexp_def* def, int nframes, char* err,
+                              int err_sz) {
+  const ct_blend_source_def* sa = &def->blend.src[0];
+  char msg[512];
+  ct_status s;
+  (void)nframes;
+  if (!(cs->blend = (ct_blend*)calloc(1, sizeof(*cs->blend)))) return CT_ERR_NOMEM;
+  if ((sa->kind == CT_BLEND_GAITDATA || def->blend.src[1].kind == CT_BLEND_GAITDATA) &&
+      (s = load_table(cs, def, err, err_sz)) != CT_OK)
+    return s;
+  if ((s = ct_blend_init(cs->blend, &def->blend, cs->table, msg, (int)sizeof(msg))) != CT_OK) {
+    snprintf(err, (size_t)err_sz, "$.coach.blend.%s", msg);
+    return s;
+  }
+  if (sa->kind == CT_BLEND_BOULIC) {
+    ct_boulic_def bn = sa->boulic;
+    bn.hip_gain = bn.knee_gain = bn.ankle_gain = bn.step_gain = 1.0;
+    if ((s = ct_boulic_init(&cs->boulic_nominal, &bn, err, err_sz)) != CT_OK) return s;
+    cs->pose_nominal = ct_boulic_pose_fn;
+    cs->src_nominal = &cs->boulic_nominal;
+  } else {
+    ct_gaitdata_def gn = sa->gaitdata;
+    gn.hip_gain = gn.knee_gain = gn.ankle_gain = 1.0;
+    if ((s = ct_gaitdata_init(&cs->gd_nominal, cs->table, &gn, err, err_sz)) != CT_OK) return s;
+    cs->pose_nominal = gaitdata_pose_fn;
+    cs->src_nominal = &cs->gd_nominal;
+  }
+  cs->pose = ct_blend_pose_fn;
+  cs->src = cs->blend;
+  cs->cycle = cs->blend->src[0].cycle;
+  return CT_OK;
+}
+
+// the coach-source table: one entry per ct_coach_source (CT_COACH_SOURCE_LIST)
+static const coach_src_fn coach_sources[CT_COACH_NSOURCES] = {
+    [CT_COACH_BOULIC] = boulic_source,
+    [CT_COACH_GAITDATA] = gaitdata_source,
+    [CT_COACH_BVH] = bvh_source,
+    [CT_COACH_BLEND] = blend_source,
+};
+
+// set up the definition's source: a model is sampled at 200 phases of its cycle, and is
+// calibrated with its own pose function unless the source names another
+static ct_status coach_src_init(coach_src* cs, const ct_walkexp_def* def, int nframes,
+                                char* err, int err_sz) {
+  ct_status s;
+  memset(cs, 0, sizeof(*cs));
+  cs->nsamples = 200;
+  cs->duration = INFINITY;
+  if ((int)def->source < 0 || def->source >= CT_COACH_NSOURCES || !coach_sources[def->source]) {
+    snprintf(err, (size_t)err_sz, "walk: invalid coach source %d", (int)def->source);
+    return CT_ERR_RANGE;
+  }
+  if ((s = coach_sources[def->source](cs, def, nframes, err, err_sz)) != CT_OK) return s;
+  if (!cs->pose_nominal) cs->pose_nominal = cs->pose;
+  return CT_OK;
+}
+
+static void coach_src_free(coach_src* cs) {
+  free(cs->table);
+  free(cs->blend);
+  if (cs->bvh) ct_bvh_free(cs->bvh);
+  free(cs->bvh);
+}
+
+// ---------------------------------------------------------------- the run's state
+
+typedef struct walkrun_ {
+  const ct_walkexp_def* def;
+  int nframes;
+  mjModel *m, *nominal;     // the structure, and the nominal body of the same height
+  coach_src cs;
+  ct_walkcoach wc;
+  ct_walk w;
+  double pelvis_z;          // m, the coach's calibrated pelvis height
+  ct_walk_frame* frames;    // (nframes) the validated frames
+  ct_walk_trace trace;      // the step trace of the artifact measures
+  int trace_per_frame;      // entries one advance may add
+  ct_walktraj traj;         // trajectory.csv (def->trajectory)
+  char traj_path[4096];
+  double us_kin;            // us, one mj_kinematics of the structure
+  double elapsed;           // s, the frame loop's wall time
+} walkrun;
+
+static void walkrun_free(walkrun* r) {
+  free(r->frames);
+  free(r->trace.t);
+  free(r->trace.z);
+  ct_walktraj_free(&r->traj);
+  coach_src_free(&r->cs);
+  ct_walk_free(&r->w);
+  if (r->m) mj_deleteModel(r->m);
+  if (r->nominal) mj_deleteModel(r->nominal);
+}
+
+// the structure: the caricatured walker (or a file with the walker's names) and the nominal
+// body of the same height
+static ct_status load_models(walkrun* r, char* err, int err_sz) {
+  const ct_walkexp_def* def = r->def;
+  ct_walker_def nom = ct_default_walker_def();
+  ct_status s;
+  nom.height = def->walker.height;
+  nom.margin = def->walker.margin;
+  if ((s = ct_walker_check(&def->walker, err, err_sz)) != CT_OK) return s;
+  r->m = def->model[0] ? ct_model_from_file(def->model, err, err_sz)
+                       : ct_walker_load(&def->walker, err, err_sz);
+  if (!r->m) return CT_ERR_MODEL;
+  if (def->model[0]) {
+    // a model file must carry the walker's names: say which file lacks which
+    ct_walker_map map;
+    char msg[1024];
+    if (ct_walker_map_init(&map, r->m, msg, (int)sizeof(msg)) != CT_OK) {
+      snprintf(err, (size_t)err_sz, "%s: %s", def->model, msg);
+      return CT_ERR_MODEL;
+    }
+  }
+  if (!(r->nominal = ct_walker_load(&nom, err, err_sz))) return CT_ERR_MODEL;
+  return CT_OK;
+}
+
+// the coach: its source calibrated on the nominal body, wrapped as the coach of the
+// structure, and the correction's run state on it
+static ct_status coach_init(walkrun* r, char* err, int err_sz) {
+  const ct_walkexp_def* def = r->def;
+  coach_src* cs = &r->cs;
+  ct_status s;
+  if ((s = coach_src_init(cs, def, r->nframes, err, err_sz)) != CT_OK ||
+      (s = ct_walkcoach_calibrate(r->nominal, cs->pose_nominal, cs->src_nominal, cs->cycle,
+                                  cs->nsamples, def->walk.floor_z, &r->pelvis_z, err,
+                                  err_sz)) != CT_OK ||
+      (s = ct_walkcoach_init(&r->wc, r->m, cs->pose, cs->src, r->pelvis_z,
+                             ct_coach_source_names[def->source], err, err_sz)) != CT_OK)
+    return s;
+  r->wc.coach.duration = cs->duration;
+  return ct_walk_init(&r->w, &def->walk, r->m, &r->wc.coach, err, err_sz);
+}
+
+// make room for cap entries in a step trace (its entries kept)
+static ct_status trace_reserve(ct_walk_trace* tr, int cap) {
+  double* t;
+  double* z;
+  if (cap <= tr->cap) return CT_OK;
+  t = (double*)realloc(tr->t, (size_t)cap * sizeof(double));
+  if (!t) return CT_ERR_NOMEM;
+  tr->t = t;
+  z = (double*)realloc(tr->z, (size_t)cap * 4 * sizeof(double));
+  if (!z) return CT_ERR_NOMEM;
+  tr->z = z;
+  tr->cap = cap;
+  return CT_OK;
+}
+
+// every buffer of the frame loop, allocated here once: the frames, the step trace (room for
+// four steps a frame, grown between frames when a chattering run needs more), the trajectory
+static ct_status buffers_init(walkrun* r, const char* outdir, char* err, int err_sz) {
+  const ct_walkexp_def* def = r->def;
+  ct_status s;
+  r->frames = (ct_walk_frame*)calloc((size_t)r->nframes, sizeof(*r->frames));
+  r->trace_per_frame = (int)ceil(1.0 / (def->fps * def->walk.dt_min)) + 2;
+  if (!r->frames || trace_reserve(&r->trace, 4 * r->nframes + r->trace_per_frame) != CT_OK) {
+    snprintf(err, (size_t)err_sz, "walk: out of memory");
+    return CT_ERR_NOMEM;
+  }
+  if (!def->trajectory) return CT_OK;
+  if (!outdir) {
+    snprintf(err, (size_t)err_sz, "walk: a trajectory needs an output directory");
+    return CT_ERR_ARG;
+  }
+  // room left for the temporary file's suffix (ct_write_atomic)
+  if (snprintf(r->traj_path, sizeof(r->traj_path), "%s/trajectory.csv", outdir) >=
+      (int)sizeof(r->traj_path) - 32) {
+    snprintf(err, (size_t)err_sz, "%s: output directory name too long", outdir);
+    return CT_ERR_IO;
+  }
+  if ((s = ct_mkdir_p(outdir, err, err_sz)) != CT_OK) return s;
+  if ((s = ct_walktraj_init(&r->traj, r->nframes)) != CT_OK)
+    snprintf(err, (size_t)err_sz, "walk: out of memory for the trajectory");
+  return s;
+}
+
+// ---------------------------------------------------------------- the frame loop
+
+// leg joint angles of a state into a frame
+static void leg_angles(const ct_walk* w, const mjData* d, int body, ct_walk_frame* fr) {
+  for (int side = 0; side < 2; side++)
+    for (int j = 0; j < CT_LEG_NJOINT; j++)
+      fr->q[body][side][j] = d->qpos[w->map.leg_qadr[side][j]];
+}
+
+// time of one mj_kinematics of the model, us (the cost baseline of the same run)
+static double time_kinematics(const mjModel* m, mjData* d) {
+  int reps = 2000;
+  double t0 = ct_clock_s();
+  for (int i = 0; i < reps; i++) mj_kinematics(m, d);
+  return 1e6 * (ct_clock_s() - t0) / reps;
+}
+
+// frame k validated by MuJoCo: both structures' geometry and points, leg angles, limits, and
+// each leg's transition value, automaton state and driving point
+static void validate_frame(walkrun* r, int k, double tk) {
+  const ct_walk* w = &r->w;
+  ct_walk_frame* fr = &r->frames[k];
+  double margin = r->def->walker.margin;
+  fr->t = tk;
+  ct_walk_validate(r->m, w->trainee_d, &w->map, margin, CT_BODY_TRAINEE, fr);
+  ct_walk_validate(r->m, w->coach_d, &w->map, margin, CT_BODY_COACH, fr);
+  leg_angles(w, w->trainee_d, CT_BODY_TRAINEE, fr);
+  leg_angles(w, w->coach_d, CT_BODY_COACH, fr);
+  fr->limit_violations = ct_walk_limit_violations(r->m, w->trainee_d);
+  for (int side = 0; side < 2; side++) {
+    fr->f[side] = w->leg[side].f;
+    fr->state[side] = w->leg[side].state;
+    fr->active[side] = w->leg[side].active;
+  }
+}
+
+// the frames: k / fps exactly, each corrected, validated, recorded
+static ct_status run_frames(walkrun* r, int quiet, ct_walkexp_frame_fn on_frame, void* user,
+                            char* err, int err_sz) {
+  const ct_walkexp_def* def = r->def;
+  ct_walk* w = &r->w;
+  ct_status s;
+  double t0;
+  r->us_kin = time_kinematics(r->m, w->cand_d);
+  ct_walk_attach_trace(w, &r->trace);
+  t0 = ct_clock_s();
+  for (int k = 0; k < r->nframes; k++) {
+    double tk = (double)k / def->fps;
+    // an advance accepts at most one step per dt_min plus the one cut to the frame
+    if (k > 0 && r->trace.cap - r->trace.n < r->trace_per_frame &&
+        (s = trace_reserve(&r->trace, 2 * r->trace.cap + r->trace_per_frame)) != CT_OK) {
+      snprintf(err, (size_t)err_sz, "walk: out of memory for the step trace");
+      return s;
+    }
+    if (k > 0 && (s = ct_walk_advance(w, tk)) != CT_OK) {
+      snprintf(err, (size_t)err_sz, "walk: frame %d (t = %.3f s): %s", k, tk, ct_strerror(s));
+      return s;
+    }
+    validate_frame(r, k, tk);
+    if (def->trajectory) ct_walktraj_row(&r->traj, w, &r->frames[k]);
+    if (on_frame) on_frame(user, r->m, w->coach_d, w->trainee_d, &r->frames[k]);
+    if (!quiet && isatty(2) && (k % 100 == 0 || k == r->nframes - 1))
+      fprintf(stderr, "\rwalk: frame %d/%d", k + 1, r->nframes);
+  }
+  r->elapsed = ct_clock_s() - t0;
+  if (!quiet && isatty(2)) fprintf(stderr, "\n");
+  return CT_OK;
+}
+
+// ---------------------------------------------------------------- the results as JSON
+
+// run.json's "metrics": every entry of the field list (ct_walkmetrics.h), in its order
+static cJSON* metrics_json(const ct_walk_metrics* mt, const ct_walk_artifacts* ar,
+                           const ct_walk_cost* cost) {
+  cJSON* o = cJSON_CreateObject();
+#define VALUE_FRAMES(field) mt->field
+#define VALUE_TRACE(field) ar->field
+#define VALUE_COST(field) cost->field
+#define ADD_(group, type, field, key, label, unit) \
+  cJSON_AddNumberToObject(o, #key, (double)VALUE_##group(field));
+  CT_WALK_METRIC_LIST(ADD_)
+#undef ADD_
+#undef VALUE_FRAMES
+#undef VALUE_TRACE
+#undef VALUE_COST
+  return o;
+}
+
+// MuJoCo's own warning counters of a data (numerical trouble is data, not silence)
+static int mujoco_warnings(const mjData* d) {
+  int n = 0;
+  for (int i = 0; i < mjNWARNING; i++) n += d->warning[i].number;
+  return n;
+}
+
+static cJSON* diag_json(const ct_walk_diag* dg, const ct_walk_trace* trace, double pelvis_z,
+                        double cycle, int mj_warnings) {
+  cJSON* o = cJSON_CreateObject();
+  cJSON_AddNumberToObject(o, "mujoco_warnings", mj_warnings);
+  cJSON_AddNumberToObject(o, "trace_states", trace->n);
+  cJSON_AddBoolToObject(o, "trace_truncated", trace->truncated);
+  cJSON* tr = cJSON_CreateArray();
+  cJSON_AddNumberToObject(o, "steps", (double)dg->steps);
+  cJSON_AddNumberToObject(o, "shortenings", (double)dg->shortenings);
+  cJSON_AddNumberToObject(o, "unresolved", (double)dg->unresolved);
+  cJSON_AddNumberToObject(o, "kin_evals", (double)dg->kin_evals);
+  cJSON_AddNumberToObject(o, "loop_iterations", (double)dg->loop_iterations);
+  cJSON_AddNumberToObject(o, "loop_nonconverged", (double)dg->loop_nonconverged);
+  cJSON_AddNumberToObject(o, "singular_steps", (double)dg->singular_steps);
+  cJSON_AddNumberToObject(o, "numeric_errors", (double)dg->numeric_errors);
+  cJSON_AddNumberToObject(o, "limit_rows", (double)dg->limit_rows);
+  cJSON_AddNumberToObject(o, "limit_rejections", (double)dg->limit_rejections);
+  for (int s = 0; s < 2; s++) {
+    cJSON* leg = cJSON_CreateObject();
+    cJSON_AddStringToObject(leg, "leg", s == 0 ? "right" : "left");
+    cJSON_AddNumberToObject(leg, "direct_to_inverse", (double)dg->transitions[s][0]);
+    cJSON_AddNumberToObject(leg, "inverse_to_direct", (double)dg->transitions[s][1]);
+    cJSON_AddItemToArray(tr, leg);
+  }
+  cJSON_AddItemToObject(o, "transitions", tr);
+  cJSON_AddNumberToObject(o, "coach_pelvis_z_m", pelvis_z);
+  cJSON_AddNumberToObject(o, "coach_cycle_s", cycle);
+  return o;
+}
+
+// the metrics of the frames and of the step trace, and the diagnostics
+static void results(const walkrun* r, cJSON** metrics_out, cJSON** diag_out) {
+  const ct_walkexp_def* def = r->def;
+  const ct_walk* w = &r->w;
+  ct_walk_metrics mt;
+  ct_walk_artifacts ar;
+  ct_walk_cost cost;
+  ct_walk_metrics_compute(&def->metrics, r->frames, r->nframes, 1.0 / def->fps, &mt);
+  ct_walk_artifacts_compute(&def->metrics, r->trace.t, r->trace.z, r->trace.n, &ar);
+  ct_walk_cost_compute(&w->diag, mt.frames, 1e6 * r->elapsed / r->nframes, r->us_kin, &cost);
+  *metrics_out = metrics_json(&mt, &ar, &cost);
+  *diag_out = diag_json(&w->diag, &r->trace, r->pelvis_z, r->cs.cycle,
+                        mujoco_warnings(w->coach_d) + mujoco_warnings(w->trainee_d) +
+                            mujoco_warnings(w->cand_d));
+}
+
+// ---------------------------------------------------------------- the run
+
+ct_status ct_walkexp_run(const ct_walkexp_def* def, const char* outdir, int quiet,
+                         ct_walkexp_frame_fn on_frame, void* user, cJSON** metrics_out,
+                         cJSON** diag_out, char* err, int err_sz) {
+  walkrun r;
+  ct_status s;
+  memset(&r, 0, sizeof(r));
+  r.def = def;
+  r.nframes = (int)llround(def->duration * def->fps);
+  *metrics_out = *diag_out = NULL;
+  if (r.nframes < 2) {
+    snprintf(err, (size_t)err_sz, "duration x fps gives %d frames (need at least 2)", r.nframes);
+    return CT_ERR_RANGE;
+  }
+  if ((s = load_models(&r, err, err_sz)) == CT_OK && (s = coach_init(&r, err, err_sz)) == CT_OK &&
+      (s = buffers_init(&r, outdir, err, err_sz)) == CT_OK &&
+      (s = run_frames(&r, quiet, on_frame, user, err, err_sz)) == CT_OK) {
+    results(&r, metrics_out, diag_out);
+    if (def->trajectory) s = ct_walktraj_write(&r.traj, r.traj_path, err, err_sz);
+  }
+  if (s != CT_OK) {
+    cJSON_Delete(*metrics_out);
+    cJSON_Delete(*diag_out);
+    *metrics_out = *diag_out = NULL;
+  }
+  walkrun_free(&r);
+  return s;
+}
