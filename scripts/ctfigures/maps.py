@@ -1,0 +1,133 @@
+"""The sweep maps: speed x zone-thickness maps of the measures, one panel per mode (the modes in
+the schema's order), into sweep_penetration.png, sweep_liftoff.png, sweep_touchdown.png and
+sweep_fidelity.png."""
+import math
+import os
+import textwrap
+
+import numpy as np
+import matplotlib.pyplot as plt
+from matplotlib.colors import LogNorm
+
+from .common import MODE_TITLES, cell, fmt, fnum, metric_value, nanrange, same, save_fig
+
+# the maps: file, title, [(metric, label with unit, colour map, centre or None)]
+MAPS = [
+    ("sweep_penetration.png", "Penetration of the floor",
+     [("penetration_max_mm", "geometry penetration, max (mm)", "magma_r", None),
+      ("points_penetration_max_mm", "four-point penetration, max (mm)", "magma_r", None)]),
+    ("sweep_liftoff.png", "Lift-off (toe-off): magnetic shoes",
+     [("liftoff_snap_ratio", "lift-off snap ratio, trainee / coach", "RdBu_r", 1.0),
+      ("liftoff_delay_crossing_ms", "lift-off delay from the crossing (ms)", "RdBu_r", 0.0),
+      ("liftoff_delay_ms", "lift-off delay, trainee - coach (ms)", "viridis", None),
+      ("liftoff_accel_ratio", "lift-off acceleration ratio, trainee / coach", "RdBu_r", 1.0)]),
+    ("sweep_touchdown.png", "Touchdown (heel strike): mattress",
+     [("touchdown_slowdown_ratio", "touchdown slowdown ratio, coach / trainee", "RdBu_r", 1.0),
+      ("touchdown_speed_ratio", "touchdown speed ratio, trainee / coach", "RdBu_r", 1.0),
+      ("touchdown_lag_mm", "touchdown lag height (mm)", "viridis", None)]),
+    ("sweep_fidelity.png", "Fidelity to the coach",
+     [("joint_rms_deg", "joint RMS, trainee - coach (deg)", "viridis", None),
+      ("joint_vel_jump_max_deg_s", "largest joint velocity jump (deg/s)", "viridis", None)]),
+]
+METRICS = tuple(row[0] for _, _, rows in MAPS for row in rows)  # checked against the schema
+
+
+def sweep_maps(sw, out):
+    """speed x thickness maps of the MAPS metrics, one panel per mode: [(path, caption)] or a
+    reason to skip"""
+    ks, kt = "coach.speed", "correction.thickness"
+    if ks not in sw.values or kt not in sw.values:
+        return [], ("the sweep does not vary both %s and %s (its keys: %s)"
+                    % (ks, kt, ", ".join(sw.keys) or "none"))
+    speeds = sorted(sw.values[ks])
+    thick = sorted(sw.values[kt])
+    if len(speeds) < 2 or len(thick) < 2:
+        return [], ("the sweep has %d speed(s) and %d thickness(es); the maps need at least two "
+                    "of each" % (len(speeds), len(thick)))
+    others = {k: v for k, v in sw.ref.items() if k not in (ks, kt)}
+    modes = [m for m in sw.schema.modes if any(sw.mode(r) == m for r in sw.walk)]
+    grid = {}
+    for r in sw.walk:
+        if all(same(r["params"].get(k), v) for k, v in others.items()):
+            grid[(sw.mode(r), r["params"][ks], r["params"][kt])] = r["metrics"]
+    res = []
+    for fname, title, rows in MAPS:
+        fig, axs = plt.subplots(len(rows), len(modes), figsize=(2.45 * len(modes) + 1.4,
+                                                                3.6 * len(rows)),
+                                squeeze=False, constrained_layout=True)
+        ranges, beyond = [], []
+        for i, (key, label, cmap, centre) in enumerate(rows):
+            vals = np.array([[[metric_value(grid.get((m, v, w), {}), key) for w in thick]
+                              for v in speeds] for m in modes], dtype=float)
+            ranges.append((key,) + nanrange(vals))
+            # the colour scale spans the corrected modes; the coach (the violation) may lie
+            # beyond it and then takes the end colour
+            corr = vals[[j for j, m in enumerate(modes) if m != "coach"]] if len(modes) > 1 \
+                else vals
+            vmin, vmax = nanrange(corr)
+            if not (np.isfinite(vmin) and np.isfinite(vmax)):
+                vmin, vmax = (0.5, 2.0) if centre else (0.0, 1.0)
+            if vmax <= vmin:
+                vmax = vmin + 1
+            if centre is not None and centre > 0 and vmin > 0:
+                # a ratio: white at the centre (1, as the coach), range symmetric in log
+                half = max(abs(math.log(vmax / centre)), abs(math.log(vmin / centre)), 1e-3)
+                vmin, vmax = centre * math.exp(-half), centre * math.exp(half)
+                norm = LogNorm(vmin=vmin, vmax=vmax)
+            elif centre is not None:
+                # a signed difference: white at the centre (0, as the coach), range symmetric
+                half = max(abs(vmax - centre), abs(vmin - centre), 1e-3)
+                vmin, vmax = centre - half, centre + half
+                norm = plt.Normalize(vmin=vmin, vmax=vmax)
+            else:
+                norm = plt.Normalize(vmin=vmin, vmax=vmax)
+            lo, hi = nanrange(vals)
+            extend = {(False, False): "neither", (True, False): "min", (False, True): "max",
+                      (True, True): "both"}[(bool(lo < vmin), bool(hi > vmax))]
+            if extend != "neither":
+                beyond.append(key)
+            for j, m in enumerate(modes):
+                a = axs[i][j]
+                im = a.pcolormesh(np.arange(len(thick) + 1), np.arange(len(speeds) + 1),
+                                  vals[j], cmap=cmap, norm=norm, shading="flat")
+                for yi in range(len(speeds)):
+                    for xi in range(len(thick)):
+                        v = vals[j][yi][xi]
+                        if np.isfinite(v):
+                            rgba = im.cmap(im.norm(v))
+                            lum = 0.299 * rgba[0] + 0.587 * rgba[1] + 0.114 * rgba[2]
+                            a.text(xi + 0.5, yi + 0.5, cell(v), ha="center", va="center",
+                                   fontsize=5.5, color="k" if lum > 0.5 else "w")
+                a.set_xticks(np.arange(len(thick)) + 0.5)
+                a.set_xticklabels([fnum(1e3 * w) for w in thick], fontsize=7)
+                a.set_yticks(np.arange(len(speeds)) + 0.5)
+                a.set_yticklabels([fnum(v) for v in speeds], fontsize=7)
+                a.set_xlabel("zone thickness (mm)", fontsize=8)
+                if j == 0:
+                    a.set_ylabel("coach speed (m/s)", fontsize=8)
+                a.set_title("%s\n%s" % (MODE_TITLES.get(m, m), label), fontsize=7.5)
+            cb = fig.colorbar(im, ax=list(axs[i]), shrink=0.9, pad=0.01, label=label,
+                              extend=extend)
+            if isinstance(norm, LogNorm):
+                ticks = np.geomspace(vmin, vmax, 5)
+                cb.ax.minorticks_off()
+                cb.set_ticks(ticks)
+                cb.set_ticklabels(["%.2g" % v for v in ticks])
+        fig.suptitle(textwrap.fill("%s: speed x zone thickness, one panel per mode%s" % (
+            title, (" (%s)" % ", ".join("%s = %s" % (k, fmt(v)) for k, v in others.items()))
+            if others else ""), int(9.5 * fig.get_figwidth())), fontsize=10)
+        path = save_fig(fig, os.path.join(out, fname))
+        cap = ("%s for every speed (rows, m/s) and zone thickness (columns, mm) of the sweep, "
+               "one panel per mode, the value in each cell, one colour scale per row spanning "
+               "the corrected modes%s; ratios on a log scale, white at 1 (as the coach), "
+               "signed delays white at 0; a blank cell: no such event in the run (its count "
+               "is 0). %s. (coach and loop do not use the zone, and none and separating "
+               "always use a zero-thickness zone, so their panels repeat along the thickness; "
+               "separating is the project's variant, beyond the paper.)"
+               % (title, (" (the coach's values beyond it, for %s, take the end colour)"
+                          % ", ".join(beyond)) if beyond else "",
+                  "; ".join("%s from %s to %s" % (k, fnum(lo), fnum(hi))
+                            if np.isfinite(lo) else "%s: no event" % k
+                            for k, lo, hi in ranges)))
+        res.append((path, cap))
+    return res, None
