@@ -22,7 +22,7 @@ if grep -q "Orocos KDL not built in" "$T/out.txt"; then
 else
   kdl=1
   grep -q "^check: KDL Jacobian vs MuJoCo site Jacobian .*: ok$" "$T/out.txt" || fail "KDL Jacobian check line"
-  [ "$(grep -c '^check: KDL pinv_nso vs ct_solve .*: ok$' "$T/out.txt")" -eq 3 ] || fail "KDL solution check lines"
+  [ "$(grep -c '^check: KDL pinv_nso vs ctu_solve .*: ok$' "$T/out.txt")" -eq 3 ] || fail "KDL solution check lines"
 fi
 grep -q "FAIL" "$T/out.txt" && fail "a check printed FAIL"
 

@@ -38,13 +38,13 @@ static void flatten(const ct_gait_pose* p, double v[NFIELD]) {
 // the weight, its closed-form integral against a fine midpoint sum
 static void test_weight(void) {
   double sum = 0, h = 1e-4;
-  CT_CHECK(ctu_blend_weight(3, 5, 2.9) == 0 && ctu_blend_weight(3, 5, 3) == 0);
-  CT_CHECK(ctu_blend_weight(3, 5, 5) == 1 && ctu_blend_weight(3, 5, 7) == 1);
-  CT_CHECK_NEAR(ctu_blend_weight(3, 5, 4), 0.5, 1e-15);
-  for (int i = 0; i < 60000; i++) sum += h * ctu_blend_weight(3, 5, (i + 0.5) * h);
-  CT_CHECK_NEAR(ctu_blend_weight_integral(3, 5, 6), sum, 1e-9);
-  CT_CHECK_NEAR(ctu_blend_weight_integral(3, 5, 6), 2.0, 1e-12);  // 1 (half the ramp) + 1
-  CT_CHECK(ctu_blend_weight_integral(3, 5, 3) == 0);
+  CT_CHECK(ct_blend_weight(3, 5, 2.9) == 0 && ct_blend_weight(3, 5, 3) == 0);
+  CT_CHECK(ct_blend_weight(3, 5, 5) == 1 && ct_blend_weight(3, 5, 7) == 1);
+  CT_CHECK_NEAR(ct_blend_weight(3, 5, 4), 0.5, 1e-15);
+  for (int i = 0; i < 60000; i++) sum += h * ct_blend_weight(3, 5, (i + 0.5) * h);
+  CT_CHECK_NEAR(ct_blend_weight_integral(3, 5, 6), sum, 1e-9);
+  CT_CHECK_NEAR(ct_blend_weight_integral(3, 5, 6), 2.0, 1e-12);  // 1 (half the ramp) + 1
+  CT_CHECK(ct_blend_weight_integral(3, 5, 3) == 0);
 }
 
 // poses at both ends, continuity, the phase

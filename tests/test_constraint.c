@@ -47,19 +47,19 @@ static void test_measure(const mjModel* m) {
 // same transition as the direct calls, whatever the kind
 static void test_dispatch(void) {
   ct_con con;
-  ct_transition a, b;
+  ctu_transition a, b;
   double xs[] = {-0.03, -0.005, 0.0, 0.004, 0.01, 0.025, 0.3};
   int i, j, side;
-  ct_eq_rule rule;
+  ctu_eq_rule rule;
 
   memset(&con, 0, sizeof(con));
   con.kind = CT_CON_INEQ;
-  con.ineq = ct_default_ineq_def();
-  con.eq = ct_default_eq_def();
+  con.ineq = ctu_default_ineq_def();
+  con.eq = ctu_default_eq_def();
   for (i = 0; i < 7; i++)
     for (j = 0; j < 7; j++) {
       ct_con_eval(&con, xs[i], xs[j], &a);
-      ct_ineq_eval(&con.ineq, xs[i], xs[j], &b);
+      ctu_ineq_eval(&con.ineq, xs[i], xs[j], &b);
       CT_CHECK(a.f == b.f && a.goal == b.goal && a.dx == b.dx && a.violated == b.violated);
     }
   con.kind = CT_CON_EQ;
@@ -69,7 +69,7 @@ static void test_dispatch(void) {
   for (i = 0; i < 7; i++)
     for (j = 0; j < 7; j++) {
       ct_con_eval(&con, xs[i], xs[j], &a);
-      ct_eq_eval(&con.eq, xs[i], xs[j], &b, &side, &rule);
+      ctu_eq_eval(&con.eq, xs[i], xs[j], &b, &side, &rule);
       CT_CHECK(a.f == b.f && a.goal == b.goal && a.dx == b.dx && a.violated == b.violated);
     }
 }
@@ -80,7 +80,7 @@ static void test_violated(void) {
 
   // floor: x >= 0 within 10 um
   con.kind = CT_CON_INEQ;
-  con.ineq = ct_default_ineq_def();
+  con.ineq = ctu_default_ineq_def();
   CT_CHECK(ct_con_violated(&con, -2e-5));
   CT_CHECK(!ct_con_violated(&con, -5e-6));
   CT_CHECK(!ct_con_violated(&con, 1.0));
@@ -95,7 +95,7 @@ static void test_violated(void) {
 
   // band 0.3 +- 0.01
   con.kind = CT_CON_EQ;
-  con.eq = ct_default_eq_def();
+  con.eq = ctu_default_eq_def();
   con.eq.target = 0.3;
   con.eq.band = 0.01;
   CT_CHECK(ct_con_violated(&con, 0.28));

@@ -77,8 +77,8 @@ static int fixture_init(fixture* fx) {
   // floor at 0 with the default 2 cm transition zone
   memset(&fx->floor_heel, 0, sizeof(fx->floor_heel));
   fx->floor_heel.kind = CT_CON_INEQ;
-  fx->floor_heel.ineq = ct_default_ineq_def();
-  fx->floor_heel.eq = ct_default_eq_def();
+  fx->floor_heel.ineq = ctu_default_ineq_def();
+  fx->floor_heel.eq = ctu_default_eq_def();
   fx->floor_toe = fx->floor_heel;
   fx->floor_heel.measure = ct_measure_site_axis(&fx->heel_z);
   fx->floor_toe.measure = ct_measure_site_axis(&fx->toe_z);
@@ -256,7 +256,7 @@ static void test_equality(fixture* fx) {
   mjtNum qvel[16];
   ct_correct_diag diag;
   row.kind = CT_CON_EQ;
-  row.eq = ct_default_eq_def();
+  row.eq = ctu_default_eq_def();
   row.eq.target = 0.1;
   pose(fx, fx->coach, CP_HIP, CP_KNEE, CP_ANKLE, fx->heel, 0.2);
   pose(fx, fx->trainee, TP_HIP, TP_KNEE, TP_ANKLE, fx->heel, 0.11);

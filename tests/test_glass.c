@@ -37,7 +37,7 @@ static void test_jacobian(void) {
   {
     double n[3], a[2];
     ct_glass_axis(d, gc.map.site, n);
-    ctu_glass_angles(a, n);
+    ct_glass_angles(a, n);
     CT_CHECK_NEAR(n[2], 1.0, 1e-12);
     CT_CHECK_NEAR(a[0], 0.0, 1e-12);
     CT_CHECK_NEAR(a[1], 0.0, 1e-12);

@@ -49,8 +49,8 @@ int main(void) {
   heel_z.axis = 2;
   memset(&row, 0, sizeof(row));
   row.kind = CT_CON_INEQ;
-  row.ineq = ct_default_ineq_def();
-  row.eq = ct_default_eq_def();
+  row.ineq = ctu_default_ineq_def();
+  row.eq = ctu_default_eq_def();
   row.measure = ct_measure_site_axis(&heel_z);
 
   // defaults as documented

@@ -33,7 +33,7 @@ static ctu_pinv_def def_of(int svd, double lambda_max) {
 
 // the certified path gives the SVD path's answer, is taken on well-conditioned matrices and
 // refused where a singular value is at or below sigma0
-static void test_certified(ct_solve_ws* ws) {
+static void test_certified(ctu_solve_ws* ws) {
   double J[MAXM * MAXN], dx[MAXM], f[MAXM], dz[MAXN], a[MAXN], b[MAXN];
   ctu_pinv_def fast = def_of(2, 0.02), svd = def_of(CTU_SVD_JACOBI, 0.02);
   ctu_pinv_diag da, db;
@@ -45,8 +45,8 @@ static void test_certified(ct_solve_ws* ws) {
       fill_rnd(dx, m);
       fill_rnd(dz, MAXN);
       for (int i = 0; i < m; i++) f[i] = 0.5 * (rnd() + 1.0);
-      CT_CHECK(ct_solve(ws, &fast, a, J, dx, f, dz, m, MAXN, &da) == CT_OK);
-      CT_CHECK(ct_solve(ws, &svd, b, J, dx, f, dz, m, MAXN, &db) == CT_OK);
+      CT_CHECK(ctu_solve(ws, &fast, a, J, dx, f, dz, m, MAXN, &da) == CT_OK);
+      CT_CHECK(ctu_solve(ws, &svd, b, J, dx, f, dz, m, MAXN, &db) == CT_OK);
       worst = fmax(worst, max_diff(a, b, MAXN));
       taken += da.fast;
       tries++;
@@ -63,8 +63,8 @@ static void test_certified(ct_solve_ws* ws) {
   fill_rnd(dz, MAXN);
   dx[0] = dx[1] = 0.1;
   f[0] = f[1] = 1.0;
-  CT_CHECK(ct_solve(ws, &fast, a, J, dx, f, dz, 2, MAXN, &da) == CT_OK);
-  CT_CHECK(ct_solve(ws, &svd, b, J, dx, f, dz, 2, MAXN, &db) == CT_OK);
+  CT_CHECK(ctu_solve(ws, &fast, a, J, dx, f, dz, 2, MAXN, &da) == CT_OK);
+  CT_CHECK(ctu_solve(ws, &svd, b, J, dx, f, dz, 2, MAXN, &db) == CT_OK);
   CT_CHECK(da.fast == 0 && da.damped > 0);
   CT_CHECK(max_diff(a, b, MAXN) == 0.0);
 }
@@ -84,7 +84,7 @@ static void paper_formula(ctu_pinv_ws* pw, const ctu_pinv_def* d, double* out, c
 }
 
 // ---------------------------------------------------------------- f = 0 and f = 1
-static void test_direct_kinematics(ct_solve_ws* ws, int svd) {
+static void test_direct_kinematics(ctu_solve_ws* ws, int svd) {
   static const int rows[3] = {1, 2, 6};
   ctu_pinv_def d = def_of(svd, 0.02);
   double J[MAXM * MAXN], dx[MAXM], f[MAXM], dz[MAXN], dth[MAXN];
@@ -95,16 +95,16 @@ static void test_direct_kinematics(ct_solve_ws* ws, int svd) {
     fill_rnd(dx, m);
     fill_rnd(dz, MAXN);
     memset(f, 0, sizeof(f));
-    CT_CHECK(ct_solve(ws, &d, dth, J, dx, f, dz, m, MAXN, NULL) == CT_OK);
+    CT_CHECK(ctu_solve(ws, &d, dth, J, dx, f, dz, m, MAXN, NULL) == CT_OK);
     CT_CHECK(memcmp(dth, dz, sizeof(dz)) == 0);  // exactly dz
     // f < 0 is clamped to 0
     f[0] = -0.3;
-    CT_CHECK(ct_solve(ws, &d, dth, J, dx, f, dz, m, MAXN, NULL) == CT_OK);
+    CT_CHECK(ctu_solve(ws, &d, dth, J, dx, f, dz, m, MAXN, NULL) == CT_OK);
     CT_CHECK(memcmp(dth, dz, sizeof(dz)) == 0);
   }
 }
 
-static void test_inverse_kinematics(ct_solve_ws* ws, int svd) {
+static void test_inverse_kinematics(ctu_solve_ws* ws, int svd) {
   static const int rows[4] = {1, 2, 3, 6};
   double J[MAXM * MAXN], dx[MAXM], f[MAXM], dz[MAXN], dth[MAXN], dth2[MAXN], Jdth[MAXM];
   int t, i, trial;
@@ -116,12 +116,12 @@ static void test_inverse_kinematics(ct_solve_ws* ws, int svd) {
       fill_rnd(dx, m);
       fill_rnd(dz, MAXN);
       for (i = 0; i < m; i++) f[i] = 1.0;
-      CT_CHECK(ct_solve(ws, &d, dth, J, dx, f, dz, m, MAXN, NULL) == CT_OK);
+      CT_CHECK(ctu_solve(ws, &d, dth, J, dx, f, dz, m, MAXN, NULL) == CT_OK);
       matmul(Jdth, J, dth, m, MAXN, 1);
       CT_CHECK(max_diff(Jdth, dx, m) < 1e-12);  // the goal is reached
       // f > 1 is clamped to 1
       for (i = 0; i < m; i++) f[i] = 1.7;
-      CT_CHECK(ct_solve(ws, &d, dth2, J, dx, f, dz, m, MAXN, NULL) == CT_OK);
+      CT_CHECK(ctu_solve(ws, &d, dth2, J, dx, f, dz, m, MAXN, NULL) == CT_OK);
       CT_CHECK(max_diff(dth, dth2, MAXN) == 0.0);
     }
   }
@@ -129,7 +129,7 @@ static void test_inverse_kinematics(ct_solve_ws* ws, int svd) {
 
 // ---------------------------------------------------------------- paper section 4: F = diag(1, 0)
 // dtheta = dz + J+ [x1 - (j11 z1 + j12 z2); 0]   (and on a 2x3 J with j13 z3 as well)
-static void test_mixed_2x2(ct_solve_ws* ws, int svd) {
+static void test_mixed_2x2(ctu_solve_ws* ws, int svd) {
   const double J[4] = {1.0, 0.5, 0.3, 2.0};
   const double det = 1.0 * 2.0 - 0.5 * 0.3;
   const double Ji[4] = {2.0 / det, -0.5 / det, -0.3 / det, 1.0 / det};  // J+ = J^-1
@@ -139,7 +139,7 @@ static void test_mixed_2x2(ct_solve_ws* ws, int svd) {
   e = dx[0] - (J[0] * dz[0] + J[1] * dz[1]);
   expect[0] = dz[0] + Ji[0] * e;  // z1 + j+11 e
   expect[1] = dz[1] + Ji[2] * e;  // z2 + j+21 e
-  CT_CHECK(ct_solve(ws, &d, dth, J, dx, f, dz, 2, 2, NULL) == CT_OK);
+  CT_CHECK(ctu_solve(ws, &d, dth, J, dx, f, dz, 2, 2, NULL) == CT_OK);
   CT_CHECK(max_diff(dth, expect, 2) < 1e-14);
   // row 1 reaches x1 (inverse kinematics), row 2 moves as the secondary task does (direct)
   matmul(Jdth, J, dth, 2, 2, 1);
@@ -147,7 +147,7 @@ static void test_mixed_2x2(ct_solve_ws* ws, int svd) {
   CT_CHECK_NEAR(Jdth[1], J[2] * dz[0] + J[3] * dz[1], 1e-14);
 }
 
-static void test_mixed_2x3(ct_solve_ws* ws, int svd) {
+static void test_mixed_2x3(ctu_solve_ws* ws, int svd) {
   const double J[6] = {1.0, 0.5, -0.2, 0.3, 2.0, 0.7};
   const double dx[2] = {0.2, -0.7}, f[2] = {1.0, 0.0}, dz[3] = {0.05, -0.1, 0.02};
   ctu_pinv_def d = def_of(svd, 0.02);
@@ -165,15 +165,15 @@ static void test_mixed_2x3(ct_solve_ws* ws, int svd) {
   matmul(Jp, Jt, Gi, 3, 2, 2);
   e = dx[0] - (J[0] * dz[0] + J[1] * dz[1] + J[2] * dz[2]);
   for (i = 0; i < 3; i++) expect[i] = dz[i] + Jp[i * 2] * e;
-  CT_CHECK(ct_solve(ws, &d, dth, J, dx, f, dz, 2, 3, NULL) == CT_OK);
+  CT_CHECK(ctu_solve(ws, &d, dth, J, dx, f, dz, 2, 3, NULL) == CT_OK);
   CT_CHECK(max_diff(dth, expect, 3) < 1e-14);
   matmul(Jdth, J, dth, 2, 3, 1);
   CT_CHECK_NEAR(Jdth[0], dx[0], 1e-14);
   CT_CHECK_NEAR(Jdth[1], J[3] * dz[0] + J[4] * dz[1] + J[5] * dz[2], 1e-14);
 }
 
-// ---------------------------------------------------------------- the identity behind ct_solve
-static void test_general_identity(ct_solve_ws* ws, int svd) {
+// ---------------------------------------------------------------- the identity behind ctu_solve
+static void test_general_identity(ctu_solve_ws* ws, int svd) {
   static const int rows[4] = {1, 2, 4, 6};
   double J[MAXM * MAXN], dx[MAXM], f[MAXM], dz[MAXN], dth[MAXN], ref[MAXN];
   int t, i, trial;
@@ -186,7 +186,7 @@ static void test_general_identity(ct_solve_ws* ws, int svd) {
       fill_rnd(dx, m);
       fill_rnd(dz, MAXN);
       for (i = 0; i < m; i++) f[i] = 0.5 * (rnd() + 1.0);
-      CT_CHECK(ct_solve(ws, &d, dth, J, dx, f, dz, m, MAXN, NULL) == CT_OK);
+      CT_CHECK(ctu_solve(ws, &d, dth, J, dx, f, dz, m, MAXN, NULL) == CT_OK);
       paper_formula(&ws->pinv, &d, ref, J, dx, f, dz, m, MAXN);
       CT_CHECK(max_diff(dth, ref, MAXN) < 1e-12);
     }
@@ -194,8 +194,8 @@ static void test_general_identity(ct_solve_ws* ws, int svd) {
 }
 
 // ---------------------------------------------------------------- scalar form (m = 1)
-// dtheta = f J+ dx + (I - f J+ J) dz, with J+ the closed form, the SVD path and ct_solve
-static void test_scalar_form(ct_solve_ws* ws, int svd) {
+// dtheta = f J+ dx + (I - f J+ J) dz, with J+ the closed form, the SVD path and ctu_solve
+static void test_scalar_form(ctu_solve_ws* ws, int svd) {
   static const double scales[3] = {1.0, 0.012, 0.0};  // undamped, damped, a zero row
   double j[MAXN], jp[MAXN], Jp[MAXN], dz[MAXN], ref[MAXN], dth[MAXN], dth2[MAXN], M[MAXN * MAXN];
   int s, a, b, trial;
@@ -215,9 +215,9 @@ static void test_scalar_form(ct_solve_ws* ws, int svd) {
         for (b = 0; b < MAXN; b++) M[a * MAXN + b] = (a == b ? 1.0 : 0.0) - f * Jp[a] * j[b];
       matmul(ref, M, dz, MAXN, MAXN, 1);
       for (a = 0; a < MAXN; a++) ref[a] += f * Jp[a] * dx;
-      CT_CHECK(ct_solve(ws, &d, dth, j, &dx, &f, dz, 1, MAXN, &d1) == CT_OK);
+      CT_CHECK(ctu_solve(ws, &d, dth, j, &dx, &f, dz, 1, MAXN, &d1) == CT_OK);
       CT_CHECK(max_diff(dth, ref, MAXN) < 1e-12);
-      CT_CHECK(ct_solve_scalar(&d, dth2, j, dx, f, dz, MAXN, &d2) == CT_OK);
+      CT_CHECK(ctu_solve_scalar(&d, dth2, j, dx, f, dz, MAXN, &d2) == CT_OK);
       CT_CHECK(max_diff(dth, dth2, MAXN) == 0.0);
       CT_CHECK(d1.rank == (s < 2) && d2.rank == d1.rank);
       CT_CHECK(d1.damped == (s == 1));
@@ -228,14 +228,14 @@ static void test_scalar_form(ct_solve_ws* ws, int svd) {
     double dx = 0.1, f = 1.0;
     fill_rnd(j, MAXN);
     fill_rnd(dz, MAXN);
-    CT_CHECK(ct_solve(NULL, NULL, dth, j, &dx, &f, dz, 1, MAXN, NULL) == CT_OK);
-    CT_CHECK(ct_solve_scalar(NULL, dth2, j, dx, f, dz, MAXN, NULL) == CT_OK);
+    CT_CHECK(ctu_solve(NULL, NULL, dth, j, &dx, &f, dz, 1, MAXN, NULL) == CT_OK);
+    CT_CHECK(ctu_solve_scalar(NULL, dth2, j, dx, f, dz, MAXN, NULL) == CT_OK);
     CT_CHECK(max_diff(dth, dth2, MAXN) == 0.0);
   }
 }
 
 // ---------------------------------------------------------------- errors
-static void test_errors(ct_solve_ws* ws) {
+static void test_errors(ctu_solve_ws* ws) {
   double J[(MAXM + 1) * (MAXN + 1)], dx[MAXM + 1], f[MAXM + 1], dz[MAXN + 1], dth[MAXN + 1];
   ctu_pinv_diag dg;
   int i;
@@ -244,20 +244,20 @@ static void test_errors(ct_solve_ws* ws) {
   fill_rnd(dz, MAXN + 1);
   for (i = 0; i <= MAXM; i++) f[i] = 1.0;
   // workspace too small
-  CT_CHECK(ct_solve(ws, NULL, dth, J, dx, f, dz, MAXM + 1, MAXN, &dg) == CT_ERR_SIZE);
+  CT_CHECK(ctu_solve(ws, NULL, dth, J, dx, f, dz, MAXM + 1, MAXN, &dg) == CT_ERR_SIZE);
   CT_CHECK(memcmp(dth, dz, MAXN * sizeof(double)) == 0 && dg.rank == 0);
-  CT_CHECK(ct_solve(ws, NULL, dth, J, dx, f, dz, 2, MAXN + 1, NULL) == CT_ERR_SIZE);
+  CT_CHECK(ctu_solve(ws, NULL, dth, J, dx, f, dz, 2, MAXN + 1, NULL) == CT_ERR_SIZE);
   CT_CHECK(memcmp(dth, dz, (MAXN + 1) * sizeof(double)) == 0);
   // one row never uses the workspace: any n
-  CT_CHECK(ct_solve(ws, NULL, dth, J, dx, f, dz, 1, MAXN + 1, NULL) == CT_OK);
+  CT_CHECK(ctu_solve(ws, NULL, dth, J, dx, f, dz, 1, MAXN + 1, NULL) == CT_OK);
   // no main task
-  CT_CHECK(ct_solve(ws, NULL, dth, J, dx, f, dz, 0, MAXN, NULL) == CT_OK);
+  CT_CHECK(ctu_solve(ws, NULL, dth, J, dx, f, dz, 0, MAXN, NULL) == CT_OK);
   CT_CHECK(memcmp(dth, dz, MAXN * sizeof(double)) == 0);
   // arguments
-  CT_CHECK(ct_solve(NULL, NULL, dth, J, dx, f, dz, 2, MAXN, NULL) == CT_ERR_ARG);
+  CT_CHECK(ctu_solve(NULL, NULL, dth, J, dx, f, dz, 2, MAXN, NULL) == CT_ERR_ARG);
   CT_CHECK(memcmp(dth, dz, MAXN * sizeof(double)) == 0);
-  CT_CHECK(ct_solve(ws, NULL, dth, NULL, dx, f, dz, 2, MAXN, NULL) == CT_ERR_ARG);
-  CT_CHECK(ct_solve(ws, NULL, dth, J, dx, f, dz, 2, 0, NULL) == CT_ERR_ARG);
+  CT_CHECK(ctu_solve(ws, NULL, dth, NULL, dx, f, dz, 2, MAXN, NULL) == CT_ERR_ARG);
+  CT_CHECK(ctu_solve(ws, NULL, dth, J, dx, f, dz, 2, 0, NULL) == CT_ERR_ARG);
   // non-finite inputs: dtheta = dz (a non-finite dz entry becomes 0)
   for (i = 0; i < 4; i++) {
     int m = i < 2 ? 2 : 1;  // both the SVD and the closed-form paths
@@ -265,33 +265,33 @@ static void test_errors(ct_solve_ws* ws) {
     double* target = (i % 2 == 0) ? J + 1 : dx;
     save = *target;
     *target = (i % 2 == 0) ? NAN : INFINITY;
-    CT_CHECK(ct_solve(ws, NULL, dth, J, dx, f, dz, m, MAXN, &dg) == CT_ERR_NUMERIC);
+    CT_CHECK(ctu_solve(ws, NULL, dth, J, dx, f, dz, m, MAXN, &dg) == CT_ERR_NUMERIC);
     CT_CHECK(memcmp(dth, dz, MAXN * sizeof(double)) == 0);
     CT_CHECK(dg.rank == 0);
     *target = save;
   }
   f[1] = NAN;
-  CT_CHECK(ct_solve(ws, NULL, dth, J, dx, f, dz, 2, MAXN, NULL) == CT_ERR_NUMERIC);
+  CT_CHECK(ctu_solve(ws, NULL, dth, J, dx, f, dz, 2, MAXN, NULL) == CT_ERR_NUMERIC);
   CT_CHECK(memcmp(dth, dz, MAXN * sizeof(double)) == 0);
   f[1] = 1.0;
   dz[3] = NAN;
-  CT_CHECK(ct_solve(ws, NULL, dth, J, dx, f, dz, 2, MAXN, NULL) == CT_ERR_NUMERIC);
+  CT_CHECK(ctu_solve(ws, NULL, dth, J, dx, f, dz, 2, MAXN, NULL) == CT_ERR_NUMERIC);
   CT_CHECK(dth[3] == 0.0 && dth[2] == dz[2]);
-  CT_CHECK(ct_solve_scalar(NULL, dth, J, dx[0], f[0], dz, MAXN, NULL) == CT_ERR_NUMERIC);
+  CT_CHECK(ctu_solve_scalar(NULL, dth, J, dx[0], f[0], dz, MAXN, NULL) == CT_ERR_NUMERIC);
   CT_CHECK(dth[3] == 0.0 && dth[4] == dz[4]);
   // an overflowing result is caught too
   dz[3] = 0.0;
   for (i = 0; i < 2 * MAXN; i++) J[i] *= 1e-3;  // damped gains ~ 1/sigma0 = 50
   dx[0] = 1e308;
   dx[1] = -1e308;
-  CT_CHECK(ct_solve(ws, NULL, dth, J, dx, f, dz, 2, MAXN, NULL) == CT_ERR_NUMERIC);
+  CT_CHECK(ctu_solve(ws, NULL, dth, J, dx, f, dz, 2, MAXN, NULL) == CT_ERR_NUMERIC);
   CT_CHECK(memcmp(dth, dz, MAXN * sizeof(double)) == 0);
   // workspace init / free
   {
-    ct_solve_ws w2;
-    CT_CHECK(ct_solve_ws_init(&w2, 0, 3) == CT_ERR_ARG);
-    ct_solve_ws_free(&w2);
-    ct_solve_ws_free(&w2);
+    ctu_solve_ws w2;
+    CT_CHECK(ctu_solve_ws_init(&w2, 0, 3) == CT_ERR_ARG);
+    ctu_solve_ws_free(&w2);
+    ctu_solve_ws_free(&w2);
   }
 }
 
@@ -299,7 +299,7 @@ static void test_errors(ct_solve_ws* ws) {
 // Planar 2-link leg (0.45 m + 0.45 m) from the hip: strict inverse kinematics pushing the foot
 // 1 cm along the leg while the knee straightens: with damping |dtheta| stays below
 // |dx| / sigma0 and varies continuously; without it dtheta blows up.
-static void test_leg(ct_solve_ws* ws, int svd) {
+static void test_leg(ctu_solve_ws* ws, int svd) {
   const double l1 = 0.45, l2 = 0.45, q1 = 0.1, dq = 1e-4;
   const double dx[2] = {0.0, 0.01}, f[2] = {1.0, 1.0}, dz[2] = {0.0, 0.0};
   ctu_pinv_def d = def_of(svd, 0.02), du = def_of(svd, 0.0);
@@ -311,7 +311,7 @@ static void test_leg(ct_solve_ws* ws, int svd) {
     J[1] = l2 * cos(q1 + q2);
     J[2] = l1 * sin(q1) + l2 * sin(q1 + q2);
     J[3] = l2 * sin(q1 + q2);
-    CT_CHECK(ct_solve(ws, &d, dth, J, dx, f, dz, 2, 2, NULL) == CT_OK);
+    CT_CHECK(ctu_solve(ws, &d, dth, J, dx, f, dz, 2, 2, NULL) == CT_OK);
     if (norm(dth, 2) > big) big = norm(dth, 2);
     if (i > 0 && hypot(dth[0] - prev[0], dth[1] - prev[1]) > jump)
       jump = hypot(dth[0] - prev[0], dth[1] - prev[1]);
@@ -325,22 +325,22 @@ static void test_leg(ct_solve_ws* ws, int svd) {
   J[1] = l2 * cos(q1 + 1e-3);
   J[2] = l1 * sin(q1) + l2 * sin(q1 + 1e-3);
   J[3] = l2 * sin(q1 + 1e-3);
-  CT_CHECK(ct_solve(ws, &du, dth, J, dx, f, dz, 2, 2, NULL) == CT_OK);
+  CT_CHECK(ctu_solve(ws, &du, dth, J, dx, f, dz, 2, 2, NULL) == CT_OK);
   CT_CHECK(norm(dth, 2) > 10.0);
   // the scalar height row of a vertical leg: j -> 0, |dtheta| <= |dx| / sigma0 still
   for (i = 0; i <= 1000; i++) {
     double a = 0.05 - i * 5e-5, ff = 1.0, h = 0.01;
     jrow[0] = l1 * sin(a) + l2 * sin(a);  // d(-height)/dq: lever arms vanish at vertical
     jrow[1] = l2 * sin(a);
-    CT_CHECK(ct_solve(ws, &d, dth, jrow, &h, &ff, dz, 1, 2, NULL) == CT_OK);
+    CT_CHECK(ctu_solve(ws, &d, dth, jrow, &h, &ff, dz, 1, 2, NULL) == CT_OK);
     CT_CHECK(norm(dth, 2) <= 0.01 / d.sigma0 * (1 + 1e-9));
   }
 }
 
 int main(void) {
-  ct_solve_ws ws;
+  ctu_solve_ws ws;
   int b;
-  CT_CHECK(ct_solve_ws_init(&ws, MAXM, MAXN) == CT_OK);
+  CT_CHECK(ctu_solve_ws_init(&ws, MAXM, MAXN) == CT_OK);
   for (b = 0; b < 3; b++) {
     test_direct_kinematics(&ws, backends[b]);
     test_inverse_kinematics(&ws, backends[b]);
@@ -352,6 +352,6 @@ int main(void) {
   }
   test_errors(&ws);
   test_certified(&ws);
-  ct_solve_ws_free(&ws);
+  ctu_solve_ws_free(&ws);
   return ct_test_finish("test_solve");
 }

@@ -3,13 +3,13 @@
 // Measures, in one run, on one leg chain at one stance pose (docs/benchmark.md):
 //   - one site Jacobian from q through MuJoCo (mj_kinematics + mj_comPos + mj_jacSite), the
 //     baseline every step needs, and its three parts;
-//   - our scalar step (ct_solve_scalar on the height row) and our 6-row step (ct_solve on the
+//   - our scalar step (ctu_solve_scalar on the height row) and our 6-row step (ctu_solve on the
 //     6 x 7 site Jacobian, for each SVD backend), each given the Jacobian ("step") and from q
 //     ("full" = the baseline + the step);
 //   - Orocos KDL's ChainIkSolverVel_pinv_nso::CartToJnt on the same chain and task (when the
 //     build found KDL), which computes its own Jacobian: it is compared with the full steps.
 // Before timing, it checks that the KDL chain is the MuJoCo chain (Jacobians equal to 1e-9)
-// and that KDL and ct_solve solve the same 6-row task (same dtheta, undamped, F = 1).
+// and that KDL and ctu_solve solve the same 6-row task (same dtheta, undamped, F = 1).
 //
 // Timing: every case runs in batches of N calls; the batches of all cases are interleaved
 // (case 1, case 2, ..., case 1, ...) so that a slow phase of the shared machine hits every

@@ -21,7 +21,7 @@
 #define NB_MAX 31               // most batches accepted by --batches
 #define BATCH_TARGET_NS 5.0e6   // calibrated batch length (ns of CPU time)
 #define JAC_TOL 1e-9            // KDL vs MuJoCo Jacobian entries (m/rad, rad/rad)
-#define SOL_TOL 1e-9            // KDL vs ct_solve dtheta entries (rad)
+#define SOL_TOL 1e-9            // KDL vs ctu_solve dtheta entries (rad)
 
 // ---------------------------------------------------------------- the leg chain (step_leg.c)
 extern const char* const LEG_JOINTS[NJ];   // the chain's joints, hip to toe
@@ -60,7 +60,7 @@ typedef struct bench_ {
   double jrow_tmp[NJ];   // the same, recomputed by the full scalar step
   double J6[6 * NJ];     // 6 x 7 site Jacobian over the chain (rows jacp then jacr)
   double dtheta[NJ];     // the last step (rad)
-  ct_solve_ws ws;        // ct_solve workspace, 6 x 7
+  ctu_solve_ws ws;        // ctu_solve workspace, 6 x 7
   ctu_pinv_def def[BK_COUNT];  // library defaults, one per SVD backend
   // LAPACKE_dgesvd_work alone on the Jacobian, the layout of the LAPACK backend
   double svd_a[6 * NJ], svd_s[6], svd_u[NJ * 6], svd_vt[6 * 6];

@@ -43,7 +43,7 @@ static void run_scalar_step(bench* b, long iters, int arg) {
   long it;
   (void)arg;
   for (it = 0; it < iters; it++)
-    b->bad |= ct_solve_scalar(&b->def[0], b->dtheta, b->jrow, TASK_DX_Z, TASK_F_Z, TASK_DZ, NJ,
+    b->bad |= ctu_solve_scalar(&b->def[0], b->dtheta, b->jrow, TASK_DX_Z, TASK_F_Z, TASK_DZ, NJ,
                               NULL) != CT_OK;
   b->sink += b->dtheta[0];
 }
@@ -55,7 +55,7 @@ static void run_scalar_full(bench* b, long iters, int arg) {
     mj_kinematics(b->m, b->d);
     mj_comPos(b->m, b->d);
     ct_site_jac_axis(b->m, b->d, b->site, 2, &b->chain, b->jrow_tmp, NULL, b->scratch);
-    b->bad |= ct_solve_scalar(&b->def[0], b->dtheta, b->jrow_tmp, TASK_DX_Z, TASK_F_Z, TASK_DZ,
+    b->bad |= ctu_solve_scalar(&b->def[0], b->dtheta, b->jrow_tmp, TASK_DX_Z, TASK_F_Z, TASK_DZ,
                               NJ, NULL) != CT_OK;
   }
   b->sink += b->dtheta[0];
@@ -64,7 +64,7 @@ static void run_scalar_full(bench* b, long iters, int arg) {
 static void run_six_step(bench* b, long iters, int arg) {
   long it;
   for (it = 0; it < iters; it++)
-    b->bad |= ct_solve(&b->ws, &b->def[arg], b->dtheta, b->J6, TASK_DX6, TASK_F6, TASK_DZ, 6, NJ,
+    b->bad |= ctu_solve(&b->ws, &b->def[arg], b->dtheta, b->J6, TASK_DX6, TASK_F6, TASK_DZ, 6, NJ,
                        NULL) != CT_OK;
   b->sink += b->dtheta[0];
 }
@@ -77,7 +77,7 @@ static void run_six_full(bench* b, long iters, int arg) {
     mj_comPos(b->m, b->d);
     mj_jacSite(b->m, b->d, b->jacp, b->jacr, b->site);
     step_gather_j6(b, J6);
-    b->bad |= ct_solve(&b->ws, &b->def[arg], b->dtheta, J6, TASK_DX6, TASK_F6, TASK_DZ, 6, NJ,
+    b->bad |= ctu_solve(&b->ws, &b->def[arg], b->dtheta, J6, TASK_DX6, TASK_F6, TASK_DZ, 6, NJ,
                        NULL) != CT_OK;
   }
   b->sink += b->dtheta[0];
@@ -127,21 +127,21 @@ bench_case step_cases[C_COUNT] = {
      0, 0, 0},
     {"kin_jac", "BASELINE: mj_kinematics + mj_comPos + mj_jacSite, a site Jacobian from q",
      run_kin_jac, 0, 0, {0}, {0}, 0, 0, 0, 0},
-    {"scalar_step", "ct_solve_scalar on the height row (row given)", run_scalar_step, 0, 0, {0},
+    {"scalar_step", "ctu_solve_scalar on the height row (row given)", run_scalar_step, 0, 0, {0},
      {0}, 0, 0, 0, 0},
-    {"scalar_full", "kin_jac (jacp only) + height row + ct_solve_scalar", run_scalar_full, 0, 0,
+    {"scalar_full", "kin_jac (jacp only) + height row + ctu_solve_scalar", run_scalar_full, 0, 0,
      {0}, {0}, 0, 0, 0, 0},
-    {"six_step_jacobi", "ct_solve 6 x 7, mixed F, Jacobi SVD (J given)", run_six_step,
+    {"six_step_jacobi", "ctu_solve 6 x 7, mixed F, Jacobi SVD (J given)", run_six_step,
      BK_JACOBI, 0, {0}, {0}, 0, 0, 0, 0},
-    {"six_step_lapack", "ct_solve 6 x 7, mixed F, LAPACKE dgesvd (J given)", run_six_step,
+    {"six_step_lapack", "ctu_solve 6 x 7, mixed F, LAPACKE dgesvd (J given)", run_six_step,
      BK_LAPACK, 0, {0}, {0}, 0, 0, 0, 0},
-    {"six_full_jacobi", "kin_jac + 6 x 7 gather + ct_solve, Jacobi SVD", run_six_full, BK_JACOBI,
+    {"six_full_jacobi", "kin_jac + 6 x 7 gather + ctu_solve, Jacobi SVD", run_six_full, BK_JACOBI,
      0, {0}, {0}, 0, 0, 0, 0},
-    {"six_full_lapack", "kin_jac + 6 x 7 gather + ct_solve, LAPACKE dgesvd", run_six_full,
+    {"six_full_lapack", "kin_jac + 6 x 7 gather + ctu_solve, LAPACKE dgesvd", run_six_full,
      BK_LAPACK, 0, {0}, {0}, 0, 0, 0, 0},
-    {"six_step_default", "ct_solve 6 x 7, mixed F, library default: certified path (J given)",
+    {"six_step_default", "ctu_solve 6 x 7, mixed F, library default: certified path (J given)",
      run_six_step, BK_DEFAULT, 0, {0}, {0}, 0, 0, 0, 0},
-    {"six_full_default", "kin_jac + 6 x 7 gather + ct_solve, library default", run_six_full,
+    {"six_full_default", "kin_jac + 6 x 7 gather + ctu_solve, library default", run_six_full,
      BK_DEFAULT, 0, {0}, {0}, 0, 0, 0, 0},
     {"dgesvd", "LAPACKE_dgesvd_work alone, 6 x 7, thin U and V (the LAPACK backend's call)",
      run_dgesvd, 0, 0, {0}, {0}, 0, 0, 0, 0},

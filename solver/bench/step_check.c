@@ -18,18 +18,18 @@ int step_check_solver(bench* b) {
   ctu_pinv_diag diag;
   int k, fails = 0;
   for (k = 0; k < BK_COUNT; k++) {
-    if (ct_solve(&b->ws, &b->def[k], dt[k], b->J6, TASK_DX6, TASK_F6, TASK_DZ, 6, NJ, &diag) !=
+    if (ctu_solve(&b->ws, &b->def[k], dt[k], b->J6, TASK_DX6, TASK_F6, TASK_DZ, 6, NJ, &diag) !=
         CT_OK) {
-      printf("check: ct_solve (%s) failed at the benchmark pose: FAIL\n", BK_NAME[k]);
+      printf("check: ctu_solve (%s) failed at the benchmark pose: FAIL\n", BK_NAME[k]);
       fails++;
     }
   }
-  if (ct_solve(&b->ws, &b->def[BK_JACOBI], dt[BK_JACOBI], b->J6, TASK_DX6, TASK_F6, TASK_DZ, 6,
+  if (ctu_solve(&b->ws, &b->def[BK_JACOBI], dt[BK_JACOBI], b->J6, TASK_DX6, TASK_F6, TASK_DZ, 6,
                NJ, &diag) == CT_OK)
     printf("pose: 6 x 7 Jacobian sigma_max %.4g, sigma_min %.4g (rank %d, %d damped below "
            "sigma0 %.3g)\n",
            diag.sigma_max, diag.sigma_min, diag.rank, diag.damped, b->def[0].sigma0);
-  if (ct_solve(&b->ws, &b->def[BK_DEFAULT], dt[BK_DEFAULT], b->J6, TASK_DX6, TASK_F6, TASK_DZ, 6,
+  if (ctu_solve(&b->ws, &b->def[BK_DEFAULT], dt[BK_DEFAULT], b->J6, TASK_DX6, TASK_F6, TASK_DZ, 6,
                NJ, &diag) == CT_OK)
     printf("pose: the library default %s the certified path\n",
            diag.fast ? "takes" : "does not take");
@@ -53,7 +53,7 @@ int step_check_solver(bench* b) {
     double jd[6], e;
     int r, c, ok;
     und.lambda_max = 0.0;
-    ok = ct_solve(&b->ws, &und, dt[k], b->J6, TASK_DX6, TASK_ONES6, TASK_DZ, 6, NJ, NULL) == CT_OK;
+    ok = ctu_solve(&b->ws, &und, dt[k], b->J6, TASK_DX6, TASK_ONES6, TASK_DZ, 6, NJ, NULL) == CT_OK;
     for (r = 0; r < 6; r++) {
       jd[r] = 0.0;
       for (c = 0; c < NJ; c++) jd[r] += b->J6[r * NJ + c] * dt[k][c];
@@ -124,23 +124,23 @@ int step_check_kdl(bench* b, char* err, int err_sz) {
   for (k = 0; k < BK_COUNT; k++) {
     und = b->def[k];
     und.lambda_max = 0.0;
-    if (ct_solve(&b->ws, &und, dc, b->J6, TASK_DX6, TASK_ONES6, TASK_DZ, 6, NJ, NULL) != CT_OK) {
-      printf("check: ct_solve undamped (%s) failed: FAIL\n", BK_NAME[k]);
+    if (ctu_solve(&b->ws, &und, dc, b->J6, TASK_DX6, TASK_ONES6, TASK_DZ, 6, NJ, NULL) != CT_OK) {
+      printf("check: ctu_solve undamped (%s) failed: FAIL\n", BK_NAME[k]);
       fails++;
       continue;
     }
     e = step_max_abs_diff(dk, dc, NJ);
     ok = e <= SOL_TOL;
-    printf("check: KDL pinv_nso vs ct_solve (%s, F = 1, undamped): max |ddtheta| = %.3g rad "
+    printf("check: KDL pinv_nso vs ctu_solve (%s, F = 1, undamped): max |ddtheta| = %.3g rad "
            "(tol %g): %s\n", BK_NAME[k], e, SOL_TOL, ok ? "ok" : "FAIL");
     fails += !ok;
   }
 
   // the scalar task in KDL is a 6-row task with 5 zero rows: a different answer (reported)
   if (ctb_kdl_solve(b->kdl1, dk) == 0 &&
-      ct_solve_scalar(&b->def[0], dc, b->jrow, TASK_DX_Z, 1.0, TASK_DZ, NJ, NULL) == CT_OK) {
+      ctu_solve_scalar(&b->def[0], dc, b->jrow, TASK_DX_Z, 1.0, TASK_DZ, NJ, NULL) == CT_OK) {
     printf("note: the scalar task through KDL (twist vz only) also holds x, y and the rotation: "
-           "its dtheta differs from ct_solve_scalar (f = 1) by up to %.3g rad\n",
+           "its dtheta differs from ctu_solve_scalar (f = 1) by up to %.3g rad\n",
            step_max_abs_diff(dk, dc, NJ));
   }
   return fails;

@@ -129,8 +129,8 @@ int step_init(bench* b, char* err, int err_sz) {
   memcpy(b->jrow, b->J6 + 2 * NJ, sizeof(b->jrow));
 
   // the solver: library defaults, one definition per SVD backend
-  if (ct_solve_ws_init(&b->ws, 6, NJ) != CT_OK) {
-    snprintf(err, (size_t)err_sz, "ct_solve_ws_init failed");
+  if (ctu_solve_ws_init(&b->ws, 6, NJ) != CT_OK) {
+    snprintf(err, (size_t)err_sz, "ctu_solve_ws_init failed");
     return 1;
   }
   b->def[BK_JACOBI] = ctu_default_pinv_def();
@@ -165,7 +165,7 @@ void step_free(bench* b) {
   ctb_kdl_free(b->kdl6);
   ctb_kdl_free(b->kdl1);
 #endif
-  ct_solve_ws_free(&b->ws);
+  ctu_solve_ws_free(&b->ws);
   free(b->svd_work);
   free(b->jacp);
   if (b->d) mj_deleteData(b->d);

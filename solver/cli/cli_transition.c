@@ -145,25 +145,25 @@ static int run_grid(int n, const char* out_path) {
 }
 
 // ---------------------------------------------------------------- one evaluation
-static void print_transition(const ct_transition* tr) {
+static void print_transition(const ctu_transition* tr) {
   printf("min=%.15g\nmax=%.15g\ntrans=%.15g\nsigne=%d\n", tr->min, tr->max, tr->trans, tr->signe);
   printf("tg=%.15g\nd=%.15g\nD=%.15g\ndelta=%.15g\n", tr->tg, tr->d, tr->D, tr->delta);
   printf("f=%.15g\ngoal=%.15g\ndx=%.15g\nviolated=%d\n", tr->f, tr->goal, tr->dx, tr->violated);
 }
 
-static void print_ineq_def(const ct_ineq_def* def) {
-  printf("ti=%.15g\ntd=%.15g\nthickness=%.15g\nside=%+d\ntol=%.15g\n", def->ti, ct_ineq_td(def),
+static void print_ineq_def(const ctu_ineq_def* def) {
+  printf("ti=%.15g\ntd=%.15g\nthickness=%.15g\nside=%+d\ntol=%.15g\n", def->ti, ctu_ineq_td(def),
          def->thickness, def->side, def->tol);
 }
 
-static int run_ineq(const ct_ineq_def* def, double xc, double xt) {
-  ct_transition tr;
-  if (ct_ineq_check(def) != CT_OK) {
+static int run_ineq(const ctu_ineq_def* def, double xc, double xt) {
+  ctu_transition tr;
+  if (ctu_ineq_check(def) != CT_OK) {
     fprintf(stderr, "ct transition: invalid inequality definition (%s): thickness and tol must be"
-            " finite and >= 0\n", ct_strerror(ct_ineq_check(def)));
+            " finite and >= 0\n", ct_strerror(ctu_ineq_check(def)));
     return 2;
   }
-  ct_ineq_eval(def, xc, xt, &tr);
+  ctu_ineq_eval(def, xc, xt, &tr);
   printf("kind=inequality\n");
   print_ineq_def(def);
   printf("xc=%.15g\nxt=%.15g\n", xc, xt);
@@ -171,35 +171,35 @@ static int run_ineq(const ct_ineq_def* def, double xc, double xt) {
   return 0;
 }
 
-static int run_eq(const ct_eq_def* def, double xc, double xt) {
-  ct_ineq_def lo, hi;
-  ct_transition tr;
+static int run_eq(const ctu_eq_def* def, double xc, double xt) {
+  ctu_ineq_def lo, hi;
+  ctu_transition tr;
   int side = 0;
-  ct_eq_rule rule = CT_EQ_RULE_AMBIGUOUS;
-  if (ct_eq_check(def) != CT_OK) {
+  ctu_eq_rule rule = CT_EQ_RULE_AMBIGUOUS;
+  if (ctu_eq_check(def) != CT_OK) {
     fprintf(stderr, "ct transition: invalid equality definition (%s): need 0 <= thickness <= band"
-            " and tol >= 0, all finite\n", ct_strerror(ct_eq_check(def)));
+            " and tol >= 0, all finite\n", ct_strerror(ctu_eq_check(def)));
     return 2;
   }
-  ct_eq_sides(def, &lo, &hi);
-  ct_eq_eval(def, xc, xt, &tr, &side, &rule);
+  ctu_eq_sides(def, &lo, &hi);
+  ctu_eq_eval(def, xc, xt, &tr, &side, &rule);
   printf("kind=equality\ntarget=%.15g\nband=%.15g\nthickness=%.15g\ntol=%.15g\n", def->target,
          def->band, def->thickness, def->tol);
-  printf("td_lo=%.15g\ntd_hi=%.15g\n", ct_ineq_td(&lo), ct_ineq_td(&hi));
+  printf("td_lo=%.15g\ntd_hi=%.15g\n", ctu_ineq_td(&lo), ctu_ineq_td(&hi));
   printf("xc=%.15g\nxt=%.15g\n", xc, xt);
   printf("selected=%s\nrule=%d\n", side < 0 ? "lower" : "upper", (int)rule);
   // the inequality side that drives the row (thickness and tol are the ones above), then
   // its variables
-  const ct_ineq_def* sel = side < 0 ? &lo : &hi;
-  printf("ti=%.15g\ntd=%.15g\nside=%+d\n", sel->ti, ct_ineq_td(sel), sel->side);
+  const ctu_ineq_def* sel = side < 0 ? &lo : &hi;
+  printf("ti=%.15g\ntd=%.15g\nside=%+d\n", sel->ti, ctu_ineq_td(sel), sel->side);
   print_transition(&tr);
   return 0;
 }
 
 // ---------------------------------------------------------------- entry point
 int ct_cli_transition(int argc, char** argv) {
-  ct_ineq_def ineq = ct_default_ineq_def();
-  ct_eq_def eq = ct_default_eq_def();
+  ctu_ineq_def ineq = ctu_default_ineq_def();
+  ctu_eq_def eq = ctu_default_eq_def();
   const char* out_path = NULL;
   int grid = 0, have_grid = 0, have_xc = 0, have_xt = 0, have_side = 0, have_ti = 0;
   int equality = 0, have_band = 0, have_point_opt = 0;

@@ -19,7 +19,7 @@ ct_status ct_correct_ws_init(ct_correct_ws* ws, int nv) {
   if (!ws || nv <= 0) return CT_ERR_ARG;
   memset(ws, 0, sizeof(*ws));
   ws->nv = nv;
-  st = ct_solve_ws_init(&ws->solve, CT_CORRECT_MAX_ROWS, CT_CHAIN_MAX_DOF);
+  st = ctu_solve_ws_init(&ws->solve, CT_CORRECT_MAX_ROWS, CT_CHAIN_MAX_DOF);
   if (st != CT_OK) {
     ct_correct_ws_free(ws);
     return st;
@@ -38,7 +38,7 @@ ct_status ct_correct_ws_init(ct_correct_ws* ws, int nv) {
 
 void ct_correct_ws_free(ct_correct_ws* ws) {
   if (!ws) return;
-  ct_solve_ws_free(&ws->solve);
+  ctu_solve_ws_free(&ws->solve);
   free(ws->scratch);
   free(ws->jfull);
   free(ws->J);
@@ -56,7 +56,7 @@ ct_status ct_correct_chain(ct_correct_ws* ws, const ct_correct_def* def, const m
                            const ct_con* rows, int nrows, const double* f_override,
                            mjtNum* qvel, ct_correct_diag* diag) {
   double dx[CT_CORRECT_MAX_ROWS], f[CT_CORRECT_MAX_ROWS], xc, xt, comp;
-  ct_transition tr;
+  ctu_transition tr;
   ct_status st;
   int i, k, v, nv, n;
 
@@ -106,7 +106,7 @@ ct_status ct_correct_chain(ct_correct_ws* ws, const ct_correct_def* def, const m
 
   // the general solution on the chain, with dz restricted to the chain
   for (k = 0; k < n; k++) ws->dz[k] = qvel[chain->dof[k]];
-  st = ct_solve(&ws->solve, &def->pinv, ws->dth, ws->J, dx, f, ws->dz, nrows, n,
+  st = ctu_solve(&ws->solve, &def->pinv, ws->dth, ws->J, dx, f, ws->dz, nrows, n,
                 diag ? &diag->pinv : NULL);
   if (st != CT_OK) return st;  // the chain keeps dz
   for (k = 0; k < n; k++) qvel[chain->dof[k]] = ws->dth[k];

@@ -23,7 +23,7 @@ ct_status ct_loop_ws_init(ct_loop_ws* ws, int nv) {
   if (!ws || nv <= 0) return CT_ERR_ARG;
   memset(ws, 0, sizeof(*ws));
   ws->nv = nv;
-  st = ct_solve_ws_init(&ws->solve, CT_LOOP_MAX_ROWS, CT_CHAIN_MAX_DOF);
+  st = ctu_solve_ws_init(&ws->solve, CT_LOOP_MAX_ROWS, CT_CHAIN_MAX_DOF);
   if (st != CT_OK) {
     ct_loop_ws_free(ws);
     return st;
@@ -47,7 +47,7 @@ ct_status ct_loop_ws_init(ct_loop_ws* ws, int nv) {
 
 void ct_loop_ws_free(ct_loop_ws* ws) {
   if (!ws) return;
-  ct_solve_ws_free(&ws->solve);
+  ctu_solve_ws_free(&ws->solve);
   free(ws->scratch);
   free(ws->jfull);
   free(ws->gap);
@@ -67,12 +67,12 @@ void ct_loop_ws_free(ct_loop_ws* ws) {
 // strict evaluation of a row at value xt: f = 1 and dx = TI - xt when violated (the violated
 // side of an equality's band), f = 0 and dx = 0 otherwise; *beyond = distance beyond TI (>= 0)
 static void strict_row(const ct_con* con, double xt, double* dx, double* f, double* beyond) {
-  ct_ineq_def lo, hi;
-  const ct_ineq_def* viol = NULL;
+  ctu_ineq_def lo, hi;
+  const ctu_ineq_def* viol = NULL;
   double b = 0.0;
 
   if (con->kind == CT_CON_EQ) {
-    ct_eq_sides(&con->eq, &lo, &hi);
+    ctu_eq_sides(&con->eq, &lo, &hi);
     if (xt < lo.ti) b = lo.ti - xt;
     if (xt > hi.ti) b = xt - hi.ti;
     if (xt < lo.ti - lo.tol) viol = &lo;
@@ -143,7 +143,7 @@ ct_status ct_loop_correct(ct_loop_ws* ws, const ct_loop_def* def, const mjModel*
     for (k = 0; k < n; k++) ws->dz[k] = def->gain * ws->gap[chain->dof[k]];
 
     // solve and move the chain's dofs
-    st = ct_solve(&ws->solve, &def->pinv, ws->dth, ws->J, ws->dx, ws->f, ws->dz, active, n,
+    st = ctu_solve(&ws->solve, &def->pinv, ws->dth, ws->J, ws->dx, ws->f, ws->dz, active, n,
                   NULL);
     if (st != CT_OK) return st;
     memset(ws->qvel, 0, sizeof(mjtNum) * (size_t)nv);

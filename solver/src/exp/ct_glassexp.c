@@ -25,7 +25,7 @@ ct_glass_def ct_default_glass_def(void) {
   d.thickness_deg = 3.0;
   d.tol_deg = 0.1;
   d.mode = CT_GLASS_MODE_CORRECTED;
-  d.secondary = ct_default_secondary_def();
+  d.secondary = ctu_default_secondary_def();
   d.correct = ct_default_correct_def();
   d.coach = ct_default_glass_coach_def();
   d.arm = ct_default_glass_arm_def();
@@ -111,7 +111,7 @@ typedef struct {
 static double frame_tilt(const mjData* d, int site, double alpha[2], double* axis_deg) {
   double n[3];
   ct_glass_axis(d, site, n);
-  ctu_glass_angles(alpha, n);
+  ct_glass_angles(alpha, n);
   if (axis_deg) *axis_deg = acos(fmax(-1.0, fmin(1.0, n[2]))) / DEG;
   return fmax(fabs(alpha[0]), fabs(alpha[1])) / DEG;
 }
@@ -179,12 +179,12 @@ static ct_status run_open(glass_run* g, const ct_glass_def* def, char* err, int 
     g->tilt[k].site = g->gc.map.site;
     g->tilt[k].angle = k;
     row->kind = CT_CON_EQ;
-    row->ineq = ct_default_ineq_def();
-    row->eq = ct_default_eq_def();
+    row->ineq = ctu_default_ineq_def();
+    row->eq = ctu_default_eq_def();
     row->eq.band = def->band_deg * DEG;
     row->eq.thickness = def->thickness_deg * DEG;
     row->measure = ct_measure_glass_tilt(&g->tilt[k]);
-    if (ct_eq_check(&row->eq) != CT_OK) {
+    if (ctu_eq_check(&row->eq) != CT_OK) {
       snprintf(err, (size_t)err_sz, "glass: band %g deg and thickness %g deg are invalid",
                def->band_deg, def->thickness_deg);
       return CT_ERR_RANGE;
@@ -223,7 +223,7 @@ static ct_status run_frame(glass_run* g, const ct_glass_def* def, int k, ct_glas
     // dz = saturated gap to the coach at the previous time + the coach's increment
     ct_qpos_diff(m, g->gap, g->trainee->qpos, g->q_prev);
     ct_qpos_diff(m, g->inc, g->q_prev, g->coach->qpos);
-    ct_secondary_task(&def->secondary, g->qvel, g->gap, g->inc, m->nv, 1.0 / def->fps);
+    ctu_secondary_task(&def->secondary, g->qvel, g->gap, g->inc, m->nv, 1.0 / def->fps);
     cs = ct_correct_chain(&g->ws, &def->correct, m, g->coach, g->trainee, &g->gc.map.chain,
                           g->rows, 2, NULL, g->qvel, &diag);
     if (cs == CT_ERR_NUMERIC) {

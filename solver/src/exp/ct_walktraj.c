@@ -77,7 +77,7 @@ void ct_walktraj_row(ct_walktraj* tj, const ct_walk* w, const ct_walk_frame* fr)
   appendf(tj, "%.6f,%.6f,%.6f", fr->t, w->coach_d->qpos[w->map.root_qadr],
           w->trainee_d->qpos[w->map.root_qadr]);
   for (int s = 0; s < 2; s++) {
-    const ct_transition* tr = &w->leg[s].tr;
+    const ctu_transition* tr = &w->leg[s].tr;
     appendf(tj, ",%.6f,%d,%d,%.6f,%.6f,%.6f,%.6f,%.6f", fr->f[s], fr->state[s], fr->active[s],
             tr->tg, tr->d, tr->D, tr->delta, tr->goal);
     appendf(tj, ",%.6f,%.6f", fr->geo[0][s], fr->geo[1][s]);

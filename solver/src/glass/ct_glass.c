@@ -9,12 +9,12 @@
 
 // ---------------------------------------------------------------- the tilt measures
 
-void ctu_glass_angles(double alpha[2], const double n[3]) {
+void ct_glass_angles(double alpha[2], const double n[3]) {
   alpha[0] = atan2(-n[1], n[2]);
   alpha[1] = atan2(n[0], n[2]);
 }
 
-void ctu_glass_angles_grad(double grad[6], const double n[3]) {
+void ct_glass_angles_grad(double grad[6], const double n[3]) {
   // d atan2(y, x) = (x dy - y dx) / (x^2 + y^2)
   double s1 = n[1] * n[1] + n[2] * n[2], s2 = n[0] * n[0] + n[2] * n[2];
   grad[0] = 0;
@@ -37,12 +37,12 @@ static void glass_tilt_fn(const void* ctx, const mjModel* m, const mjData* d, do
   const ct_glass_tilt* gt = (const ct_glass_tilt*)ctx;
   double n[3], alpha[2], grad[6];
   ct_glass_axis(d, gt->site, n);
-  ctu_glass_angles(alpha, n);
+  ct_glass_angles(alpha, n);
   *value = alpha[gt->angle];
   if (!jac_full) return;
   // rotational Jacobian of the site (3 x nv), then dn = omega x n per dof
   mj_jacSite(m, d, NULL, scratch, gt->site);
-  ctu_glass_angles_grad(grad, n);
+  ct_glass_angles_grad(grad, n);
   {
     const double* g = grad + 3 * gt->angle;
     int nv = m->nv;

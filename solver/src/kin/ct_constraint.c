@@ -75,24 +75,24 @@ ct_measure ct_measure_joint(const ct_joint_coord* jc) {
 
 // ---------------------------------------------------------------- constraint rows
 
-void ct_con_eval(const ct_con* con, double xc, double xt, ct_transition* out) {
+void ct_con_eval(const ct_con* con, double xc, double xt, ctu_transition* out) {
   if (con->kind == CT_CON_EQ)
-    ct_eq_eval(&con->eq, xc, xt, out, NULL, NULL);
+    ctu_eq_eval(&con->eq, xc, xt, out, NULL, NULL);
   else
-    ct_ineq_eval(&con->ineq, xc, xt, out);
+    ctu_ineq_eval(&con->ineq, xc, xt, out);
 }
 
 // trainee beyond the limit of one inequality by more than its tolerance
-static int ineq_violated(const ct_ineq_def* def, double xt) {
+static int ineq_violated(const ctu_ineq_def* def, double xt) {
   int side = def->side < 0 ? -1 : 1;
   return side * (xt - def->ti) < -def->tol;
 }
 
 int ct_con_violated(const ct_con* con, double xt) {
-  ct_ineq_def lo, hi;
+  ctu_ineq_def lo, hi;
   // a non-finite value never satisfies a constraint
   if (!isfinite(xt)) return 1;
   if (con->kind != CT_CON_EQ) return ineq_violated(&con->ineq, xt);
-  ct_eq_sides(&con->eq, &lo, &hi);
+  ctu_eq_sides(&con->eq, &lo, &hi);
   return ineq_violated(&lo, xt) || ineq_violated(&hi, xt);
 }

@@ -3,16 +3,16 @@
 
 #include <math.h>
 
-ct_secondary_def ct_default_secondary_def(void) {
-  ct_secondary_def d;
+ctu_secondary_def ctu_default_secondary_def(void) {
+  ctu_secondary_def d;
   d.gap_rate = 1.0;
   d.gap_gain = 1.0;
   return d;
 }
 
-double ct_secondary_task(const ct_secondary_def* def, double* dz, const double* gap,
+double ctu_secondary_task(const ctu_secondary_def* def, double* dz, const double* gap,
                          const double* coach_inc, int n, double dt) {
-  ct_secondary_def d = def ? *def : ct_default_secondary_def();
+  ctu_secondary_def d = def ? *def : ctu_default_secondary_def();
   double gain = d.gap_gain, limit = d.gap_rate * dt, amax = 0.0, s = 1.0;
   int i, bad = 0;
   if (!dz || n < 1) return 0.0;

@@ -5,7 +5,7 @@
 #include <stdlib.h>
 #include <string.h>
 
-ct_status ct_solve_ws_init(ct_solve_ws* ws, int m_max, int n_max) {
+ct_status ctu_solve_ws_init(ctu_solve_ws* ws, int m_max, int n_max) {
   ct_status st;
   if (!ws) return CT_ERR_ARG;
   memset(ws, 0, sizeof(*ws));
@@ -26,7 +26,7 @@ ct_status ct_solve_ws_init(ct_solve_ws* ws, int m_max, int n_max) {
   return CT_OK;
 }
 
-void ct_solve_ws_free(ct_solve_ws* ws) {
+void ctu_solve_ws_free(ctu_solve_ws* ws) {
   if (!ws) return;
   ctu_pinv_ws_free(&ws->pinv);
   free(ws->r);
@@ -80,7 +80,7 @@ static ct_status solve_row(const ctu_pinv_def* def, double* dtheta, const double
   return CT_OK;
 }
 
-ct_status ct_solve_scalar(const ctu_pinv_def* def, double* dtheta, const double* j,
+ct_status ctu_solve_scalar(const ctu_pinv_def* def, double* dtheta, const double* j,
                           double dx, double f, const double* dz, int n, ctu_pinv_diag* diag) {
   if (!dtheta || !j || !dz || n < 1) return fail(CT_ERR_ARG, dtheta, dz, n, diag);
   return solve_row(def, dtheta, j, dx, f, dz, n, diag);
@@ -106,7 +106,7 @@ static int cholesky(double* L, int m) {
 
 // the certified path: y = J^T (J J^T)^-1 r when every singular value exceeds sqrt(t);
 // returns 0 (nothing written) when the certificate fails
-static int solve_certified(ct_solve_ws* ws, const ctu_pinv_def* d, const double* J, int m,
+static int solve_certified(ctu_solve_ws* ws, const ctu_pinv_def* d, const double* J, int m,
                            int n, ctu_pinv_diag* diag) {
   double *A = ws->A, *L = ws->A + (size_t)m * (size_t)m, *z = ws->r;
   double trace = 0.0, t;
@@ -152,7 +152,7 @@ static int solve_certified(ct_solve_ws* ws, const ctu_pinv_def* d, const double*
   return 1;
 }
 
-ct_status ct_solve(ct_solve_ws* ws, const ctu_pinv_def* def, double* dtheta,
+ct_status ctu_solve(ctu_solve_ws* ws, const ctu_pinv_def* def, double* dtheta,
                    const double* J, const double* dx, const double* f, const double* dz,
                    int m, int n, ctu_pinv_diag* diag) {
   ct_status st;

@@ -20,8 +20,8 @@ double ctu_transition_f(double d, double delta) {
 }
 
 // ---------------------------------------------------------------- inequality constraints
-ct_ineq_def ct_default_ineq_def(void) {
-  ct_ineq_def def;
+ctu_ineq_def ctu_default_ineq_def(void) {
+  ctu_ineq_def def;
   def.ti = 0.0;
   def.thickness = 0.02;
   def.side = 1;
@@ -30,7 +30,7 @@ ct_ineq_def ct_default_ineq_def(void) {
   return def;
 }
 
-ct_status ct_ineq_check(const ct_ineq_def* def) {
+ct_status ctu_ineq_check(const ctu_ineq_def* def) {
   if (!def) return CT_ERR_ARG;
   if (!isfinite(def->ti) || !isfinite(def->thickness) || !isfinite(def->tol)) return CT_ERR_RANGE;
   if (def->thickness < 0.0 || def->tol < 0.0) return CT_ERR_RANGE;
@@ -38,19 +38,19 @@ ct_status ct_ineq_check(const ct_ineq_def* def) {
   return CT_OK;
 }
 
-double ct_ineq_td(const ct_ineq_def* def) {
+double ctu_ineq_td(const ctu_ineq_def* def) {
   return def->side < 0 ? def->ti - def->thickness : def->ti + def->thickness;
 }
 
 // 1 if x is beyond TI by more than tol; the one test of "violated" shared by the inequality
 // and the equality rules, so that both agree to the last bit at the tolerance boundary
-static int is_beyond(const ct_ineq_def* def, double x) {
+static int is_beyond(const ctu_ineq_def* def, double x) {
   int side = def->side < 0 ? -1 : 1;
   return side * (x - def->ti) < -def->tol;
 }
 
 // fill the variables that do not depend on the thresholds with NaN (non-finite input)
-static void transition_nan(ct_transition* out) {
+static void transition_nan(ctu_transition* out) {
   out->tg = NAN;
   out->d = NAN;
   out->D = NAN;
@@ -62,8 +62,8 @@ static void transition_nan(ct_transition* out) {
 }
 
 // zero-thickness zone: strict switch, no transition
-static void eval_strict(const ct_ineq_def* def, int side, double xc, double xt,
-                        ct_transition* out) {
+static void eval_strict(const ctu_ineq_def* def, int side, double xc, double xt,
+                        ctu_transition* out) {
   // signed distances to TI, positive on the allowed side
   double st = side * (xt - def->ti);
   double sc = side * (xc - def->ti);
@@ -83,9 +83,9 @@ static void eval_strict(const ct_ineq_def* def, int side, double xc, double xt,
     out->f = 0.0;                           // trainee away on the allowed side
 }
 
-void ct_ineq_eval(const ct_ineq_def* def, double xc, double xt, ct_transition* out) {
+void ctu_ineq_eval(const ctu_ineq_def* def, double xc, double xt, ctu_transition* out) {
   int side = def->side < 0 ? -1 : 1;
-  double td = ct_ineq_td(def);
+  double td = ctu_ineq_td(def);
   double w, tg;
 
   // thresholds and their order
@@ -122,8 +122,8 @@ void ct_ineq_eval(const ct_ineq_def* def, double xc, double xt, ct_transition* o
 }
 
 // ---------------------------------------------------------------- equality constraints
-ct_eq_def ct_default_eq_def(void) {
-  ct_eq_def def;
+ctu_eq_def ctu_default_eq_def(void) {
+  ctu_eq_def def;
   def.target = 0.0;
   def.band = 0.0;
   def.thickness = 0.0;
@@ -131,7 +131,7 @@ ct_eq_def ct_default_eq_def(void) {
   return def;
 }
 
-ct_status ct_eq_check(const ct_eq_def* def) {
+ct_status ctu_eq_check(const ctu_eq_def* def) {
   if (!def) return CT_ERR_ARG;
   if (!isfinite(def->target) || !isfinite(def->band) || !isfinite(def->thickness) ||
       !isfinite(def->tol))
@@ -141,7 +141,7 @@ ct_status ct_eq_check(const ct_eq_def* def) {
   return CT_OK;
 }
 
-void ct_eq_sides(const ct_eq_def* def, ct_ineq_def* lower, ct_ineq_def* upper) {
+void ctu_eq_sides(const ctu_eq_def* def, ctu_ineq_def* lower, ctu_ineq_def* upper) {
   // lower: x >= target - band, its zone goes up; upper: x <= target + band, its zone goes down
   lower->ti = def->target - def->band;
   lower->thickness = def->thickness;
@@ -155,12 +155,12 @@ void ct_eq_sides(const ct_eq_def* def, ct_ineq_def* lower, ct_ineq_def* upper) {
   upper->coach_hold = 0;
 }
 
-void ct_eq_eval(const ct_eq_def* def, double xc, double xt, ct_transition* out,
-                int* side_out, ct_eq_rule* rule_out) {
-  ct_ineq_def lo, hi;
+void ctu_eq_eval(const ctu_eq_def* def, double xc, double xt, ctu_transition* out,
+                int* side_out, ctu_eq_rule* rule_out) {
+  ctu_ineq_def lo, hi;
   int side;
-  ct_eq_rule rule;
-  ct_eq_sides(def, &lo, &hi);
+  ctu_eq_rule rule;
+  ctu_eq_sides(def, &lo, &hi);
 
   // rule 1: a violated side drives the row (both cannot be violated: band >= 0)
   if (is_beyond(&lo, xt)) {
@@ -169,19 +169,19 @@ void ct_eq_eval(const ct_eq_def* def, double xc, double xt, ct_transition* out,
   } else if (is_beyond(&hi, xt)) {
     side = 1;
     rule = CT_EQ_RULE_TRAINEE_VIOLATES;
-  } else if (lo.thickness > 0 && xt < ct_ineq_td(&lo)) {
+  } else if (lo.thickness > 0 && xt < ctu_ineq_td(&lo)) {
     // rule 2: the trainee is inside a side's zone: that side holds it (f = max(f_lo, f_hi),
     // continuous in the coach's value)
     side = -1;
     rule = CT_EQ_RULE_TRAINEE_IN_ZONE;
-  } else if (hi.thickness > 0 && xt > ct_ineq_td(&hi)) {
+  } else if (hi.thickness > 0 && xt > ctu_ineq_td(&hi)) {
     side = 1;
     rule = CT_EQ_RULE_TRAINEE_IN_ZONE;
-  } else if (xc < ct_ineq_td(&lo)) {
+  } else if (xc < ctu_ineq_td(&lo)) {
     // rule 3: the coach is outside the ambiguous band [TD_lo, TD_hi]
     side = -1;
     rule = CT_EQ_RULE_COACH_SIDE;
-  } else if (xc > ct_ineq_td(&hi)) {
+  } else if (xc > ctu_ineq_td(&hi)) {
     side = 1;
     rule = CT_EQ_RULE_COACH_SIDE;
   } else {
@@ -191,7 +191,7 @@ void ct_eq_eval(const ct_eq_def* def, double xc, double xt, ct_transition* out,
   }
 
   // a NaN xc or xt fails every comparison above and is caught by the evaluation (NaN values)
-  ct_ineq_eval(side < 0 ? &lo : &hi, xc, xt, out);
+  ctu_ineq_eval(side < 0 ? &lo : &hi, xc, xt, out);
   if (side_out) *side_out = side;
   if (rule_out) *rule_out = rule;
 }

@@ -124,7 +124,7 @@ ct_status ct_blend_source_pose(const ct_blend_source* s, double tau, ct_gait_pos
 
 // ---------------------------------------------------------------- pure math
 
-double ctu_blend_weight(double t0, double t1, double t) {
+double ct_blend_weight(double t0, double t1, double t) {
   double s;
   if (t <= t0) return 0.0;
   if (t >= t1) return 1.0;
@@ -132,7 +132,7 @@ double ctu_blend_weight(double t0, double t1, double t) {
   return s * s * (3.0 - 2.0 * s);
 }
 
-double ctu_blend_weight_integral(double t0, double t1, double t) {
+double ct_blend_weight_integral(double t0, double t1, double t) {
   double span = t1 - t0, s;
   if (t <= t0) return 0.0;
   if (t >= t1) return 0.5 * span + (t - t1);
@@ -145,9 +145,9 @@ double ctu_blend_weight_integral(double t0, double t1, double t) {
 
 void ct_blend_state(const ct_blend* b, double t, double* w, double* phi, double tau[2]) {
   double da = b->src[0].cycle, db = b->src[1].cycle;
-  double W = ctu_blend_weight_integral(b->def.t0, b->def.t1, t);
+  double W = ct_blend_weight_integral(b->def.t0, b->def.t1, t);
   // phi = int_0^t ((1 - w) / Dc_A + w / Dc_B) = t / Dc_A + (1 / Dc_B - 1 / Dc_A) W
-  if (w) *w = ctu_blend_weight(b->def.t0, b->def.t1, t);
+  if (w) *w = ct_blend_weight(b->def.t0, b->def.t1, t);
   if (phi) *phi = t / da + (1.0 / db - 1.0 / da) * W;
   if (tau) {
     // written so that tau_A = t exactly while W = 0
@@ -164,7 +164,7 @@ ct_status ct_blend_pose(const ct_blend* b, double t, ct_gait_pose* out) {
   ct_status st;
   if (!b || !out || !isfinite(t) || t < 0) return CT_ERR_ARG;
   ct_blend_state(b, t, &w, &phi, tau);
-  W = ctu_blend_weight_integral(b->def.t0, b->def.t1, t);
+  W = ct_blend_weight_integral(b->def.t0, b->def.t1, t);
 
   // both sources, each at its own phase-aligned time (always both: constant cost)
   if ((st = ct_blend_source_pose(&b->src[0], tau[0], &pa)) != CT_OK) return st;

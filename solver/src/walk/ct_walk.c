@@ -29,7 +29,7 @@ ct_walk_def ct_default_walk_def(void) {
   d.joint_limits = 0;
   d.limit_zone = 5.0 * CT_PI / 180.0;
   d.limit_tol = 1e-4;
-  d.secondary = ct_default_secondary_def();
+  d.secondary = ctu_default_secondary_def();
   d.correct = ct_default_correct_def();
   d.loop = ct_default_loop_def();
   return d;
@@ -250,13 +250,13 @@ static double leg_thickness(const ct_walk* w, const ct_walk_leg* leg) {
 static void floor_row(const ct_walk* w, const ct_walk_leg* leg, int point, double thickness,
                       ct_con* row) {
   row->kind = CT_CON_INEQ;
-  row->ineq = ct_default_ineq_def();
+  row->ineq = ctu_default_ineq_def();
   row->ineq.ti = w->def.floor_z;
   row->ineq.thickness = thickness;
   row->ineq.side = 1;
   row->ineq.tol = w->def.tol;
   row->ineq.coach_hold = w->def.strict == CT_STRICT_COACH;
-  row->eq = ct_default_eq_def();
+  row->eq = ctu_default_eq_def();
   row->measure = ct_measure_body_point(&leg->pt[point]);
 }
 
@@ -294,12 +294,12 @@ static int limit_rows(const ct_walk* w, const ct_walk_leg* leg, const mjData* d,
     int j = cand[a];
     ct_con* row = &rows[n++];
     row->kind = CT_CON_INEQ;
-    row->ineq = ct_default_ineq_def();
+    row->ineq = ctu_default_ineq_def();
     row->ineq.side = side[j];
     row->ineq.ti = side[j] > 0 ? leg->jnt_lo[j] : leg->jnt_hi[j];
     row->ineq.thickness = zone;
     row->ineq.tol = w->def.limit_tol;
-    row->eq = ct_default_eq_def();
+    row->eq = ctu_default_eq_def();
     row->measure = ct_measure_joint(&leg->jnt[j]);
     if (j == CT_LEG_TOE) *need_toe = 1;
   }
@@ -323,7 +323,7 @@ static int limits_violated(const ct_walk* w, const mjData* d) {
 
 // one attempt of a step of length h from the accepted state; fills cand_d and per-leg results
 // (nlim: the joint-limit rows of each leg)
-static ct_status attempt(ct_walk* w, double h, int active[2], ct_transition tr[2], int nlim[2],
+static ct_status attempt(ct_walk* w, double h, int active[2], ctu_transition tr[2], int nlim[2],
                          int* violated) {
   const mjModel* m = w->m;
   const mjData* goal_coach;
@@ -337,7 +337,7 @@ static ct_status attempt(ct_walk* w, double h, int active[2], ct_transition tr[2
   w->diag.kin_evals++;
   ct_qpos_diff(m, w->gap, w->trainee_d->qpos, w->q_coach);
   ct_qpos_diff(m, w->inc, w->q_coach, w->q_next);
-  ct_secondary_task(&w->def.secondary, w->dz, w->gap, w->inc, m->nv, h);
+  ctu_secondary_task(&w->def.secondary, w->dz, w->gap, w->inc, m->nv, h);
   mju_copy(w->qvel, w->dz, m->nv);
 
   // 2-4. per leg: the lowest point drives the correction of its chain, its goal set by the
@@ -433,7 +433,7 @@ void ct_walk_attach_trace(ct_walk* w, ct_walk_trace* trace) {
 }
 
 // accept the candidate: swap states, advance the automata
-static void accept(ct_walk* w, double h, const int active[2], const ct_transition tr[2],
+static void accept(ct_walk* w, double h, const int active[2], const ctu_transition tr[2],
                    const int nlim[2]) {
   mjData* tmp = w->trainee_d;
   w->trainee_d = w->cand_d;
@@ -545,7 +545,7 @@ ct_status ct_walk_advance(ct_walk* w, double t_frame) {
     double h = w->dt;
     int shortened = 0;
     int active[2], nlim[2];
-    ct_transition tr[2];
+    ctu_transition tr[2];
     int violated;
     if (w->t + h >= t_frame - 1e-9) h = t_frame - w->t;
     for (;;) {

@@ -29,7 +29,7 @@ ct_correct_def ct_default_correct_def(void);
 // ---------------------------------------------------------------- workspace
 typedef struct ct_correct_ws_ {
   int nv;
-  ct_solve_ws solve;   // sized CT_CORRECT_MAX_ROWS x CT_CHAIN_MAX_DOF
+  ctu_solve_ws solve;   // sized CT_CORRECT_MAX_ROWS x CT_CHAIN_MAX_DOF
   mjtNum* scratch;     // (3*nv)
   mjtNum* jfull;       // (CT_CORRECT_MAX_ROWS * nv) full Jacobian rows
   double* J;           // (CT_CORRECT_MAX_ROWS * CT_CHAIN_MAX_DOF) chain Jacobian
@@ -48,7 +48,7 @@ typedef struct ct_correct_diag_ {
   int nrows;
   double xc[CT_CORRECT_MAX_ROWS];            // coach value of each row
   double xt[CT_CORRECT_MAX_ROWS];            // trainee value before the step
-  ct_transition tr[CT_CORRECT_MAX_ROWS];     // every transition variable of each row, as
+  ctu_transition tr[CT_CORRECT_MAX_ROWS];     // every transition variable of each row, as
                                              // computed (tr[i].f before any f_override)
   double f[CT_CORRECT_MAX_ROWS];             // f actually used (override applied, in [0,1])
   double dx_eff[CT_CORRECT_MAX_ROWS];        // nominal task after root-motion compensation,
@@ -66,7 +66,7 @@ typedef struct ct_correct_diag_ {
 // row over the nv dofs, tr = ct_con_eval(xc, xt), then
 //   dx_eff = tr.dx - sum over dofs v outside the chain of J[i][v] qvel[v]
 //   f      = f_override[i] if given (>= 0), else tr.f
-// and the chain's qvel = ct_solve(J restricted to the chain, dx_eff, f, qvel on the chain).
+// and the chain's qvel = ctu_solve(J restricted to the chain, dx_eff, f, qvel on the chain).
 // Details decided here:
 // - "outside the chain" is every other dof, whatever qvel holds for it when called: if a
 //   chain's rows depend on the dofs of another chain corrected before it in the same step,

@@ -32,7 +32,7 @@ typedef struct ct_loop_result_ {
 
 typedef struct ct_loop_ws_ {
   int nv;
-  ct_solve_ws solve;
+  ctu_solve_ws solve;
   mjtNum *scratch, *jfull, *gap, *qvel;
   double *J, *dx, *f, *dz, *dth;
 } ct_loop_ws;
@@ -58,7 +58,7 @@ void ct_loop_ws_free(ct_loop_ws* ws);
 // - secondary task: dz = gain * ct_qpos_diff(q -> qpos_coach) on the chain's dofs; the dofs
 //   outside the chain do not move.
 // - errors: CT_ERR_ARG, CT_ERR_SIZE (nrows > CT_LOOP_MAX_ROWS, chain too long, nv mismatch),
-//   CT_ERR_NUMERIC (non-finite row value), or the status of ct_solve when it fails (an SVD
+//   CT_ERR_NUMERIC (non-finite row value), or the status of ctu_solve when it fails (an SVD
 //   that does not converge is also CT_ERR_NOT_CONVERGED: res.iterations < max_iter then).
 ct_status ct_loop_correct(ct_loop_ws* ws, const ct_loop_def* def, const mjModel* m, mjData* d,
                           const mjtNum* qpos_coach, const ct_chain* chain, const ct_con* rows,

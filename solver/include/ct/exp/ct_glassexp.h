@@ -26,7 +26,7 @@ typedef struct ct_glass_def_ {
   double thickness_deg;        // transition zone inside the band, deg, <= band; default 3
   double tol_deg;              // tolerance of band_violation_frames, deg; default 0.1
   ct_glass_mode mode;          // default CT_GLASS_MODE_CORRECTED
-  ct_secondary_def secondary;  // gap_rate (rad/s) of dz; default 1
+  ctu_secondary_def secondary;  // gap_rate (rad/s) of dz; default 1
   ct_correct_def correct;      // damping of the pseudo-inverse (library defaults)
   ct_glass_coach_def coach;    // period and amplitude scale
   ct_glass_arm_def arm;        // the structure (defaults; not in the config)

@@ -3,7 +3,7 @@
 // coach's arm motion. The arm (ct_glassmodel.h) holds a glass whose axis n is the local z of
 // the site "glass". Its two tilt angles (radians, 0 when upright)
 //   alpha1 = atan2(-n_y, n_z)   (about world x),   alpha2 = atan2(n_x, n_z)   (about world y)
-// are two measures, each held by an equality constraint (ct_eq_def, target 0) in one call of
+// are two measures, each held by an equality constraint (ctu_eq_def, target 0) in one call of
 // ct_correct_chain on the 7 arm dofs: the solution is vectorial, F = diag(f1, f2).
 // The experiment (config, run, metrics): ct/exp/ct_glassexp.h. Numbers: docs/glass.md.
 #ifndef CT_GLASS_H
@@ -16,10 +16,10 @@
 
 // ---------------------------------------------------------------- the tilt measures
 // The two angles (rad) of a unit axis n (world).
-void ctu_glass_angles(double alpha[2], const double n[3]);
+void ct_glass_angles(double alpha[2], const double n[3]);
 
 // Their gradients with respect to n: grad (2 x 3, row-major).
-void ctu_glass_angles_grad(double grad[6], const double n[3]);
+void ct_glass_angles_grad(double grad[6], const double n[3]);
 
 // Axis of the glass in world coordinates (the site's local z, after ct_kin_forward).
 void ct_glass_axis(const mjData* d, int site, double n[3]);

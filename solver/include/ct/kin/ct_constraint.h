@@ -58,13 +58,13 @@ typedef enum ct_con_kind_ { CT_CON_INEQ = 0, CT_CON_EQ = 1 } ct_con_kind;
 
 typedef struct ct_con_ {
   ct_con_kind kind;     // inequality or equality
-  ct_ineq_def ineq;     // used when kind == CT_CON_INEQ
-  ct_eq_def eq;         // used when kind == CT_CON_EQ
+  ctu_ineq_def ineq;     // used when kind == CT_CON_INEQ
+  ctu_eq_def eq;         // used when kind == CT_CON_EQ
   ct_measure measure;   // the constrained scalar
 } ct_con;
 
 // Transition of a constraint for coach value xc and trainee value xt (either kind).
-void ct_con_eval(const ct_con* con, double xc, double xt, ct_transition* out);
+void ct_con_eval(const ct_con* con, double xc, double xt, ctu_transition* out);
 
 // 1 if the trainee value xt violates the constraint beyond its tolerance (an equality: either
 // side of its band); a non-finite xt counts as violated.

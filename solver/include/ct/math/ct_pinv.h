@@ -42,7 +42,7 @@ typedef struct ctu_pinv_def_ {
   double lambda_max;  // largest damping factor, units of J; default 0.02; 0 disables damping
   double rank_tol;    // relative rank tolerance (dimensionless, in [0,1)); default 1e-10
   int svd;            // ctu_svd_kind of the general path; default CTU_SVD_JACOBI
-  int certified_fast; // ct_solve only: 1 (default) tries the certified normal-equation path
+  int certified_fast; // ctu_solve only: 1 (default) tries the certified normal-equation path
                       // first (ct_solve.h), 0 always goes through the SVD
 } ctu_pinv_def;
 
@@ -55,7 +55,7 @@ typedef struct ctu_pinv_diag_ {
   int damped;          // number of kept singular values that were damped (below sigma0)
   double sigma_max;    // largest singular value
   double sigma_min;    // smallest kept singular value (0 if rank 0)
-  int fast;            // 1 when ct_solve's certified path was taken: then sigma_max and
+  int fast;            // 1 when ctu_solve's certified path was taken: then sigma_max and
                        // sigma_min are bounds (sigma_max <= sqrt(trace J J^T) reported,
                        // sigma_min >= the certified threshold reported), not exact values
 } ctu_pinv_diag;

@@ -11,20 +11,20 @@
 #ifndef CT_SECONDARY_H
 #define CT_SECONDARY_H
 
-typedef struct ct_secondary_def_ {
+typedef struct ctu_secondary_def_ {
   double gap_rate;   // largest closing speed of the gap, rad/s (or m/s); default 1.0
   double gap_gain;   // fraction of the gap to close per step before saturation, [0,1]
                      // (clamped); default 1
-} ct_secondary_def;
+} ctu_secondary_def;
 
 // Default definition.
-ct_secondary_def ct_default_secondary_def(void);
+ctu_secondary_def ctu_default_secondary_def(void);
 
 // dz (n) from gap (n) and coach_inc (n) over a step of dt seconds. gap or coach_inc may be
 // NULL (0). def NULL means the defaults. Returns the saturation factor s applied to
 // gain * gap (1 = not saturated). A negative or NaN limit counts as 0; a non-finite gap entry
 // drops the whole gap (s = 0, dz = coach_inc).
-double ct_secondary_task(const ct_secondary_def* def, double* dz, const double* gap,
+double ctu_secondary_task(const ctu_secondary_def* def, double* dz, const double* gap,
                          const double* coach_inc, int n, double dt);
 
 #endif

@@ -15,19 +15,19 @@
 #include "ct/math/ct_pinv.h"
 
 // ---------------------------------------------------------------- workspace
-typedef struct ct_solve_ws_ {
+typedef struct ctu_solve_ws_ {
   int m_max, n_max;
   ctu_pinv_ws pinv;   // SVD workspace
   double* r;          // (m_max) scratch: F (dx - J dz)
   double* y;          // (n_max) scratch: J+ r
   double* A;          // (2 m_max^2) scratch: J J^T and its Cholesky factor
-} ct_solve_ws;
+} ctu_solve_ws;
 
 // Allocate a workspace for up to m_max rows and n_max joints.
-ct_status ct_solve_ws_init(ct_solve_ws* ws, int m_max, int n_max);
+ct_status ctu_solve_ws_init(ctu_solve_ws* ws, int m_max, int n_max);
 
 // Free a workspace (safe on a zeroed or already freed workspace).
-void ct_solve_ws_free(ct_solve_ws* ws);
+void ctu_solve_ws_free(ctu_solve_ws* ws);
 
 // ---------------------------------------------------------------- solutions
 // General solution for m rows. m = 1 is dispatched to the closed form and does not touch ws
@@ -35,13 +35,13 @@ void ct_solve_ws_free(ct_solve_ws* ws);
 // NULL. f values are clamped to [0,1]. On any error dtheta = dz (a non-finite entry of dz
 // becomes 0 there): CT_ERR_NUMERIC for a non-finite input or result, CT_ERR_SIZE for m > m_max
 // or n > n_max (m >= 2), CT_ERR_ARG for a NULL pointer or n < 1.
-ct_status ct_solve(ct_solve_ws* ws, const ctu_pinv_def* def, double* dtheta,
+ct_status ctu_solve(ctu_solve_ws* ws, const ctu_pinv_def* def, double* dtheta,
                    const double* J, const double* dx, const double* f, const double* dz,
                    int m, int n, ctu_pinv_diag* diag);
 
 // Scalar solution (one row j of n entries), closed form, no workspace. diag may be NULL.
 // Same conventions as ct_solve.
-ct_status ct_solve_scalar(const ctu_pinv_def* def, double* dtheta, const double* j,
+ct_status ctu_solve_scalar(const ctu_pinv_def* def, double* dtheta, const double* j,
                           double dx, double f, const double* dz, int n, ctu_pinv_diag* diag);
 
 #endif

@@ -29,7 +29,7 @@
 double ctu_transition_f(double d, double delta);
 
 // ---------------------------------------------------------------- inequality constraints
-typedef struct ct_ineq_def_ {
+typedef struct ctu_ineq_def_ {
   double ti;         // inverse-kinematics threshold TI (units of x: m for a height); default 0
   double thickness;  // |TD - TI| >= 0 (units of x); 0 = strict switch; default 0.02
   int side;          // +1: x >= TI (TD above), -1: x <= TI (TD below); default +1
@@ -39,20 +39,20 @@ typedef struct ct_ineq_def_ {
                      // released). 1: the constraint is also held (f = 1, goal TI) while the
                      // COACH is on or beyond TI, wherever the trainee is: the classic switch
                      // that produces the paper's "magnetic shoes"
-} ct_ineq_def;
+} ctu_ineq_def;
 
 // Default definition: floor at 0, x >= 0, 2 cm zone, 10 um tolerance.
-ct_ineq_def ct_default_ineq_def(void);
+ctu_ineq_def ctu_default_ineq_def(void);
 
 // CT_OK, or CT_ERR_RANGE (negative or non-finite thickness, non-finite ti, tol < 0 or
 // non-finite, side not +-1); CT_ERR_ARG for NULL.
-ct_status ct_ineq_check(const ct_ineq_def* def);
+ct_status ctu_ineq_check(const ctu_ineq_def* def);
 
 // Direct threshold TD of a definition.
-double ct_ineq_td(const ct_ineq_def* def);
+double ctu_ineq_td(const ctu_ineq_def* def);
 
 // Every variable of section 3.1 for one evaluation (diagnostics as data).
-typedef struct ct_transition_ {
+typedef struct ctu_transition_ {
   double min, max;   // Min, Max
   double trans;      // Trans = TD - TI
   int signe;         // sign of Trans (0 for a zero-thickness zone)
@@ -64,10 +64,10 @@ typedef struct ct_transition_ {
   double goal;       // trainee goal in units of x
   double dx;         // nominal task: goal - xt
   int violated;      // 1 if the trainee is beyond TI by more than tol
-} ct_transition;
+} ctu_transition;
 
-// Evaluate the transition for coach value xc and trainee value xt (def passes ct_ineq_check).
-void ct_ineq_eval(const ct_ineq_def* def, double xc, double xt, ct_transition* out);
+// Evaluate the transition for coach value xc and trainee value xt (def passes ctu_ineq_check).
+void ctu_ineq_eval(const ctu_ineq_def* def, double xc, double xt, ctu_transition* out);
 
 // ---------------------------------------------------------------- equality constraints
 // x = target within a band, built from two non-overlapping inequality constraints:
@@ -82,35 +82,35 @@ void ct_ineq_eval(const ct_ineq_def* def, double xc, double xt, ct_transition* o
 //      the trainee (lower on a tie).
 // Since each side's f depends only on xt inside the band, rules 1-2 give f = max(f_lo, f_hi)
 // and the selection never makes f jump when the coach moves.
-typedef struct ct_eq_def_ {
+typedef struct ctu_eq_def_ {
   double target;     // x value to hold (units of x); default 0
   double band;       // half-width of the allowed band >= 0 (units of x); default 0
   double thickness;  // transition zone inside the band, 0 <= thickness <= band; default 0
-  double tol;        // as in ct_ineq_def; default 1e-5
-} ct_eq_def;
+  double tol;        // as in ctu_ineq_def; default 1e-5
+} ctu_eq_def;
 
 // Default definition: strict equality x = 0.
-ct_eq_def ct_default_eq_def(void);
+ctu_eq_def ctu_default_eq_def(void);
 
 // CT_OK, or CT_ERR_RANGE (negative band, thickness or tol, thickness > band, non-finite);
 // CT_ERR_ARG for NULL.
-ct_status ct_eq_check(const ct_eq_def* def);
+ct_status ctu_eq_check(const ctu_eq_def* def);
 
 // The two inequality constraints of an equality constraint.
-void ct_eq_sides(const ct_eq_def* def, ct_ineq_def* lower, ct_ineq_def* upper);
+void ctu_eq_sides(const ctu_eq_def* def, ctu_ineq_def* lower, ctu_ineq_def* upper);
 
-typedef enum ct_eq_rule_ {
+typedef enum ctu_eq_rule_ {
   CT_EQ_RULE_TRAINEE_VIOLATES = 1,  // rule 1
   CT_EQ_RULE_TRAINEE_IN_ZONE = 2,   // rule 2
   CT_EQ_RULE_COACH_SIDE = 3,        // rule 3
   CT_EQ_RULE_AMBIGUOUS = 4          // rule 4: resolved by the trainee's situation
-} ct_eq_rule;
+} ctu_eq_rule;
 
 // Evaluate: out holds the transition of the selected side; *side_out = -1 (lower) or +1
 // (upper) and *rule_out the rule that chose it (either pointer may be NULL). Note that
-// side_out names the limit, not the orientation: the lower side is the ct_ineq_def with
+// side_out names the limit, not the orientation: the lower side is the ctu_ineq_def with
 // side = +1 (x >= target - band). "Violates" in rule 1 means beyond TI by more than tol.
-void ct_eq_eval(const ct_eq_def* def, double xc, double xt, ct_transition* out,
-                int* side_out, ct_eq_rule* rule_out);
+void ctu_eq_eval(const ctu_eq_def* def, double xc, double xt, ctu_transition* out,
+                int* side_out, ctu_eq_rule* rule_out);
 
 #endif

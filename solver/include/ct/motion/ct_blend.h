@@ -69,10 +69,10 @@ ct_status ct_blend_source_pose(const ct_blend_source* s, double tau, ct_gait_pos
 
 // ---------------------------------------------------------------- the blend (pure math)
 // Weight w(t) = smoothstep((t - t0) / (t1 - t0)): 0 up to t0, 1 from t1 on, C1 in between.
-double ctu_blend_weight(double t0, double t1, double t);
+double ct_blend_weight(double t0, double t1, double t);
 
 // Its integral W(t) = int_0^t w (s), in closed form (the C2 primitive of the smoothstep).
-double ctu_blend_weight_integral(double t0, double t1, double t);
+double ct_blend_weight_integral(double t0, double t1, double t);
 
 // ---------------------------------------------------------------- evaluation
 // The blend's state at t (s): the weight, the common phase (cycles, phi(0) = 0, increasing)

@@ -138,7 +138,7 @@ typedef struct ct_walk_def_ {
                                 // default 5 deg
   double limit_tol;             // tolerance of a joint limit (violated beyond it), rad (>= 0);
                                 // default 1e-3
-  ct_secondary_def secondary;   // gap saturation (rad/s)
+  ctu_secondary_def secondary;   // gap saturation (rad/s)
   ct_correct_def correct;       // pseudo-inverse damping
   ct_loop_def loop;             // the baseline loop (mode CT_WALK_LOOP)
 } ct_walk_def;
@@ -173,7 +173,7 @@ typedef struct ct_walk_leg_ {
   int active;                 // candidate driving the last accepted step (0-3: CT_POINT_*,
                               // 4-11 foot box vertices, 12-19 toe box vertices)
   double f;                   // transition value of the last accepted step
-  ct_transition tr;           // every transition variable of the last accepted step
+  ctu_transition tr;           // every transition variable of the last accepted step
   ct_joint_coord jnt[CT_LEG_NJOINT];   // the leg's joints, hip to toe, in ct_leg_joint order
                               // (ct_walker.h; the measures of the limit rows)
   int jnt_limited[CT_LEG_NJOINT];   // 1 if the joint has a range (jnt_limited, hinge or slide)
