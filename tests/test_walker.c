@@ -133,6 +133,8 @@ static void test_dimensions(void) {
   CT_CHECK_NEAR(d.thigh, 0.245 * H, 1e-12);
   CT_CHECK_NEAR(d.shank, 0.246 * H, 1e-12);
   CT_CHECK_NEAR(d.leg, 0.491 * H, 1e-12);
+  // the coaches' hip-height ratio (motion layer) is the walker's thigh + shank, to the bit
+  CT_CHECK(CT_WALKER_F_LEG == CT_GAIT_HT_RATIO);
   CT_CHECK_NEAR(d.foot, 0.143 * H, 1e-12);
   CT_CHECK_NEAR(d.heel_back + d.foot_forward + d.toes, d.foot, 1e-12);
   CT_CHECK_NEAR(d.hip_half_width, 0.0955 * H, 1e-12);

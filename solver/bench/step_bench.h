@@ -24,7 +24,7 @@
 #define SOL_TOL 1e-9            // KDL vs ctu_solve dtheta entries (rad)
 
 // ---------------------------------------------------------------- the leg chain (step_leg.c)
-extern const char* const LEG_JOINTS[NJ];   // the chain's joints, hip to toe
+// the chain's joints, hip to toe: the walker's (ct_walker_leg_joint_short, NJ = CT_LEG_NJOINT)
 extern const double LEG_POSE[NJ];          // the stance pose (rad)
 #ifdef CT_HAVE_KDL
 // the same chain for KDL, from the numbers of the MJCF (checked through the Jacobians)

@@ -7,6 +7,7 @@
 #include <string.h>
 
 #include "ct/kin/ct_model.h"
+#include "ct/walk/ct_walker.h"
 
 // ---------------------------------------------------------------- the leg chain
 
@@ -46,8 +47,6 @@ static const char* const LEG_XML =
     "  </worldbody>"
     "</mujoco>";
 
-const char* const LEG_JOINTS[NJ] = {"hip_flex",   "hip_abd",   "hip_rot", "knee",
-                                    "ankle_flex", "ankle_inv", "toe"};
 
 #ifdef CT_HAVE_KDL
 // the same chain for KDL, from the numbers of LEG_XML (checked through the Jacobians)
@@ -110,7 +109,7 @@ int step_init(bench* b, char* err, int err_sz) {
   }
   b->jacr = b->jacp + 3 * nv;
   b->scratch = b->jacr + 3 * nv;
-  if (ct_chain_from_joints(&b->chain, b->m, LEG_JOINTS, NJ, err, err_sz) != CT_OK) return 1;
+  if (ct_chain_from_joints(&b->chain, b->m, ct_walker_leg_joint_short, NJ, err, err_sz) != CT_OK) return 1;
   b->site = mj_name2id(b->m, mjOBJ_SITE, "toe_tip");
   if (b->site < 0 || b->chain.ndof != NJ) {
     snprintf(err, (size_t)err_sz, "leg model: no site toe_tip or not %d dofs", NJ);
@@ -119,7 +118,7 @@ int step_init(bench* b, char* err, int err_sz) {
 
   // the pose, and the Jacobians the "step" cases are given
   for (k = 0; k < NJ; k++) {
-    int jnt = mj_name2id(b->m, mjOBJ_JOINT, LEG_JOINTS[k]);
+    int jnt = mj_name2id(b->m, mjOBJ_JOINT, ct_walker_leg_joint_short[k]);
     b->d->qpos[b->m->jnt_qposadr[jnt]] = LEG_POSE[k];
   }
   mj_kinematics(b->m, b->d);

@@ -3,14 +3,14 @@
 // and metres in the output. See docs/coach-boulic.md.
 #include "ct/motion/ct_boulic.h"
 
+#include "ct/base/ct_clock.h"
+
 #include <math.h>
 #include <stdarg.h>
 #include <stdio.h>
 #include <string.h>
 
-#define BOULIC_PI       3.14159265358979323846
-#define BOULIC_DEG2RAD  (BOULIC_PI / 180.0)
-#define BOULIC_HT       0.491    // hip height / body height (thigh 0.245 + shank 0.246)
+#define BOULIC_DEG2RAD  (CT_PI / 180.0)
 #define BOULIC_RV_MAX   3.0      // the model's range of relative velocity
 #define BOULIC_RV_VALID 2.3      // its usual published validity for walking
 #define BOULIC_RV_AB    0.5      // class a / b boundary
@@ -51,7 +51,7 @@ ct_status ct_boulic_check(const ct_boulic_def* def, char* err, int err_sz) {
     boulic_err(err, err_sz, "height = %g m outside [1, 2.5] m", def->height);
     return CT_ERR_RANGE;
   }
-  ht = BOULIC_HT * def->height;
+  ht = CT_GAIT_HT_RATIO * def->height;
   rv = def->speed / ht;
   if (!isfinite(def->speed) || !(rv > 0.0) || rv > BOULIC_RV_MAX) {
     boulic_err(err, err_sz,
@@ -240,7 +240,7 @@ ct_status ct_boulic_init(ct_boulic* s, const ct_boulic_def* def, char* err, int 
   s->def = *def;
 
   // global parameters from the speed (step_gain lengthens the cycle at the same speed)
-  s->ht = BOULIC_HT * def->height;
+  s->ht = CT_GAIT_HT_RATIO * def->height;
   s->rv = rv = def->speed / s->ht;
   s->rlc = 1.346 * sqrt(rv);
   s->lc = def->step_gain * s->rlc * s->ht;
@@ -299,15 +299,15 @@ static double boulic_wrap(double p) {
 
 // pelvis list (deg): four cosine pieces joining with zero slope at 0.15, 0.5, 0.65 and 1
 static double boulic_list(double a2, double t) {
-  if (t < 0.15) return -a2 + a2 * cos(2.0 * BOULIC_PI * 10.0 * t / 3.0);
-  if (t < 0.5) return -a2 - a2 * cos(2.0 * BOULIC_PI * 10.0 * (t - 0.15) / 7.0);
-  if (t < 0.65) return a2 - a2 * cos(2.0 * BOULIC_PI * 10.0 * (t - 0.5) / 3.0);
-  return a2 + a2 * cos(2.0 * BOULIC_PI * 10.0 * (t - 0.65) / 7.0);
+  if (t < 0.15) return -a2 + a2 * cos(2.0 * CT_PI * 10.0 * t / 3.0);
+  if (t < 0.5) return -a2 - a2 * cos(2.0 * CT_PI * 10.0 * (t - 0.15) / 7.0);
+  if (t < 0.65) return a2 - a2 * cos(2.0 * CT_PI * 10.0 * (t - 0.5) / 3.0);
+  return a2 + a2 * cos(2.0 * CT_PI * 10.0 * (t - 0.65) / 7.0);
 }
 
 // the pose at right-leg phase cycles (in cycles) with progression x (m)
 static void boulic_eval(const ct_boulic* s, double cycles, double x, ct_gait_pose* out) {
-  const double tw = 2.0 * BOULIC_PI;
+  const double tw = 2.0 * CT_PI;
   double ph[2], torsion, thorax;
   memset(out, 0, sizeof(*out));
   ph[CT_RIGHT] = boulic_wrap(cycles);

@@ -11,7 +11,7 @@ ct_bvhcoach_def ct_default_bvhcoach_def(void) {
   ct_bvhcoach_def d;
   memset(&d, 0, sizeof(d));
   d.start = 1.0 / 120.0;
-  d.leg_length = 0.491 * 1.75;
+  d.leg_length = CT_GAIT_HT_RATIO * 1.75;
   d.interp = CT_BVH_SLERP;
   snprintf(d.pelvis, sizeof(d.pelvis), "Hips");
   for (int s = 0; s < 2; s++) {

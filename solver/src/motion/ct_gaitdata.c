@@ -1,6 +1,8 @@
 // ct_gaitdata.c: the normative gait-data coach (ct_gaitdata.h, docs/coach-gaitdata.md).
 #include "ct/motion/ct_gaitdata.h"
 
+#include "ct/base/ct_clock.h"
+
 #include <errno.h>
 #include <math.h>
 #include <stdarg.h>
@@ -8,7 +10,7 @@
 #include <stdlib.h>
 #include <string.h>
 
-#define GD_DEG2RAD (3.14159265358979323846 / 180.0)
+#define GD_DEG2RAD (CT_PI / 180.0)
 #define GD_LINE_MAX 2048     // longest accepted CSV line, characters
 #define GD_FIELD_MAX 64      // most fields in one CSV line
 #define GD_VSTAR_TOL 1e-9    // relative rounding tolerance at the ends of the v* range
@@ -306,7 +308,7 @@ ct_status ct_gaitdata_load(ct_gaitdata_table* table, const char* csv_path, char*
 ct_gaitdata_def ct_default_gaitdata_def(void) {
   ct_gaitdata_def def;
   def.speed = 1.4;
-  def.leg_length = 0.491 * 1.75;   // Ht = 0.491 H of shared/docs/walking-model.md, H = 1.75 m
+  def.leg_length = CT_GAIT_HT_RATIO * 1.75;   // Ht of shared/docs/walking-model.md, H = 1.75 m
   def.g = 9.81;
   def.hip_gain = 1.0;
   def.knee_gain = 1.0;

@@ -9,6 +9,11 @@
 
 enum { CT_RIGHT = 0, CT_LEFT = 1 };
 
+// Hip height over body height of the walking model (Ht = 0.491 H, shared/docs/walking-model.md):
+// the body proportion that the coaches share with the walker, whose thigh + shank it is
+// (walk/ct_walker.h: CT_WALKER_F_LEG; tests/test_walker.c checks they agree).
+#define CT_GAIT_HT_RATIO 0.491
+
 typedef struct ct_gait_pose_ {
   double pelvis_pos[3];     // m: x = progression (V t + oscillation), y lateral, z vertical
                             // oscillation only (the walker adds its pelvis height)
