@@ -75,7 +75,7 @@ typedef enum ct_walk_points_ {
 // dissymmetric automaton) does with a trainee on the floor (docs/transition.md, "Readings").
 typedef enum ct_strict_switch_ {
   CT_STRICT_LIMIT = 0,      // the limit of the transition function as the zone thins: a
-                            // trainee above TI + tol is released (ct_ineq_def.coach_hold = 0)
+                            // trainee above TI + tol is released (ctu_ineq_def.coach_hold = 0)
   CT_STRICT_COACH = 1       // held (f = 1, goal TI) while the COACH is on or below TI: the
                             // classic switch of the earlier walking studies (coach_hold = 1)
 } ct_strict_switch;
