@@ -44,9 +44,12 @@ if grep -q "built without rendering support" "$T/stub.err"; then
   exit $fails
 fi
 
-# the run: 1.3 s with legs 5 % longer, so that the right leg has a toe-off (0.66 s) and a
-# heel strike (1.14 s) after 0.5 s
-printf '{"experiment": "walk", "duration": 1.3, "walker": {"leg_scale": 1.05}}' > "$T/walk.json"
+# the run: 1.3 s with legs 5 % longer, so that the trainee's right foot has, after 0.5 s, a
+# lift-off (0.65 s) and a touchdown (1.13 s) by the gait-event rule, and between them a toe
+# brushing the floor in mid-swing (0.87-0.91 s: 5 frames, the rule's shortest stance) that the
+# stills skip; with its trajectory, to check the frames against the heights
+printf '{"experiment": "walk", "duration": 1.3, "walker": {"leg_scale": 1.05},
+         "output": {"trajectory": true}}' > "$T/walk.json"
 "$CT" run "$T/walk.json" -o "$T/run" --quiet || fail "ct run: exit $?"
 printf '{"experiment": "selftest"}' > "$T/self.json"
 "$CT" run "$T/self.json" -o "$T/self" --quiet || fail "ct run selftest: exit $?"
@@ -91,8 +94,9 @@ for f in heel_strike.png toe_off.png foot_points.png video.mp4 video.gif render.
 done
 [ ! -e "$O/frames" ] || fail "the frames folder was kept without --keep-frames"
 ls -a "$O" | grep -q "tmp" && fail "temporary files left in $O: $(ls -a "$O")"
-"$PY" - "$O" <<'PY' || fail "image or render.json content"
-import json, sys
+"$CT" schema > "$T/schema.json" || fail "ct schema: exit $?"
+"$PY" - "$O" "$T/schema.json" "$T/run" <<'PY' || fail "image or render.json content"
+import csv, json, sys
 import matplotlib.image as mpimg
 o = sys.argv[1]
 for name in ("heel_strike", "toe_off", "foot_points"):
@@ -115,10 +119,27 @@ assert sorted(j["files"]) == sorted(["heel_strike.png", "toe_off.png", "foot_poi
                                      "video.mp4", "video.gif"]), j["files"]
 assert j["width"] == 480 and j["height"] == 270 and j["run_frames"] == 130, j
 hs, to = j["heel_strike"], j["toe_off"]
-assert hs["after_t_min"] and hs["lasting_contact"] and hs["t"] >= 0.5, hs
-assert to["after_t_min"] and to["lasting_contact"] and to["t"] >= 0.5, to
-assert "automaton" in hs["event"] and "automaton" in to["event"], (hs, to)
+# the gait-event rule of the metrics: its constants as `ct schema` gives them, the run's
+# contact height; events of the trainee's right foot, after 0.5 s, of a stance longer than
+# the 0.05 s toe brush
+ev = json.load(open(sys.argv[2]))["events"]
+h = json.load(open(sys.argv[3] + "/run.json"))["config"]["metrics"]["contact_height"]
+for e in (hs, to):
+    assert e["after_t_min"] and e["gait_event"] and e["foot"] == "trainee", e
+    assert e["t_min"] == 0.5 and e["t"] >= 0.5 and e["stance_s"] > 0.1, e
+    assert e["min_stance_s"] == ev["min_stance_s"] and e["min_swing_s"] == ev["min_swing_s"], e
+    assert e["contact_height_m"] == h == ev["contact_height_m"], (e, h)
+assert "touchdown" in hs["event"] and "lift-off" in to["event"], (hs, to)
 assert 0.9 < hs["t"] < 1.3 and 0.55 < to["t"] < 0.8, (hs, to)
+# the frames against the trajectory: the trainee's right lowest point goes down through h at
+# the heel strike, up through it at the toe-off
+rows = list(csv.DictReader(open(sys.argv[3] + "/trajectory.csv")))
+z = [min(float(r["r_%s_z_t" % p]) for p in ("heel", "foot_base", "toe_base", "toe_tip"))
+     for r in rows]
+k = hs["frame"]
+assert abs(float(rows[k]["t"]) - hs["t"]) < 1e-9 and z[k - 1] > h >= z[k], (k, z[k - 1], z[k])
+k = to["frame"]
+assert abs(float(rows[k]["t"]) - to["t"]) < 1e-9 and z[k - 1] <= h < z[k], (k, z[k - 1], z[k])
 v = j["video"]
 assert v["frame_begin"] == 0 and v["frame_end"] == 10 and v["frames_dir"] is None, v
 assert set(j["foot_points"]["points_m"]) == {"heel", "foot_base", "toe_base", "toe_tip"}

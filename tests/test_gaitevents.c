@@ -1,8 +1,9 @@
 // test_gaitevents.c: the gait-event rule of ct_gaitevents.h on small hand-made series whose
 // events are known: stance periods with the merge (< 0.1 s) and drop (< 0.05 s) spans, the
-// lift-off from the period's own minimum, the nearest-event matching within 0.25 s, the lag
-// before a touchdown, for the frame rule; the interpolated crossings, merging, start of rise
-// and ends of the trace, for the trace rule.
+// lift-off from the period's own minimum, the touchdowns and lift-offs of a series in one
+// call, the nearest-event matching within 0.25 s, the lag before a touchdown, for the frame
+// rule; the interpolated crossings, merging, start of rise and ends of the trace, for the
+// trace rule.
 #include <math.h>
 #include <stdio.h>
 #include <string.h>
@@ -71,6 +72,32 @@ static void test_frame_liftoff(void) {
   CT_CHECK(ct_gait_frame_liftoff(&s, 10, 50, 0.005) == 50);
   // a stance that runs to the end of the series has none
   CT_CHECK(ct_gait_frame_liftoff(&s, 10, 60, 0.005) == -1);
+}
+
+// the events of the stances in one call: a stance from frame 0 (no touchdown seen, lift-off
+// at 20), one at 40 with a dip (lift-off from its -2 mm minimum at 55), one to the end (no
+// lift-off); the same frames as ct_gait_frame_stances and ct_gait_frame_liftoff give
+static void test_frame_events(void) {
+  double z[100];
+  int st[CT_GAIT_MAX_EVENTS], en[CT_GAIT_MAX_EVENTS], np;
+  ct_gait_frame_stance ev[CT_GAIT_MAX_EVENTS];
+  ct_gait_frames s = frames_of(z, 100, 0.01);
+  for (int k = 0; k < 100; k++) z[k] = k < 20 || (k >= 40 && k < 60) || k >= 90 ? 0.0 : 0.05;
+  z[50] = -0.002;
+  for (int k = 55; k < 60; k++) z[k] = 0.004;
+  np = ct_gait_frame_events(&s, 0.005, ev);
+  CT_CHECK(np == 3);
+  CT_CHECK(ev[0].start == 0 && ev[0].end == 20 && ev[0].touchdown == -1 && ev[0].liftoff == 20);
+  CT_CHECK(ev[1].start == 40 && ev[1].end == 60 && ev[1].touchdown == 40 && ev[1].liftoff == 55);
+  CT_CHECK(ev[2].start == 90 && ev[2].end == 100 && ev[2].touchdown == 90 && ev[2].liftoff == -1);
+  CT_CHECK(ct_gait_frame_stances(&s, 0.005, st, en) == np);
+  for (int i = 0; i < np; i++) {
+    CT_CHECK(ev[i].start == st[i] && ev[i].end == en[i]);
+    CT_CHECK(ev[i].liftoff == ct_gait_frame_liftoff(&s, st[i], en[i], 0.005));
+  }
+  // a short touch (3 frames < 0.05 s) is no stance, so neither a touchdown nor a lift-off
+  for (int k = 0; k < 100; k++) z[k] = k >= 30 && k < 33 ? 0.0 : 0.05;
+  CT_CHECK(ct_gait_frame_events(&s, 0.005, ev) == 0);
 }
 
 static void test_frame_nearest(void) {
@@ -176,6 +203,7 @@ int main(void) {
   test_constants();
   test_frame_stances();
   test_frame_liftoff();
+  test_frame_events();
   test_frame_nearest();
   test_frame_lag();
   test_trace();

@@ -30,9 +30,9 @@ static void usage(FILE* out) {
           "\n"
           "outputs:\n"
           "  --stills        OUTDIR/heel_strike.png and OUTDIR/toe_off.png: the first right\n"
-          "                  heel strike and toe-off after 0.5 s (automaton transitions of the\n"
-          "                  right leg; coach and loop modes: the coach's right lowest point\n"
-          "                  crossing metrics.contact_height), close to the right foot\n"
+          "                  heel strike and toe-off after 0.5 s (the touchdown and lift-off\n"
+          "                  of the trainee's right foot by the metrics' gait-event rule, with\n"
+          "                  metrics.contact_height), close to the right foot\n"
           "  --video         every frame of [A, B) to OUTDIR/video.mp4 (H.264) and\n"
           "                  OUTDIR/video.gif (at most 25 fps, at most 640 pixels wide), the\n"
           "                  camera tracking the pelvis; needs ffmpeg\n"
@@ -332,18 +332,15 @@ static int add_stills(renderer* r, const render_recorder* rec, const render_opts
                       char* err, int err_sz) {
   static const char* const names[2] = {"heel_strike", "toe_off"};
   static const char* const titles[2] = {"right heel strike", "right toe-off"};
-  int automaton = def->walk.mode != CT_WALK_COACH && def->walk.mode != CT_WALK_LOOP;
   char left[256], right[512];
   for (int kind = 0; kind < 2; kind++) {
-    render_pick p = render_pick_event(rec, kind, automaton, def->metrics.contact_height,
-                                      def->fps);
+    render_pick p = render_pick_event(rec, kind, def->metrics.contact_height, def->fps);
     char file[64];
     cJSON* s = cJSON_AddObjectToObject(out, names[kind]);
     snprintf(file, sizeof(file), "%s.png", names[kind]);
-    if (!o->quiet && (!p.after_min || !p.lasting))
-      fprintf(stderr, "ct render: note: no %s %s %.1f s in the run: %s (frame %d)\n",
-              titles[kind], p.lasting ? "after" : "with a lasting contact after", p.t_min,
-              p.event, p.frame);
+    if (!o->quiet && (!p.after_min || p.body != CT_BODY_TRAINEE))
+      fprintf(stderr, "ct render: note: no %s of the trainee after %.1f s in the run: %s "
+              "(frame %d)\n", titles[kind], p.t_min, p.event, p.frame);
     render_load_frame(r, rec, p.frame);
     render_build_scene(r, RENDER_VIEW_FOOT_SIDE, 1);
     snprintf(left, sizeof(left), "%s\nt\nmode\n", titles[kind]);
@@ -353,10 +350,18 @@ static int add_stills(renderer* r, const render_recorder* rec, const render_opts
     cJSON_AddItemToArray(files, cJSON_CreateString(file));
     add_frame_info(s, file, p.frame, rec->frames[p.frame].t);
     cJSON_AddStringToObject(s, "event", p.event);
+    if (p.body >= 0)
+      cJSON_AddStringToObject(s, "foot", p.body == CT_BODY_TRAINEE ? "trainee" : "coach");
+    else
+      cJSON_AddNullToObject(s, "foot");
     cJSON_AddNumberToObject(s, "t_min", p.t_min);
     cJSON_AddBoolToObject(s, "after_t_min", p.after_min);
-    cJSON_AddNumberToObject(s, "min_contact_s", p.min_contact_s);
-    cJSON_AddBoolToObject(s, "lasting_contact", p.lasting);
+    cJSON_AddBoolToObject(s, "gait_event", p.gait_event);
+    cJSON_AddNumberToObject(s, "contact_height_m", p.contact_height);
+    cJSON_AddNumberToObject(s, "min_stance_s", p.min_stance_s);
+    cJSON_AddNumberToObject(s, "min_swing_s", p.min_swing_s);
+    cJSON_AddNumberToObject(s, "stance_s", p.stance_s);
+    cJSON_AddNumberToObject(s, "stance_share", p.stance_share);
   }
   return 1;
 }
@@ -365,7 +370,7 @@ static int add_stills(renderer* r, const render_recorder* rec, const render_opts
 static int add_foot(renderer* r, const render_recorder* rec, const render_opts* o,
                     const ct_walkexp_def* def, cJSON* out, cJSON* files, char* err,
                     int err_sz) {
-  int k = render_pick_stance(rec, def->metrics.contact_height);
+  int k = render_pick_stance(rec, def->metrics.contact_height, def->fps);
   cJSON *s = cJSON_AddObjectToObject(out, "foot_points"), *pts;
   char left[256], right[512];
   render_load_frame(r, rec, k);

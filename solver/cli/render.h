@@ -43,22 +43,29 @@ enum { RENDER_HEEL_STRIKE = 0, RENDER_TOE_OFF = 1 };
 
 typedef struct render_pick_ {
   int frame;               // frame index
-  const char* event;       // how it was found
+  const char* event;       // what it is: whose foot and which gait event, or the fallback
+  int body;                // whose right foot's event: CT_BODY_TRAINEE or CT_BODY_COACH; -1 none
   double t_min;            // the events are looked for from t_min on, s
   int after_min;           // 1: found at t >= t_min as asked
-  int lasting;             // 1: the contact lasts min_contact_s
-  double min_contact_s;    // the length a contact must last, s (render.json's min_contact_s)
+  int gait_event;          // 1: a touchdown or lift-off of the gait-event rule (0: the fallback)
+  double contact_height;   // the rule's h, m: the run's metrics.contact_height
+  double min_stance_s;     // the rule's CT_GAIT_MIN_STANCE_S, s: shortest stance kept
+  double min_swing_s;      // the rule's CT_GAIT_MIN_SWING_S, s: shorter lifts are merged
+  double stance_s;         // how long the stance of the event lasts, s (0: the fallback)
+  double stance_share;     // its least share of the longest candidate stance (render_events.c)
 } render_pick;
 
 // The frame of the still of the first right heel strike or toe-off (RENDER_*) after t_min
-// (0.5 s): automaton != 0, the leg automaton's transitions first, else the coach's right
-// lowest point crossing h, m; fps of the run, frames/s; with the fallbacks of docs/render.md.
-render_pick render_pick_event(const render_recorder* rec, int kind, int automaton, double h,
-                              double fps);
+// (0.5 s): a touchdown or lift-off of the gait-event rule (ct_gaitevents.h, the frame rule of
+// the metrics) of the trainee's right foot, with the contact height h, m, and the run's fps,
+// frames/s; with the fallbacks of docs/render.md (the coach's right foot, any time, the middle
+// frame).
+render_pick render_pick_event(const render_recorder* rec, int kind, double h, double fps);
 
-// The stance frame of the foot picture: the trainee's right foot within h, m, of the floor
-// and flattest on it, after t_min (0.5 s; relaxed when no frame qualifies).
-int render_pick_stance(const render_recorder* rec, double h);
+// The stance frame of the foot picture: the trainee's right foot in a stance of the gait-event
+// rule (contact height h, m; fps frames/s), within h of the floor and flattest on it, after
+// t_min (0.5 s; relaxed when no frame qualifies).
+int render_pick_stance(const render_recorder* rec, double h, double fps);
 
 // ---------------------------------------------------------------- the renderer (render_draw.c)
 typedef struct renderer_ {

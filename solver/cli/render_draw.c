@@ -11,6 +11,7 @@
 #include <unistd.h>
 
 #include "render.h"
+#include "ct/base/ct_io.h"
 #include "ct/kin/ct_model.h"
 
 static const float ghost_rgba[4] = {0.6f, 0.85f, 1.0f, 0.25f};   // drawn twice: ~0.45
@@ -268,14 +269,11 @@ int render_write_image(renderer* r, const char* outdir, const char* name, const 
     snprintf(err, (size_t)err_sz, "%s: output directory name too long", outdir);
     return 0;
   }
-  snprintf(tmp, sizeof(tmp), "%s.tmp.%ld", path, (long)getpid());
+  if (ct_atomic_tmp(path, tmp, sizeof(tmp), err, err_sz) != CT_OK) return 0;
   render_draw(r, left, right);
   render_tmp_add(tmp);
   if (!render_write_png(r->rgb, r->w, r->h, tmp, 0, err, err_sz)) return 0;
-  if (rename(tmp, path) != 0) {
-    snprintf(err, (size_t)err_sz, "%s: cannot write (%s)", path, strerror(errno));
-    return 0;
-  }
+  if (ct_atomic_commit(tmp, path, err, err_sz) != CT_OK) return 0;
   render_tmp_forget(tmp);
   return 1;
 }

@@ -15,6 +15,7 @@
 #include <png.h>
 
 #include "render.h"
+#include "ct/base/ct_io.h"
 
 #define MAX_TMP 8
 
@@ -137,8 +138,9 @@ static int encode_video(const char* frames_dir, int a, double fps, double gif_fp
   snprintf(rate, sizeof(rate), "%.9g", fps);
   snprintf(mp4, sizeof(mp4), "%s/video.mp4", outdir);
   snprintf(gif, sizeof(gif), "%s/video.gif", outdir);
-  snprintf(mp4_tmp, sizeof(mp4_tmp), "%s.tmp.%ld", mp4, (long)getpid());
-  snprintf(gif_tmp, sizeof(gif_tmp), "%s.tmp.%ld", gif, (long)getpid());
+  if (ct_atomic_tmp(mp4, mp4_tmp, sizeof(mp4_tmp), err, err_sz) != CT_OK ||
+      ct_atomic_tmp(gif, gif_tmp, sizeof(gif_tmp), err, err_sz) != CT_OK)
+    return 0;
 
   // H.264 needs an even size for yuv420p: crop the odd last column or row
   {
@@ -171,10 +173,9 @@ static int encode_video(const char* frames_dir, int a, double fps, double gif_fp
     render_tmp_add(gif_tmp);
     if (!run_program(argv, err, err_sz)) return 0;
   }
-  if (rename(mp4_tmp, mp4) != 0 || rename(gif_tmp, gif) != 0) {
-    snprintf(err, (size_t)err_sz, "%s: cannot write the video (%s)", outdir, strerror(errno));
+  if (ct_atomic_commit(mp4_tmp, mp4, err, err_sz) != CT_OK ||
+      ct_atomic_commit(gif_tmp, gif, err, err_sz) != CT_OK)
     return 0;
-  }
   render_tmp_forget(mp4_tmp);
   render_tmp_forget(gif_tmp);
   return 1;

@@ -52,6 +52,18 @@ int ct_gait_frame_liftoff(const ct_gait_frames* s, int a, int e, double h) {
   return -1;
 }
 
+int ct_gait_frame_events(const ct_gait_frames* s, double h, ct_gait_frame_stance* out) {
+  int start[CT_GAIT_MAX_EVENTS], end[CT_GAIT_MAX_EVENTS];
+  int np = ct_gait_frame_stances(s, h, start, end);
+  for (int i = 0; i < np; i++) {
+    out[i].start = start[i];
+    out[i].end = end[i];
+    out[i].touchdown = start[i] > 0 ? start[i] : -1;
+    out[i].liftoff = ct_gait_frame_liftoff(s, start[i], end[i], h);
+  }
+  return np;
+}
+
 int ct_gait_frame_nearest(const int* list, int n, int k, int maxd, int first) {
   int best = -1;
   for (int i = 0; i < n; i++)

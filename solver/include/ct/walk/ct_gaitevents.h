@@ -49,6 +49,17 @@ int ct_gait_frame_stances(const ct_gait_frames* s, double h, int* start, int* en
 // of the series or z never rises that far.
 int ct_gait_frame_liftoff(const ct_gait_frames* s, int a, int e, double h);
 
+// One stance of the frame rule with its events.
+typedef struct ct_gait_frame_stance_ {
+  int start, end;    // its frames [start, end) (ct_gait_frame_stances)
+  int touchdown;     // start, or -1 when the stance holds frame 0 (no touchdown is seen)
+  int liftoff;       // ct_gait_frame_liftoff: -1 when none
+} ct_gait_frame_stance;
+
+// The stances of a foot with their touchdowns and lift-offs (ct_gait_frame_stances,
+// ct_gait_frame_liftoff); out holds CT_GAIT_MAX_EVENTS. Returns the number of stances.
+int ct_gait_frame_events(const ct_gait_frames* s, double h, ct_gait_frame_stance* out);
+
 // The event of list (n frames) nearest to frame k within maxd frames, among those >= first
 // (the earlier of two equally near); -1 if none. first = 0 for lift-offs (a missing one is
 // -1), 1 for touchdowns (a speed at touchdown needs the frame before).
