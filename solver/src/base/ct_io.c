@@ -30,10 +30,7 @@ static int open_tmp(const char* path, int shared, char* tmp, size_t tmp_sz, char
   char host[64];
   int fd = -1;
   if (!shared) {
-    if (snprintf(tmp, tmp_sz, "%s.tmp.%ld", path, (long)getpid()) >= (int)tmp_sz) {
-      snprintf(err, (size_t)err_sz, "%s: path too long", path);
-      return -1;
-    }
+    if (ct_atomic_tmp(path, tmp, tmp_sz, err, err_sz) != CT_OK) return -1;
     fd = open(tmp, O_WRONLY | O_CREAT | O_TRUNC, 0666);
   } else {
     host_name(host, sizeof(host));
@@ -69,6 +66,18 @@ static ct_status write_atomic(const char* path, const char* data, size_t len, in
     unlink(tmp);
     return CT_ERR_IO;
   }
+  return ct_atomic_commit(tmp, path, err, err_sz);
+}
+
+ct_status ct_atomic_tmp(const char* path, char* tmp, size_t tmp_sz, char* err, int err_sz) {
+  if (snprintf(tmp, tmp_sz, "%s.tmp.%ld", path, (long)getpid()) >= (int)tmp_sz) {
+    snprintf(err, (size_t)err_sz, "%s: path too long", path);
+    return CT_ERR_IO;
+  }
+  return CT_OK;
+}
+
+ct_status ct_atomic_commit(const char* tmp, const char* path, char* err, int err_sz) {
   if (rename(tmp, path) != 0) {
     snprintf(err, (size_t)err_sz, "%s: cannot rename the temporary file: %s", path,
              strerror(errno));

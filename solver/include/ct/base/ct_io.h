@@ -22,6 +22,13 @@ ct_status ct_write_atomic(const char* path, const char* data, size_t len, char* 
 ct_status ct_write_atomic_shared(const char* path, const char* data, size_t len, char* err,
                                  int err_sz);
 
+// A file that another writer fills (a library that opens a path, an external program): name
+// its temporary path with ct_atomic_tmp (the same "<path>.tmp.<pid>" as ct_write_atomic), let
+// the writer fill it, then ct_atomic_commit renames it over path (on failure it removes the
+// temporary file and err names path). ct_write_atomic is these two around a write.
+ct_status ct_atomic_tmp(const char* path, char* tmp, size_t tmp_sz, char* err, int err_sz);
+ct_status ct_atomic_commit(const char* tmp, const char* path, char* err, int err_sz);
+
 // ---------------------------------------------------------------- reading, directories
 // Read a whole file into a new NUL-terminated buffer (caller frees). err names the file.
 char* ct_read_file(const char* path, size_t* len, char* err, int err_sz);
