@@ -18,7 +18,7 @@ extern const char* const ct_glass_joint_names[CT_GLASS_NJOINT];
 typedef struct ct_glass_arm_def_ {
   double upper_arm;     // m, shoulder to elbow (hanging down at q = 0); default 0.30
   double forearm;       // m, elbow to wrist (pointing forward, +x, at q = 0); default 0.26
-  double hand;          // m, wrist to the glass's axis; default 0.08
+  double hand;          // m, wrist to the glass's wall (its axis is at hand + glass_radius); default 0.08
   double glass_radius;  // m; default 0.035
   double glass_height;  // m; default 0.12
 } ct_glass_arm_def;

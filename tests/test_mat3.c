@@ -1,0 +1,118 @@
+// test_mat3.c: the 3x3 row-major product (ct_mat3.h): hand-computed products (both orders,
+// the row-major convention on single entries, identity), out aliasing a, b, or both, and
+// rotations: composition about one axis adds the angles, the product of two quarter turns
+// is the hand-derived permutation, products of rotations stay orthonormal, associativity.
+#include <math.h>
+#include <string.h>
+
+#include "ct/base/ct_clock.h"
+#include "ct/math/ct_mat3.h"
+#include "ct_test.h"
+
+static const double A[9] = {1, 2, 3, 4, 5, 6, 7, 8, 10};
+static const double B[9] = {2, 0, 1, 1, 3, 0, 0, 1, 4};
+static const double AB[9] = {4, 9, 13, 13, 21, 28, 22, 34, 47};   // by hand
+static const double BA[9] = {9, 12, 16, 13, 17, 21, 32, 37, 46};
+static const double AA[9] = {30, 36, 45, 66, 81, 102, 109, 134, 169};
+static const double I3[9] = {1, 0, 0, 0, 1, 0, 0, 0, 1};
+
+static double max_diff9(const double* a, const double* b) {
+  double d = 0;
+  for (int i = 0; i < 9; i++) d = fmax(d, fabs(a[i] - b[i]));
+  return d;
+}
+
+static void rx(double R[9], double a) {
+  const double c = cos(a), s = sin(a), t[9] = {1, 0, 0, 0, c, -s, 0, s, c};
+  memcpy(R, t, sizeof(t));
+}
+static void ry(double R[9], double a) {
+  const double c = cos(a), s = sin(a), t[9] = {c, 0, s, 0, 1, 0, -s, 0, c};
+  memcpy(R, t, sizeof(t));
+}
+static void rz(double R[9], double a) {
+  const double c = cos(a), s = sin(a), t[9] = {c, -s, 0, s, c, 0, 0, 0, 1};
+  memcpy(R, t, sizeof(t));
+}
+
+static void test_products(void) {
+  double out[9];
+  ctu_mat3_mul(out, A, B);
+  CT_CHECK(max_diff9(out, AB) == 0);  // small integers: exact
+  ctu_mat3_mul(out, B, A);
+  CT_CHECK(max_diff9(out, BA) == 0);
+  ctu_mat3_mul(out, I3, A);
+  CT_CHECK(max_diff9(out, A) == 0);
+  ctu_mat3_mul(out, A, I3);
+  CT_CHECK(max_diff9(out, A) == 0);
+  // row major: a(0,1) = 1 times b(1,2) = 1 is out(0,2) = 1, nothing else
+  {
+    const double e01[9] = {0, 1, 0, 0, 0, 0, 0, 0, 0}, e12[9] = {0, 0, 0, 0, 0, 1, 0, 0, 0};
+    const double e02[9] = {0, 0, 1, 0, 0, 0, 0, 0, 0}, zero[9] = {0};
+    ctu_mat3_mul(out, e01, e12);
+    CT_CHECK(max_diff9(out, e02) == 0);
+    ctu_mat3_mul(out, e12, e01);  // the other order: (1,2)(0,1) = 0
+    CT_CHECK(max_diff9(out, zero) == 0);
+  }
+}
+
+static void test_aliasing(void) {
+  double x[9];
+  memcpy(x, A, sizeof(x));
+  ctu_mat3_mul(x, x, B);  // out = a
+  CT_CHECK(max_diff9(x, AB) == 0);
+  memcpy(x, B, sizeof(x));
+  ctu_mat3_mul(x, A, x);  // out = b
+  CT_CHECK(max_diff9(x, AB) == 0);
+  memcpy(x, A, sizeof(x));
+  ctu_mat3_mul(x, x, x);  // out = a = b
+  CT_CHECK(max_diff9(x, AA) == 0);
+}
+
+static void test_rotations(void) {
+  double R1[9], R2[9], R[9], ref[9], Rt[9], RtR[9];
+  // about one axis the angles add, in both orders
+  rz(R1, 0.3);
+  rz(R2, -1.1);
+  ctu_mat3_mul(R, R1, R2);
+  rz(ref, 0.3 - 1.1);
+  CT_CHECK(max_diff9(R, ref) < 1e-15);
+  ctu_mat3_mul(R, R2, R1);
+  CT_CHECK(max_diff9(R, ref) < 1e-15);
+  // Rx(90) Ry(90): e_z -> e_x (Ry) -> e_x (Rx), e_x -> -e_z -> e_y, e_y -> e_y -> e_z
+  {
+    const double perm[9] = {0, 0, 1, 1, 0, 0, 0, 1, 0}, perm_yx[9] = {0, 1, 0, 0, 0, -1, -1, 0, 0};
+    rx(R1, CT_PI / 2);
+    ry(R2, CT_PI / 2);
+    ctu_mat3_mul(R, R1, R2);
+    CT_CHECK(max_diff9(R, perm) < 1e-15);
+    ctu_mat3_mul(R, R2, R1);  // Ry(90) Rx(90): rotations do not commute
+    CT_CHECK(max_diff9(R, perm_yx) < 1e-15);
+  }
+  // a product of three rotations is a rotation: R^T R = I, det R = 1; associativity
+  {
+    double R3[9], L[9], Rr[9], det;
+    rx(R1, 0.7);
+    ry(R2, -0.4);
+    rz(R3, 2.2);
+    ctu_mat3_mul(L, R1, R2);
+    ctu_mat3_mul(L, L, R3);    // (R1 R2) R3
+    ctu_mat3_mul(Rr, R2, R3);
+    ctu_mat3_mul(Rr, R1, Rr);  // R1 (R2 R3)
+    CT_CHECK(max_diff9(L, Rr) < 1e-15);
+    for (int i = 0; i < 3; i++)
+      for (int j = 0; j < 3; j++) Rt[3 * i + j] = L[3 * j + i];
+    ctu_mat3_mul(RtR, Rt, L);
+    CT_CHECK(max_diff9(RtR, I3) < 1e-15);
+    det = L[0] * (L[4] * L[8] - L[5] * L[7]) - L[1] * (L[3] * L[8] - L[5] * L[6]) +
+          L[2] * (L[3] * L[7] - L[4] * L[6]);
+    CT_CHECK_NEAR(det, 1.0, 1e-15);
+  }
+}
+
+int main(void) {
+  test_products();
+  test_aliasing();
+  test_rotations();
+  return ct_test_finish("test_mat3");
+}
