@@ -6,6 +6,8 @@
   other), then exp; solver/cli and solver/bench may include every layer.
 - Size: no file of solver/ over 600 lines, no function over 120 lines (a function runs from a
   line at column 0 that opens it with `{` to the next `}` at column 0).
+- Names: a function declared in a header of solver/include/ct/math/ starts with ctu_, one
+  declared in any other layer's header with ct_ (README, "Names").
 Prints every breach, one a line, and exits 1 if there is any. Standard library only.
 """
 import os
@@ -17,6 +19,8 @@ RANK = {"base": 0, "math": 1, "motion": 2, "kin": 3, "correct": 4, "walk": 5, "g
 TOP = 7   # solver/cli, solver/bench
 MAX_FILE, MAX_FUNC = 600, 120
 INCLUDE = re.compile(r'^\s*#\s*include\s+"ct/([a-z]+)/[^"]+"')
+# a function declaration at column 0: its name is the identifier before the first "("
+DECL = re.compile(r'^(?!typedef|#|/|\}|\s)[^(=;]*?\b([A-Za-z_]\w*)\s*\(')
 
 
 def layer_of(rel):
@@ -99,6 +103,13 @@ def main(argv):
                     bad.append("%s:%d: function of %d lines (at most %d): %s"
                                % (rel, first, n, MAX_FUNC, head[:60]))
             me = layer_of(rel)
+            if me and rel.startswith("solver/include/") and rel.endswith(".h"):
+                want = "ctu_" if me == "math" else "ct_"
+                for k, line in enumerate(lines):
+                    m = DECL.match(line)
+                    if m and not m.group(1).startswith(want):
+                        bad.append("%s:%d: %s declared in layer %s (names there start with %s)"
+                                   % (rel, k + 1, m.group(1), me, want))
             rank = RANK.get(me, TOP) if me or rel.startswith("solver/") else TOP
             if me is not None and me not in RANK:
                 bad.append("%s: unknown layer %s" % (rel, me))

@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # cli_layout.sh BUILD_DIR: the layout rules of docs/architecture.md hold on solver/ (layers
 # include only their own or lower layers; no file over 600 lines, no function over 120), and
-# the checker itself catches a breach of each rule.
+# the prefix rule (ctu_ in math, ct_ elsewhere), and the checker itself catches a breach of
+# each rule.
 set -u
 cd "$(dirname "$0")/.."
 PY=/usr/bin/python3; [ -x "$PY" ] || PY=python3
@@ -22,4 +23,9 @@ grep -q "function of 133 lines" "$T/o2" || fail "long function: $(cat "$T/o2")"
 { for i in $(seq 1 601); do echo "int v$i;"; done; } > "$T/solver/src/base/long.c"
 "$PY" scripts/check_layout.py "$T" > "$T/o3" && fail "a 601-line file passed"
 grep -q "601 lines (at most 600)" "$T/o3" || fail "long file: $(cat "$T/o3")"
-echo "cli_layout: 4 passed, 0 failed"
+rm "$T/solver/src/base/long.c"
+mkdir -p "$T/solver/include/ct/math"
+printf 'double ct_norm(const double* v, int n);\n' > "$T/solver/include/ct/math/ct_x.h"
+"$PY" scripts/check_layout.py "$T" > "$T/o4" && fail "a ct_ name in the math layer passed"
+grep -q "ct_norm declared in layer math" "$T/o4" || fail "prefix: $(cat "$T/o4")"
+echo "cli_layout: 5 passed, 0 failed"
