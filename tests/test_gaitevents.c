@@ -34,7 +34,7 @@ static void test_constants(void) {
 // 100 frames at 100 fps: a stance [10, 50) with a 5-frame lift at 30-34 (merged), a 3-frame
 // touch at 80-82 (dropped)
 static void test_frame_stances(void) {
-  double z[100];
+  double z[100] = {0};
   int st[CT_GAIT_MAX_EVENTS], en[CT_GAIT_MAX_EVENTS], np;
   ct_gait_frames s = frames_of(z, 100, 0.01);
   for (int k = 0; k < 100; k++) z[k] = 0.05;
@@ -58,7 +58,7 @@ static void test_frame_stances(void) {
 }
 
 static void test_frame_liftoff(void) {
-  double z[60];
+  double z[60] = {0};
   ct_gait_frames s = frames_of(z, 60, 0.01);
   for (int k = 0; k < 60; k++) z[k] = k < 10 || k >= 50 ? 0.05 : 0.0;
   // the two lowest frames 40 and 42: the last one counts, so the rise at 41 does not; from
@@ -78,7 +78,7 @@ static void test_frame_liftoff(void) {
 // at 20), one at 40 with a dip (lift-off from its -2 mm minimum at 55), one to the end (no
 // lift-off); the same frames as ct_gait_frame_stances and ct_gait_frame_liftoff give
 static void test_frame_events(void) {
-  double z[100];
+  double z[100] = {0};
   int st[CT_GAIT_MAX_EVENTS], en[CT_GAIT_MAX_EVENTS], np;
   ct_gait_frame_stance ev[CT_GAIT_MAX_EVENTS];
   ct_gait_frames s = frames_of(z, 100, 0.01);
@@ -113,7 +113,7 @@ static void test_frame_nearest(void) {
 }
 
 static void test_frame_lag(void) {
-  double zt[30], zc[30];
+  double zt[30] = {0}, zc[30] = {0};
   ct_gait_frames t = frames_of(zt, 30, 0.01), c = frames_of(zc, 30, 0.01);
   for (int k = 0; k < 30; k++) zt[k] = zc[k] = 0.0;
   for (int k = 15; k < 20; k++) zt[k] = 0.002;   // 2 mm above the coach before touchdown
