@@ -1,16 +1,21 @@
 """scripts/modes_table RESULTS_DIR [--all]: print the modes' table of a finished walk sweep.
 
 One row per run at the reference values of the swept keys other than the mode and the readings
-(correction.goal_time, correction.strict_switch, correction.leave_inverse): the zone of 2 cm
-when it is swept, else the middle of each list; --all prints every run. Columns: the artifact
-measures (docs/metrics.md, "Artifact measures"), the floor, the fidelity and the cost. Reads
-RESULTS_DIR/metrics.json only (standard library, any python3).
+of the paper (the reading keys of `ct schema`, every value of each shown): the zone the figures
+prefer when it is swept (2 cm), else the middle of each list; --all prints every run. Columns:
+the artifact measures (docs/metrics.md, "Artifact measures"), the floor, the fidelity and the
+cost. Reads RESULTS_DIR/metrics.json, and the schema from build/ct (or $CT_SCHEMA), as
+scripts/figures does.
 """
 import json
 import os
 import sys
 
-READINGS = ("correction.goal_time", "correction.strict_switch", "correction.leave_inverse")
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from ctfigures import schema as schema_mod  # noqa: E402
+from ctfigures.cli import find_ct  # noqa: E402
+from ctfigures.sweep import PREFERRED_THICKNESS  # noqa: E402
+
 COLUMNS = [
     ("liftoff_snap_ratio", "snap ratio", "%.3g"),
     ("touchdown_slowdown_ratio", "slowdown ratio", "%.3g"),
@@ -26,9 +31,10 @@ COLUMNS = [
 
 
 def reference(values, key):
-    """the reference value of a swept key: 0.02 for the zone when swept, else the middle"""
-    if key == "correction.thickness" and 0.02 in values:
-        return 0.02
+    """the reference value of a swept key: the figures' preferred zone when swept, else the
+    middle of its list"""
+    if key in PREFERRED_THICKNESS and PREFERRED_THICKNESS[key] in values:
+        return PREFERRED_THICKNESS[key]
     return values[len(values) // 2]
 
 
@@ -44,6 +50,7 @@ def main(argv):
     except (OSError, ValueError, KeyError) as e:
         print("modes_table: %s: %s" % (path, e), file=sys.stderr)
         return 1
+    readings_all = schema_mod.load(find_ct(None), os.environ.get("CT_SCHEMA")).reading_keys
     swept = {}
     for r in runs:
         for k, v in r.get("params", {}).items():
@@ -51,10 +58,10 @@ def main(argv):
             if v not in swept[k]:
                 swept[k].append(v)
     keep = {k: reference(v, k) for k, v in swept.items()
-            if k != "correction.mode" and k not in READINGS and len(v) > 1}
+            if k != "correction.mode" and k not in readings_all and len(v) > 1}
     if "--all" not in argv:
         runs = [r for r in runs if all(r["params"].get(k) == v for k, v in keep.items())]
-    readings = [k for k in READINGS if len(swept.get(k, [])) > 1]
+    readings = [k for k in readings_all if len(swept.get(k, [])) > 1]
     head = ["mode"] + [k.split(".")[-1] for k in readings] + [c[1] for c in COLUMNS]
     if "--all" in argv:
         head = ["id"] + head

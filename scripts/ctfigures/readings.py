@@ -28,8 +28,12 @@ READING_ROWS = [
     ("touchdown_slowdown_ratio", "touchdown slowdown ratio, coach / trainee", 1.0),
     ("liftoff_delay_crossing_ms", "lift-off delay from the floor crossing (ms)", 0.0)]
 METRICS = tuple(k for k, _, _ in READING_ROWS)  # checked against the schema
-# the issue's thresholds on the slowdown ratio: below 0.7 a mattress, above 0.9 none
-SLOWDOWN_THRESHOLDS = [(0.7, "0.7: mattress below"), (0.9, "0.9: no mattress above")]
+# the issue's thresholds: a slowdown ratio at most MATTRESS is a mattress, at least NO_MATTRESS
+# none; a zone smooths the toe-off when the strict switch's snap is SNAP_CURE times the
+# dissymmetric one's
+MATTRESS, NO_MATTRESS, SNAP_CURE = 0.7, 0.9, 1.3
+SLOWDOWN_THRESHOLDS = [(MATTRESS, "%g: mattress below" % MATTRESS),
+                       (NO_MATTRESS, "%g: no mattress above" % NO_MATTRESS)]
 
 
 def reading_of(sch, run):
@@ -63,9 +67,9 @@ def sorted_readings(sch, rds):
 def claims(strict, sym, diss):
     """which of the paper's claims on walking hold in these runs (metrics of the modes none,
     symmetric, dissymmetric of one reading), judged with the issue's thresholds: snap ratio
-    above 1 for the magnetic shoes, the strict switch's at least 1.3 times the dissymmetric
-    one's for a zone that smooths the toe-off, slowdown at most 0.7 for a mattress (below 0.9:
-    a weak one) and at least 0.9 for none"""
+    above 1 for the magnetic shoes, the strict switch's at least SNAP_CURE times the
+    dissymmetric one's for a zone that smooths the toe-off, slowdown at most MATTRESS for a
+    mattress (below NO_MATTRESS: a weak one) and at least NO_MATTRESS for none"""
     def val(mt, key):
         v = metric_value(mt or {}, key)
         return v if np.isfinite(v) else None
@@ -77,17 +81,17 @@ def claims(strict, sym, diss):
     b = val(diss, "liftoff_snap_ratio")
     if a is not None and b:
         out.append("a zone smooths the toe-off: %s (strict / dissymmetric snap %s / %s = %s, "
-                   "threshold 1.3)" % ("holds" if a >= 1.3 * b else "does not hold", fnum(a),
-                                        fnum(b), fnum(a / b)))
+                   "threshold %g)" % ("holds" if a >= SNAP_CURE * b else "does not hold",
+                                       fnum(a), fnum(b), fnum(a / b), SNAP_CURE))
     c = val(sym, "touchdown_slowdown_ratio")
     if c is not None:
         out.append("a symmetric zone gives a mattress: %s (slowdown %s)"
-                   % ("holds" if c <= 0.7 else "only a weak one, above 0.7" if c < 0.9
-                      else "does not hold", fnum(c)))
+                   % ("holds" if c <= MATTRESS else "only a weak one, above %g" % MATTRESS
+                      if c < NO_MATTRESS else "does not hold", fnum(c)))
     d = val(diss, "touchdown_slowdown_ratio")
     if d is not None:
         out.append("the automaton has no mattress: %s (slowdown %s)"
-                   % ("holds" if d >= 0.9 else "does not hold", fnum(d)))
+                   % ("holds" if d >= NO_MATTRESS else "does not hold", fnum(d)))
     return "; ".join(out)
 
 
@@ -160,7 +164,7 @@ def readings_fig(sw, out):
                  mew=1.2, label=MODE_TITLES[m]) for m in modes]
     hs.append(Line2D([], [], color="0.6", lw=3, alpha=0.5,
                      label="coach (its own value: 1 for a ratio, 0 for the delay)"))
-    hs.append(Line2D([], [], color="k", lw=0.9, ls=":", label="slowdown thresholds 0.7 / 0.9"))
+    hs.append(Line2D([], [], color="k", lw=0.9, ls=":", label="slowdown thresholds %g / %g" % (MATTRESS, NO_MATTRESS)))
     if others:
         hs.append(Line2D([], [], color="k", lw=1.8, label="%s fps (thick)" % fmt(fref)))
         hs += [Line2D([], [], color="k", lw=0.9, ls=styles[n % len(styles)],
@@ -201,13 +205,13 @@ def readings_fig(sw, out):
            "sideways so that equal values stay visible%s). Top: the lift-off snap ratio (trainee "
            "over coach; 1 = as abrupt as the coach's own lift-off); middle: the touchdown "
            "slowdown ratio (the coach's descent time through the %s -> %s mm band over the "
-           "trainee's; 1 = no mattress, below 1 = slowed), with the issue's thresholds 0.7 "
-           "(a mattress below it) and 0.9 (no mattress above it) dotted; bottom: the lift-off "
+           "trainee's; 1 = no mattress, below 1 = slowed), with the issue's thresholds %g "
+           "(a mattress below it) and %g (no mattress above it) dotted; bottom: the lift-off "
            "delay from the coach's floor crossing (ms). Grey: the coach's own value. A missing "
            "point: no such event in the run. At %s = %s%s (snap / slowdown / delay): %s."
            % (("; the other swept keys at %s" % heldtxt) if heldtxt else "",
               fnum(1e3 * band_top(sch, sw.walk[0])),
-              fnum(1e3 * band_bottom(sch, sw.walk[0])),
+              fnum(1e3 * band_bottom(sch, sw.walk[0])), MATTRESS, NO_MATTRESS,
               kt, fmt(wref), (", %s fps" % fmt(fref)) if fref is not None else "",
               "; ".join(at)))
     if verdicts:
@@ -220,12 +224,13 @@ def readings_fig(sw, out):
             continue
         lo = min(sel, key=lambda p: p[0])
         cap += (" %s the lowest slowdown ratio is %s (%s, %s, zone %s cm%s); %d of the %d "
-                "points of symmetric and dissymmetric with a zone are below 0.9 and %d below 0.7."
+                "points of symmetric and dissymmetric with a zone are below %g and %d below %g."
                 % ("Over every point drawn" + (" (every frame rate)" if others else "")
                    if what is None else what[0].upper() + what[1:] + ",",
                    fnum(lo[0]), lo[2], reading_label(sch, lo[1], swept), fnum(100 * lo[4]),
                    (", %s fps" % fmt(lo[3])) if lo[3] is not None else "",
-                   sum(p[0] < 0.9 for p in zs), len(zs), sum(p[0] < 0.7 for p in zs)))
+                   sum(p[0] < NO_MATTRESS for p in zs), len(zs), NO_MATTRESS,
+                   sum(p[0] < MATTRESS for p in zs), MATTRESS))
     if others:
         # frame-rate stability: the largest difference from the reference frame rate at one
         # reading, mode and zone, for each other frame rate

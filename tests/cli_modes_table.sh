@@ -1,0 +1,32 @@
+#!/usr/bin/env bash
+# cli_modes_table.sh BUILD_DIR: scripts/modes_table prints one row per mode and reading at the
+# reference zone, its values those of metrics.json, and fails on a directory without results.
+set -u
+cd "$(dirname "$0")/.."
+B=${1:-build}
+fail() { echo "cli_modes_table: FAIL: $*" >&2; exit 1; }
+T=$(mktemp -d); trap 'rm -rf "$T"' EXIT
+cat > "$T/mt.json" <<'JSON'
+{"name": "mt", "base": {"experiment": "walk", "duration": 1.0, "walker": {"leg_scale": 1.05},
+ "coach": {"source": "boulic", "speed": 1.4}},
+ "sweep": {"correction.goal_time": ["step_start", "step_end"],
+           "correction.thickness": [0.01, 0.02, 0.04],
+           "correction.mode": ["coach", "dissymmetric"]}}
+JSON
+"$B/ct" sweep "$T/mt.json" -o "$T/mt" -j 2 -q > /dev/null || fail "sweep"
+out=$(./scripts/modes_table "$T/mt") || fail "exit $?"
+[ "$(echo "$out" | grep -c '^| \(coach\|dissymmetric\) | step_')" -eq 4 ] || fail "rows: $out"
+echo "$out" | grep -qF "(at correction.thickness = 0.02)" || fail "reference zone: $out"
+want=$(python3 - "$T/mt" <<'PY'
+import json, sys
+for r in json.load(open(sys.argv[1] + "/metrics.json"))["runs"]:
+    p = r["params"]
+    if p["correction.thickness"] == 0.02 and p["correction.mode"] == "dissymmetric" \
+            and p["correction.goal_time"] == "step_end":
+        print("| dissymmetric | step_end | %.3g | %.3g |" % (
+            r["metrics"]["liftoff_snap_ratio"], r["metrics"]["touchdown_slowdown_ratio"]))
+PY
+)
+echo "$out" | grep -qF "$want" || fail "values: want $want in $out"
+./scripts/modes_table "$T/none" > /dev/null 2>&1 && fail "a missing directory passed"
+echo "cli_modes_table: 4 passed, 0 failed"
