@@ -141,7 +141,7 @@ static void test_corrupt_files(void) {
 // and infinity too (they overflowed the int of the frame index: undefined, in practice the
 // first frames)
 static void test_fuzz_findings(void) {
-  static char text[64 * 1024];
+  static char text[512 * 1024];
   static ct_bvh b;
   static double R[CT_BVH_MAX_JOINTS][9], p[CT_BVH_MAX_JOINTS][3];
   static const char* const six = "CHANNELS 6 Xposition Yposition Zposition Zrotation Yrotation Xrotation";
@@ -237,7 +237,7 @@ static void test_retarget(void) {
   CT_CHECK(bc.bvh_leg > 14 && bc.bvh_leg < 14.5);
   CT_CHECK(bc.scale > 0.055 && bc.scale < 0.065);
   CT_CHECK(fabs(bc.heading) < 10 / DEG);
-  CT_CHECK_NEAR(bc.duration, 993.0 / 120 - 1.0 / 120, 1e-3);
+  CT_CHECK_NEAR(bc.duration, 993.0 / 120, 1e-3);  // no reference frame: from frame 0
   m = ct_walker_load(&wd, err, sizeof(err));
   CT_CHECK(m != NULL);
   if (!m) return;
@@ -250,7 +250,7 @@ static void test_retarget(void) {
     CT_CHECK(ct_bvhcoach_pose(&bc, t, &pose) == CT_OK);
     ct_walker_pose_qpos(&map, m, &pose, 0.9, d->qpos);
     mj_kinematics(m, d);
-    ct_bvh_global(&b, def.start + t, def.interp, R, p);
+    ct_bvh_global(&b, bc.t0 + t, def.interp, R, p);
     ctu_mat3_mul(A, R[bc.j_pelvis], bc.C_pelvis);
     ctu_mat3_mul(A, bc.world, A);
     frame_err = fmax(frame_err, rot_angle(A, d->xmat + 9 * mj_name2id(m, mjOBJ_BODY, "pelvis")));
@@ -320,12 +320,31 @@ static void test_retarget(void) {
   ct_bvhcoach_pose(&bc, bc.duration, &pose);
   printf("end of clip: pelvis at x %.2f m, y %.2f m\n", pose.pelvis_pos[0], pose.pelvis_pos[1]);
   CT_CHECK(pose.pelvis_pos[0] > 2 && fabs(pose.pelvis_pos[1]) < 0.05);
-  // at start the feet are flat (their frames are calibrated there): heel and foot_base level
-  ct_bvhcoach_pose(&bc, 0, &pose);
-  ct_walker_pose_qpos(&map, m, &pose, 0.9, d->qpos);
-  mj_kinematics(m, d);
-  for (int s = 0; s < 2; s++)
-    CT_CHECK_NEAR(d->site_xpos[3 * map.site[s][0] + 2], d->site_xpos[3 * map.site[s][1] + 2], 1e-6);
+  // at the frames the feet are calibrated on (still and flat), the walker's soles are level
+  // on average: heel and foot_base at one height, within 5 mm (the frames scatter within the
+  // calibration's 5 deg band of pitch, and the ankle's rotation about the sole normal, which
+  // the walker drops, turns the heel-to-foot_base line within a tilted sole)
+  for (int s = 0; s < 2; s++) {
+    static unsigned char flat[1000];
+    int nf = ct_bvhcoach_flat_frames(&bc, s, flat, 1000), n = 0;
+    double mean = 0, spread = 0;
+    CT_CHECK(nf > 100);
+    for (int k = 0; k < b.nframe && nf > 0; k++) {
+      double dz;
+      if (!flat[k]) continue;
+      ct_bvhcoach_pose(&bc, k * b.frame_time - bc.t0, &pose);
+      ct_walker_pose_qpos(&map, m, &pose, 0.9, d->qpos);
+      mj_kinematics(m, d);
+      dz = d->site_xpos[3 * map.site[s][0] + 2] - d->site_xpos[3 * map.site[s][1] + 2];
+      mean += dz;
+      spread = fmax(spread, fabs(dz));
+      n++;
+    }
+    mean /= n > 0 ? n : 1;
+    printf("%s foot: %d frames calibrate it; there heel - foot_base %.2f mm on average, up to %.1f mm\n",
+           s ? "left" : "right", nf, 1e3 * mean, 1e3 * spread);
+    CT_CHECK(fabs(mean) < 5e-3);
+  }
   mj_deleteData(d);
   mj_deleteModel(m);
   ct_bvh_free(&b);

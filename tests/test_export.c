@@ -225,8 +225,8 @@ static void pose_from_walker(const ct_bvhcoach* bc, const ct_walker_map* map, in
   const ct_bvh* b = bc->bvh;
   double Aw[5][9], A[5][9], Ac[5][9], rel[9], Rr[9], bb, cc, mid[3], v[3];
   int mapped[CT_BVH_MAX_JOINTS] = {0};
-  ct_bvh_global(b, bc->def.start + t, bc->def.interp, Rc, pc);
-  ct_bvh_local(b, bc->def.start + t, bc->def.interp, Rl, pl);
+  ct_bvh_global(b, bc->t0 + t, bc->def.interp, Rc, pc);
+  ct_bvh_local(b, bc->t0 + t, bc->def.interp, Rl, pl);
   ctu_mat3_mul_tn(Aw[0], bc->world, R1.xmat[k][0][map->pelvis_body]);
   ctu_mat3_mul_nt(Rg[bc->j_pelvis], Aw[0], bc->C_pelvis);
   mapped[bc->j_pelvis] = 1;

@@ -150,8 +150,9 @@ static cJSON* run(ct_walkexp_def* def, excursion* ex, cJSON** diag) {
   return mt;
 }
 
-// the motion-capture coach on legs 5 % longer: 636 of 800 (frame, joint) pairs out of range
-// without the limits, (near) 0 with them, the four points on the floor in both
+// the motion-capture coach on legs 5 % longer: 135 of 800 (frame, joint) pairs out of range
+// without the limits, 14 with them (the upper body's, never corrected), the four points on
+// the floor in both
 static void test_bvh(void) {
   ct_walkexp_def def = ct_default_walkexp_def();
   excursion ex_off, ex_on;
@@ -174,11 +175,11 @@ static void test_bvh(void) {
            metric(off, "step_shortenings"), metric(on, "step_shortenings"),
            metric(off, "unresolved_steps"), metric(on, "unresolved_steps"),
            metric(d_on, "limit_rows"));
-    CT_CHECK(v_off > 500);
-    // the count includes the upper body, retargeted from the clip and never corrected (20
+    CT_CHECK(v_off > 100);
+    // the count includes the upper body, retargeted from the clip and never corrected (14
     // (frame, joint) pairs of the CMU clip's arms and trunk beyond the walker's ranges, the
     // same with and without limits); the legs' own violations are the excursion's below
-    CT_CHECK(v_on < 0.06 * v_off);
+    CT_CHECK(v_on < 0.15 * v_off);
     CT_CHECK(ex_off.max_rad > 10 * PI / 180);
     // what remains lies within the verification's tolerance
     CT_CHECK(ex_on.max_rad <= def.walk.limit_tol * (1 + 1e-6));

@@ -105,9 +105,16 @@ static void clip_channels(const ct_bvh* b, double tc, double* v) {
   for (int k = 0; k < b->nchannel; k++) v[k] = (1 - a) * r0[k] + a * r1[k];
 }
 
-// the hierarchy of the clip with the caricature's OFFSETs: thigh (the knee's OFFSET), shank
-// (the ankle's) and foot (the toes' OFFSET and End Site) times the walker's length over the
-// nominal body's of the same height
+// scale the OFFSETs of the joints from `from` (excluded) down to `to` (included) by k
+static void scale_path(ct_bvh* out, int from, int to, double k) {
+  for (int j = to; j >= 0 && j != from; j = out->joint[j].parent)
+    for (int i = 0; i < 3; i++) out->joint[j].offset[i] *= k;
+}
+
+// the hierarchy of the clip with the caricature's OFFSETs: the thigh (the OFFSETs from the
+// thigh's joint to the knee's), the shank (knee to ankle) and the foot (ankle to the toe joint,
+// and the toe's or the foot's End Site) times the walker's length over the nominal body's of
+// the same height
 static void clip_hierarchy(const ct_bvhcoach* bc, const ct_walker_def* walker, ct_bvh* out) {
   ct_walker_def nom = ct_default_walker_def();
   ct_walker_dims d, dn;
@@ -116,20 +123,23 @@ static void clip_hierarchy(const ct_bvhcoach* bc, const ct_walker_def* walker, c
   nom.height = walker->height;
   ct_walker_dimensions(walker, &d);
   ct_walker_dimensions(&nom, &dn);
-  for (int s = 0; s < 2; s++)
-    for (int i = 0; i < 3; i++) {
-      out->joint[bc->j_knee[s]].offset[i] *= d.thigh / dn.thigh;
-      out->joint[bc->j_ankle[s]].offset[i] *= d.shank / dn.shank;
-      out->joint[bc->j_toe[s]].offset[i] *= d.foot / dn.foot;
-      out->joint[bc->j_toe[s]].end[i] *= d.foot / dn.foot;
-    }
+  for (int s = 0; s < 2; s++) {
+    const ct_bvhpoint tip = bc->skel.tip[s];
+    int foot_end = bc->j_toe[s] >= 0 ? bc->j_toe[s] : tip.joint;
+    scale_path(out, bc->j_thigh[s], bc->j_knee[s], d.thigh / dn.thigh);
+    scale_path(out, bc->j_knee[s], bc->j_ankle[s], d.shank / dn.shank);
+    scale_path(out, bc->j_ankle[s], foot_end, d.foot / dn.foot);
+    if (out->joint[foot_end].has_end)
+      for (int i = 0; i < 3; i++) out->joint[foot_end].end[i] *= d.foot / dn.foot;
+  }
 }
 
 // one frame's channel values from the inverse's local rotations R and root origin: rotation
 // channels the Euler angles nearest to the clip's own (ref), position channels the root's
-// from its origin, any other joint's the clip's
-static void clip_row(const ct_bvh* h, const double R[][9], const double root[3],
-                     const double* ref, double* row) {
+// from its origin, any other joint's the clip's (moved with its OFFSET where the channels
+// replace it: ct_bvh_joint.pos_abs)
+static void clip_row(const ct_bvh* h, const ct_bvh* clip, const double R[][9],
+                     const double root[3], const double* ref, double* row) {
   for (int j = 0; j < h->njoint; j++) {
     const ct_bvh_joint* jt = &h->joint[j];
     double rref[3] = {0, 0, 0}, ang[3];
@@ -137,7 +147,10 @@ static void clip_row(const ct_bvh* h, const double R[][9], const double root[3],
     for (int k = 0; k < jt->nchannel; k++) {
       int c = (int)jt->channel[k];
       row[jt->first + k] = ref[jt->first + k];
-      if (c < CT_BVH_XROT && jt->parent < 0) row[jt->first + k] = root[c] - jt->offset[c];
+      if (c < CT_BVH_XROT && jt->parent < 0)
+        row[jt->first + k] = jt->pos_abs ? root[c] : root[c] - jt->offset[c];
+      else if (c < CT_BVH_XROT && jt->pos_abs)
+        row[jt->first + k] += jt->offset[c] - clip->joint[j].offset[c];
       if (c >= CT_BVH_XROT && nr < 3) rref[nr++] = ref[jt->first + k];
     }
     if (nr != 3 || ct_bvh_euler(jt, R[j], rref, ang) != CT_OK) continue;  // kept: the clip's
@@ -159,18 +172,21 @@ ct_status ct_export_clip(const ct_bvhcoach* bc, const ct_walker_def* walker,
     return CT_ERR_ARG;
   b = bc->bvh;
   memset(out, 0, sizeof(*out));
-  // every mapped joint needs three rotation channels
+  // every joint whose rotation the inverse sets needs three rotation channels: the root,
+  // and per side the thigh, knee, ankle and toe joints
   {
-    const int mapped[9] = {bc->j_pelvis,   bc->j_thigh[0], bc->j_thigh[1],
-                           bc->j_knee[0],  bc->j_knee[1],  bc->j_ankle[0],
-                           bc->j_ankle[1], bc->j_toe[0],   bc->j_toe[1]};
+    const int set[9] = {0,              bc->j_thigh[0], bc->j_thigh[1],
+                        bc->j_knee[0],  bc->j_knee[1],  bc->j_ankle[0],
+                        bc->j_ankle[1], bc->j_toe[0],   bc->j_toe[1]};
     for (int i = 0; i < 9; i++) {
       int nr = 0;
-      const ct_bvh_joint* jt = &b->joint[mapped[i]];
+      const ct_bvh_joint* jt;
+      if (set[i] < 0) continue;
+      jt = &b->joint[set[i]];
       for (int k = 0; k < jt->nchannel; k++) nr += jt->channel[k] >= CT_BVH_XROT;
-      if (nr != 3 || (i == 0 && jt->parent >= 0)) {
-        snprintf(err, (size_t)err_sz, "%s: joint '%s': %s", b->file, jt->name,
-                 nr != 3 ? "the export needs three rotation channels" : "the pelvis is not the root");
+      if (nr != 3) {
+        snprintf(err, (size_t)err_sz, "%s: joint '%s': the export needs three rotation channels",
+                 b->file, jt->name);
         return CT_ERR_MODEL;
       }
     }
@@ -197,8 +213,8 @@ ct_status ct_export_clip(const ct_bvhcoach* bc, const ct_walker_def* walker,
       ct_bvh_free(out);
       return s;
     }
-    clip_channels(b, bc->def.start + (tc > 0 ? tc : 0), ref);
-    clip_row(out, (const double(*)[9])R, root, ref, out->data + (size_t)k * (size_t)out->nchannel);
+    clip_channels(b, bc->t0 + (tc > 0 ? tc : 0), ref);
+    clip_row(out, b, (const double(*)[9])R, root, ref, out->data + (size_t)k * (size_t)out->nchannel);
   }
   free(ref);
   return CT_OK;
@@ -360,13 +376,11 @@ end:
 
 // the clip's coach as the run made it (ct_walkrun.c: bvh_source), then its export
 static ct_status export_clip_run(const run_in* r, ct_bvh* out, char* err, int err_sz) {
-  ct_bvhcoach_def bd = ct_default_bvhcoach_def();
+  ct_bvhcoach_def bd = ct_walkexp_bvhcoach_def(&r->def);
   ct_bvh* clip = (ct_bvh*)calloc(1, sizeof(*clip));
   ct_bvhcoach bc;
   ct_status s;
   if (!clip) return CT_ERR_NOMEM;
-  bd.start = r->def.bvh_start;
-  bd.leg_length = CT_WALKER_F_LEG * r->def.walker.height;
   if (!isfinite(r->pelvis_z)) {
     snprintf(err, (size_t)err_sz, "%s: no diagnostics.coach_pelvis_z_m (the coach's pelvis "
              "height)", r->run_path);

@@ -3,6 +3,8 @@
 // as JSON, the name tables of the config's choices (ct_walkexp.h). The run: ct_walkrun.c.
 #include "ct/exp/ct_walkexp.h"
 
+#include "ct_walkexp_int.h"
+
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -53,7 +55,8 @@ ct_walkexp_def ct_default_walkexp_def(void) {
            CT_SOURCE_DIR "/../shared/data/gait/schwartz2008_kinematics_means.csv");
   snprintf(d.bvh, sizeof(d.bvh), "%s",
            CT_SOURCE_DIR "/../shared/data/mocap/cmu_131_01_start_walk_stop.bvh");
-  d.bvh_start = 1.0 / 120.0;
+  d.bvh_start = CT_BVHCOACH_START_AUTO;
+  d.bvh_map = ct_default_bvhskel_def();
   d.blend = ct_default_blend_def();
   d.walk = ct_default_walk_def();
   d.plant = ct_default_plant_def();
@@ -135,29 +138,6 @@ static void check_model(ct_cfg* c, const char* model) {
   mj_deleteModel(mm);
 }
 
-// $.coach.bvh: the clip must parse, and hold the whole run after its start (not periodic)
-static void check_bvh(ct_cfg* c, const ct_walkexp_def* def) {
-  char err[512];
-  ct_bvh* b;
-  if (c->failed || def->source != CT_COACH_BVH) return;
-  if (!(b = (ct_bvh*)calloc(1, sizeof(*b)))) {
-    ct_cfg_error(c, "$.coach.bvh", "out of memory");
-    return;
-  }
-  if (ct_bvh_load(b, def->bvh, err, (int)sizeof(err)) != CT_OK) {
-    ct_cfg_error(c, "$.coach.bvh", "%s", err);
-  } else if (!(def->bvh_start < ct_bvh_duration(b))) {
-    ct_cfg_error(c, "$.coach.bvh_start", "%g s is not inside the clip %s (%g s)",
-                 def->bvh_start, def->bvh, ct_bvh_duration(b));
-  } else if (def->duration > ct_bvh_duration(b) - def->bvh_start + 1e-9) {
-    ct_cfg_error(c, "$.duration",
-                 "%g s is longer than the BVH clip after coach.bvh_start: %g s (%s)",
-                 def->duration, ct_bvh_duration(b) - def->bvh_start, def->bvh);
-  }
-  ct_bvh_free(b);
-  free(b);
-}
-
 // the Boulic or gait-data coach's own check, reported at the key its message names
 static void check_coach(ct_cfg* c, const ct_walkexp_def* def) {
   static const char* const keys[] = {"speed", "step_gain", "hip_gain", "knee_gain",
@@ -200,12 +180,10 @@ static void read_coach(ct_cfg* c, ct_cfg_obj* root, ct_walkexp_def* def) {
   ct_cfg_choice(c, &coach, "source", ct_coach_source_names, &src);
   read_coach_gains(c, &coach, &speed, &hip, &knee, &ankle, &def->boulic.step_gain);
   ct_cfg_string(c, &coach, "data", def->gait_csv, (int)sizeof(def->gait_csv));
-  ct_cfg_string(c, &coach, "bvh", def->bvh, (int)sizeof(def->bvh));
-  ct_cfg_number(c, &coach, "bvh_start", &def->bvh_start, 0, 3600);
+  ct_walkexp_read_bvh(c, &coach, def);
   read_blend(c, &coach, src, &def->walker, &def->blend);
   ct_cfg_finish(c, &coach);
   def->source = (ct_coach_source)src;
-  check_bvh(c, def);
   def->boulic.speed = def->gaitdata.speed = speed;
   def->boulic.hip_gain = def->gaitdata.hip_gain = hip;
   def->boulic.knee_gain = def->gaitdata.knee_gain = knee;
@@ -345,15 +323,35 @@ static void read_metrics_output(ct_cfg* c, ct_cfg_obj* root, ct_walkexp_def* def
   ct_cfg_finish(c, &output);
 }
 
+// $.duration: a number of s, or "clip" (a BVH coach: the whole clip after its start, also when
+// the key is absent); 1 when the clip's
+static int read_duration(ct_cfg* c, ct_cfg_obj* root, ct_walkexp_def* def) {
+  const cJSON* d = root->node ? cJSON_GetObjectItemCaseSensitive(root->node, "duration") : NULL;
+  if (cJSON_IsString(d)) {
+    ct_cfg_accept(root, "duration");
+    if (strcmp(d->valuestring, "clip") != 0)
+      ct_cfg_error(c, "$.duration", "'%s' is neither a number of s nor \"clip\"", d->valuestring);
+    return 1;
+  }
+  ct_cfg_number(c, root, "duration", &def->duration, 1e-3, 3600);
+  return !d;
+}
+
 int ct_walkexp_read(ct_cfg* c, ct_cfg_obj* root, ct_walkexp_def* def) {
+  int clip;
   ct_cfg_accept(root, "experiment");
   ct_cfg_accept(root, "name");
-  ct_cfg_number(c, root, "duration", &def->duration, 1e-3, 3600);
+  clip = read_duration(c, root, def);
   ct_cfg_number(c, root, "fps", &def->fps, 1, 10000);
   ct_cfg_string(c, root, "model", def->model, (int)sizeof(def->model));
   check_model(c, def->model);
   read_walker(c, root, &def->walker);
   read_coach(c, root, def);
+  if (!c->failed && clip && def->source != CT_COACH_BVH && root->node &&
+      cJSON_IsString(cJSON_GetObjectItemCaseSensitive(root->node, "duration")))
+    ct_cfg_error(c, "$.duration", "\"clip\" needs coach.source \"bvh\" (source is \"%s\")",
+                 ct_coach_source_names[def->source]);
+  ct_walkexp_check_bvh(c, def, clip);
   read_correction(c, root, &def->walk, &def->plant);
   read_terrain(c, root, &def->terrain);
   if (!c->failed && def->model[0] && def->terrain.kind != CT_TERRAIN_FLAT)
@@ -375,8 +373,7 @@ static void coach_json(cJSON* cfg, const ct_walkexp_def* d) {
   cJSON_AddNumberToObject(coach, "ankle_gain", d->boulic.ankle_gain);
   cJSON_AddNumberToObject(coach, "step_gain", d->boulic.step_gain);
   cJSON_AddStringToObject(coach, "data", d->gait_csv);
-  cJSON_AddStringToObject(coach, "bvh", d->bvh);
-  cJSON_AddNumberToObject(coach, "bvh_start", d->bvh_start);
+  ct_walkexp_bvh_json(coach, d);
   if (d->source == CT_COACH_BLEND) {
     // only for this source, so the other sources' records are unchanged
     cJSON* blend = cJSON_AddObjectToObject(coach, "blend");

@@ -91,10 +91,8 @@ static ct_status gaitdata_source(coach_src* cs, const ct_walkexp_def* def, int n
 // periodic: the calibration spans the whole clip at its own frame rate
 static ct_status bvh_source(coach_src* cs, const ct_walkexp_def* def, int nframes, char* err,
                             int err_sz) {
-  ct_bvhcoach_def bd = ct_default_bvhcoach_def();
+  ct_bvhcoach_def bd = ct_walkexp_bvhcoach_def(def);
   ct_status s;
-  bd.start = def->bvh_start;
-  bd.leg_length = CT_WALKER_F_LEG * def->walker.height;
   if (!(cs->bvh = (ct_bvh*)calloc(1, sizeof(*cs->bvh)))) return CT_ERR_NOMEM;
   if ((s = ct_bvh_load(cs->bvh, def->bvh, err, err_sz)) != CT_OK ||
       (s = ct_bvhcoach_init(&cs->bvhcoach, cs->bvh, &bd, err, err_sz)) != CT_OK)
@@ -513,6 +511,24 @@ static cJSON* plant_json(const walkrun* r) {
   return o;
 }
 
+// a BVH coach's skeleton as found (the roles, up axis, unit, reference frames), the start it
+// ran from and the frames its anatomical frames were calibrated on (diagnostics)
+static cJSON* bvh_json(const ct_bvhcoach* bc) {
+  cJSON* o = ct_bvhskel_json(&bc->skel, bc->bvh);
+  cJSON* cal = o ? cJSON_AddObjectToObject(o, "calibration") : NULL;
+  if (!cal) return o;
+  cJSON_AddNumberToObject(o, "start_s", bc->t0);
+  cJSON_AddNumberToObject(o, "scale_m_per_unit", bc->scale);
+  cJSON_AddNumberToObject(o, "heading_deg", bc->heading * 180 / CT_PI);
+  for (int s = 0; s < 2; s++) {
+    cJSON* leg = cJSON_AddObjectToObject(cal, s == 0 ? "right" : "left");
+    cJSON_AddNumberToObject(leg, "foot_frames", bc->n_stance[s]);
+    cJSON_AddBoolToObject(leg, "foot_slowest_frames", bc->stance_fallback[s]);
+    cJSON_AddNumberToObject(leg, "knee_axis_frames", bc->n_knee[s]);
+  }
+  return o;
+}
+
 // the metrics of the frames and of the step trace, and the diagnostics
 static void results(const walkrun* r, cJSON** metrics_out, cJSON** diag_out) {
   const ct_walkexp_def* def = r->def;
@@ -528,6 +544,7 @@ static void results(const walkrun* r, cJSON** metrics_out, cJSON** diag_out) {
                         mujoco_warnings(w->coach_d) + mujoco_warnings(w->trainee_d) +
                             mujoco_warnings(w->cand_d));
   if (r->plan.nsamples > 0) cJSON_AddItemToObject(*diag_out, "plant", plant_json(r));
+  if (r->cs.bvh) cJSON_AddItemToObject(*diag_out, "bvh_skeleton", bvh_json(&r->cs.bvhcoach));
 }
 
 // ---------------------------------------------------------------- the run

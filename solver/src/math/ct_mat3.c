@@ -50,3 +50,60 @@ void ctu_mat3_axis(double out[9], int axis, double angle) {
   out[3 * k + i] = s;
   out[3 * k + k] = c;
 }
+
+void ctu_mat3_to_quat(double q[4], const double m[9]) {
+  double tr = m[0] + m[4] + m[8];
+  if (tr > 0) {
+    double s = 2 * sqrt(tr + 1);
+    q[0] = s / 4;
+    q[1] = (m[7] - m[5]) / s;
+    q[2] = (m[2] - m[6]) / s;
+    q[3] = (m[3] - m[1]) / s;
+  } else if (m[0] > m[4] && m[0] > m[8]) {
+    double s = 2 * sqrt(1 + m[0] - m[4] - m[8]);
+    q[0] = (m[7] - m[5]) / s;
+    q[1] = s / 4;
+    q[2] = (m[1] + m[3]) / s;
+    q[3] = (m[2] + m[6]) / s;
+  } else if (m[4] > m[8]) {
+    double s = 2 * sqrt(1 + m[4] - m[0] - m[8]);
+    q[0] = (m[2] - m[6]) / s;
+    q[1] = (m[1] + m[3]) / s;
+    q[2] = s / 4;
+    q[3] = (m[5] + m[7]) / s;
+  } else {
+    double s = 2 * sqrt(1 + m[8] - m[0] - m[4]);
+    q[0] = (m[3] - m[1]) / s;
+    q[1] = (m[2] + m[6]) / s;
+    q[2] = (m[5] + m[7]) / s;
+    q[3] = s / 4;
+  }
+}
+
+void ctu_mat3_from_quat(double m[9], const double q_in[4]) {
+  double n = sqrt(q_in[0] * q_in[0] + q_in[1] * q_in[1] + q_in[2] * q_in[2] + q_in[3] * q_in[3]);
+  double w = 1, x = 0, y = 0, z = 0;
+  if (n > 0) {
+    w = q_in[0] / n;
+    x = q_in[1] / n;
+    y = q_in[2] / n;
+    z = q_in[3] / n;
+  }
+  m[0] = 1 - 2 * (y * y + z * z);
+  m[1] = 2 * (x * y - w * z);
+  m[2] = 2 * (x * z + w * y);
+  m[3] = 2 * (x * y + w * z);
+  m[4] = 1 - 2 * (x * x + z * z);
+  m[5] = 2 * (y * z - w * x);
+  m[6] = 2 * (x * z - w * y);
+  m[7] = 2 * (y * z + w * x);
+  m[8] = 1 - 2 * (x * x + y * y);
+}
+
+int ctu_mat3_quat_accumulate(double acc[4], const double m[9], int n) {
+  double q[4], d;
+  ctu_mat3_to_quat(q, m);
+  d = acc[0] * q[0] + acc[1] * q[1] + acc[2] * q[2] + acc[3] * q[3];
+  for (int i = 0; i < 4; i++) acc[i] += d < 0 ? -q[i] : q[i];
+  return n + 1;
+}

@@ -1,3 +1,4 @@
+#define _POSIX_C_SOURCE 200809L  // strcasecmp
 #include "ct/motion/ct_bvh.h"
 
 #include "ct/base/ct_clock.h"
@@ -9,6 +10,7 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <strings.h>
 
 
 static const char* const channel_names[6] = {"Xposition", "Yposition", "Zposition",
@@ -124,7 +126,7 @@ static ct_status read_joint(reader* r, ct_bvh* b, int parent, const char* name, 
       if (!next_token(r))
         return fail(r, r->tok_line, "CHANNELS of joint '%s': end of file after %d of %d", name, k, n);
       for (int q = 0; q < 6; q++)
-        if (strcmp(r->tok, channel_names[q]) == 0) c = q;
+        if (strcasecmp(r->tok, channel_names[q]) == 0) c = q;
       if (c < 0)
         return fail(r, r->tok_line, "CHANNELS of joint '%s': unknown channel '%s' (%d of %d)",
                     name, r->tok, k + 1, n);
@@ -267,6 +269,32 @@ static ct_status read_rows(reader* r, ct_bvh* b) {
   return CT_OK;
 }
 
+// whether each joint's position channels replace its OFFSET or add to it: they replace it when
+// they stay nearer to the OFFSET than to zero over the clip (summed distances over the
+// frames, on the components the channels give), as in the files that write every bone's
+// OFFSET into its channels; otherwise they add (the BVH rule, and a ROOT with an OFFSET).
+// An OFFSET of zero makes the two readings the same (a tie reads as added).
+static void position_semantics(ct_bvh* b) {
+  for (int j = 0; j < b->njoint; j++) {
+    ct_bvh_joint* jt = &b->joint[j];
+    double dev = 0, mag = 0;
+    jt->pos_abs = 0;
+    for (int f = 0; f < b->nframe; f++) {
+      const double* v = b->data + (size_t)f * (size_t)b->nchannel + (size_t)jt->first;
+      double d2 = 0, m2 = 0;
+      for (int k = 0; k < jt->nchannel; k++) {
+        int c = (int)jt->channel[k];
+        if (c >= CT_BVH_XROT) continue;
+        d2 += (v[k] - jt->offset[c]) * (v[k] - jt->offset[c]);
+        m2 += v[k] * v[k];
+      }
+      dev += sqrt(d2);
+      mag += sqrt(m2);
+    }
+    jt->pos_abs = dev < mag;
+  }
+}
+
 ct_status ct_bvh_parse(ct_bvh* b, const char* text, const char* name, char* err, int err_sz) {
   reader r;
   ct_status s;
@@ -346,6 +374,7 @@ ct_status ct_bvh_parse(ct_bvh* b, const char* text, const char* name, char* err,
   }
   if ((s = read_rows(&r, b)) != CT_OK) goto end;
 
+  position_semantics(b);
   // rotations in radians
   for (int j = 0; j < b->njoint; j++)
     for (int k = 0; k < b->joint[j].nchannel; k++)
@@ -412,49 +441,6 @@ double ct_bvh_duration(const ct_bvh* b) { return (b->nframe - 1) * b->frame_time
 
 // ---------------------------------------------------------------- rotations
 
-// quaternion (w, x, y, z) of a rotation matrix
-static void mat_quat(double q[4], const double m[9]) {
-  double tr = m[0] + m[4] + m[8];
-  if (tr > 0) {
-    double s = 2 * sqrt(tr + 1);
-    q[0] = s / 4;
-    q[1] = (m[7] - m[5]) / s;
-    q[2] = (m[2] - m[6]) / s;
-    q[3] = (m[3] - m[1]) / s;
-  } else if (m[0] > m[4] && m[0] > m[8]) {
-    double s = 2 * sqrt(1 + m[0] - m[4] - m[8]);
-    q[0] = (m[7] - m[5]) / s;
-    q[1] = s / 4;
-    q[2] = (m[1] + m[3]) / s;
-    q[3] = (m[2] + m[6]) / s;
-  } else if (m[4] > m[8]) {
-    double s = 2 * sqrt(1 + m[4] - m[0] - m[8]);
-    q[0] = (m[2] - m[6]) / s;
-    q[1] = (m[1] + m[3]) / s;
-    q[2] = s / 4;
-    q[3] = (m[5] + m[7]) / s;
-  } else {
-    double s = 2 * sqrt(1 + m[8] - m[0] - m[4]);
-    q[0] = (m[3] - m[1]) / s;
-    q[1] = (m[2] + m[6]) / s;
-    q[2] = (m[5] + m[7]) / s;
-    q[3] = s / 4;
-  }
-}
-
-static void quat_mat(double m[9], const double q[4]) {
-  double w = q[0], x = q[1], y = q[2], z = q[3];
-  m[0] = 1 - 2 * (y * y + z * z);
-  m[1] = 2 * (x * y - w * z);
-  m[2] = 2 * (x * z + w * y);
-  m[3] = 2 * (x * y + w * z);
-  m[4] = 1 - 2 * (x * x + z * z);
-  m[5] = 2 * (y * z - w * x);
-  m[6] = 2 * (x * z - w * y);
-  m[7] = 2 * (y * z + w * x);
-  m[8] = 1 - 2 * (x * x + y * y);
-}
-
 // shortest-arc slerp from q0 to q1 at a in [0, 1]
 static void quat_slerp(double out[4], const double q0[4], const double q1[4], double a) {
   double d = q0[0] * q1[0] + q0[1] * q1[1] + q0[2] * q1[2] + q0[3] * q1[3], sgn = 1, w0, w1, n;
@@ -484,7 +470,7 @@ static void joint_frame(const ct_bvh_joint* jt, const double* v, double R[9], do
   for (int k = 0; k < jt->nchannel; k++) {
     int c = (int)jt->channel[k];
     if (c < CT_BVH_XROT) {
-      p[c] += v[k];
+      p[c] = jt->pos_abs ? v[k] : p[c] + v[k];
     } else {
       ctu_mat3_axis(A, c - CT_BVH_XROT, v[k]);
       ctu_mat3_mul(R, R, A);
@@ -517,10 +503,10 @@ void ct_bvh_local(const ct_bvh* b, double t, ct_bvh_interp interp, double R[][9]
       double R0[9], R1[9], p0[3], p1[3], q0[4], q1[4], q[4];
       joint_frame(jt, r0 + jt->first, R0, p0);
       joint_frame(jt, r1 + jt->first, R1, p1);
-      mat_quat(q0, R0);
-      mat_quat(q1, R1);
+      ctu_mat3_to_quat(q0, R0);
+      ctu_mat3_to_quat(q1, R1);
       quat_slerp(q, q0, q1, a);
-      quat_mat(R[j], q);
+      ctu_mat3_from_quat(R[j], q);
       for (int k = 0; k < 3; k++) p[j][k] = (1 - a) * p0[k] + a * p1[k];
     }
   }

@@ -50,7 +50,8 @@ typedef struct ct_walkexp_reading_ {
 extern const ct_walkexp_reading ct_walkexp_readings[];
 
 typedef struct ct_walkexp_def_ {
-  double duration;           // s of output; default 10
+  double duration;           // s of output; default 10, a BVH coach's whole clip after its
+                             // start (config "clip", or the key absent)
   double fps;                // output frames per second; default 100
   ct_walker_def walker;      // the structure (caricatures)
   char model[1024];          // MJCF file with the walker's names; "" = generated walker
@@ -59,7 +60,10 @@ typedef struct ct_walkexp_def_ {
   ct_gaitdata_def gaitdata;  // speed, leg length, gains (height from walker)
   char gait_csv[1024];       // normative curves; default the shared data set
   char bvh[1024];            // BVH clip (source CT_COACH_BVH); default the shared CMU clip
-  double bvh_start;          // s of clip skipped (a reference first frame); default 1/120
+  double bvh_start;          // s of clip skipped, or CT_BVHCOACH_START_AUTO (config "auto", the
+                             // default): the frames of a reference pose (ct_bvhskel.h)
+  ct_bvhskel_def bvh_map;    // joints named per role (coach.bvh_map); default none: all found
+                             // by the hierarchy's shape
   ct_blend_def blend;        // source CT_COACH_BLEND: sources A and B, t0, t1 (heights from
                              // walker; docs/coach-blend.md); default Boulic 1.0 -> 1.8 m/s, 3-5 s
   ct_walk_def walk;          // the correction (walk.terrain is set by the run)
@@ -72,6 +76,9 @@ typedef struct ct_walkexp_def_ {
 
 // Default definition (the nominal walker at 1.4 m/s, dissymmetric correction, 2 cm zone).
 ct_walkexp_def ct_default_walkexp_def(void);
+
+// The BVH coach's definition of a walk definition (its start, leg length and map).
+ct_bvhcoach_def ct_walkexp_bvhcoach_def(const ct_walkexp_def* def);
 
 // Read the walk keys of a run config (the root object) into def, strictly.
 int ct_walkexp_read(ct_cfg* c, ct_cfg_obj* root, ct_walkexp_def* def);

@@ -11,7 +11,7 @@
 
 #include "ct/base/ct_status.h"
 
-#define CT_BVH_MAX_JOINTS 128   // joints (ROOT and JOINT, End Sites not counted)
+#define CT_BVH_MAX_JOINTS 512   // joints (ROOT and JOINT, End Sites not counted)
 #define CT_BVH_NAME_MAX 64      // bytes of a joint name, NUL included
 
 // ---------------------------------------------------------------- the file
@@ -28,6 +28,8 @@ typedef struct ct_bvh_joint_ {
   int nchannel;            // 0..6
   ct_bvh_channel channel[6];
   int first;               // index of its first channel in a frame row
+  int pos_abs;             // 1: its position channels replace the OFFSET (they stay near it
+                           // over the clip), 0: they add to it (docs/coach-bvh.md)
   int has_end;             // 1 if it has an End Site
   double end[3];           // file units, in this joint's frame: the End Site
   int line;                // line of its ROOT / JOINT keyword (for messages)
@@ -69,7 +71,7 @@ typedef enum ct_bvh_interp_ { CT_BVH_SLERP = 0, CT_BVH_LINEAR = 1 } ct_bvh_inter
 
 // Local frame of every joint at time t (s; clamped to [0, duration]): rotation R (row major,
 // child to parent) and origin p (file units, in the parent's frame: offset + position
-// channels), so that x_parent = p + R x_joint. The rotation channels compose in their listed
+// channels, or the position channels alone where they replace the offset, pos_abs), so that x_parent = p + R x_joint. The rotation channels compose in their listed
 // order, R = R_c1 R_c2 R_c3 (for "Zrotation Yrotation Xrotation": Rz Ry Rx).
 void ct_bvh_local(const ct_bvh* b, double t, ct_bvh_interp interp,
                   double R[][9], double p[][3]);

@@ -1,0 +1,121 @@
+// ct bvh-info: what the BVH coach reads off a clip: its frames, unit, up axis, facing,
+// reference-pose frames, and the skeleton's roles with why (ct_bvhskel.h, docs/coach-bvh.md).
+#include <cjson/cJSON.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "cli.h"
+#include "ct/motion/ct_bvhskel.h"
+
+static void usage(FILE* out) {
+  fprintf(out,
+          "usage: ct bvh-info FILE.bvh [--json] [--map ROLE=JOINT ...]\n"
+          "\n"
+          "Read a BVH clip and find its humanoid skeleton the way the BVH coach does\n"
+          "(coach.source \"bvh\"): the joint of each role (pelvis; per side thigh, knee, ankle,\n"
+          "toe; trunk; per side shoulder, elbow, wrist) found by the hierarchy's shape, with the\n"
+          "names as hints, and why; the file's up axis, where the skeleton faces, the unit\n"
+          "guessed, and the leading frames that are a reference pose (T or A pose), which\n"
+          "coach.bvh_start \"auto\" skips. Algorithm: docs/coach-bvh.md.\n"
+          "\n"
+          "options:\n"
+          "  --json            print the report as JSON (the run.json of a BVH run records it)\n"
+          "  --map ROLE=JOINT  name a role's joint, as coach.bvh_map does (repeatable)\n"
+          "  -h, --help        this help\n"
+          "\n"
+          "exit status: 0 found, 1 the file does not parse or holds no humanoid (the message\n"
+          "names the role and its candidates), 2 usage error\n");
+}
+
+static int usage_error(const char* msg) {
+  if (msg) fprintf(stderr, "ct bvh-info: %s\n", msg);
+  fprintf(stderr, "(ct bvh-info --help for the options)\n");
+  return 2;
+}
+
+// ROLE=JOINT into the definition's map; 0 on a bad role
+static int add_map(ct_bvhskel_def* def, const char* arg) {
+  const char* eq = strchr(arg, '=');
+  char role[64];
+  int r;
+  if (!eq || eq == arg || (size_t)(eq - arg) >= sizeof(role) || strlen(eq + 1) >= CT_BVH_NAME_MAX)
+    return 0;
+  memcpy(role, arg, (size_t)(eq - arg));
+  role[eq - arg] = 0;
+  if ((r = ct_bvhrole_find(role)) < 0) return 0;
+  snprintf(def->map[r], sizeof(def->map[r]), "%s", eq + 1);
+  return 1;
+}
+
+static void print_text(const ct_bvhskel* sk, const ct_bvh* b) {
+  printf("clip: %s\n", b->file);
+  printf("frames: %d at %.6g fps (frame time %.6g s), %.4g s; %d joints, %d channels\n",
+         b->nframe, 1.0 / b->frame_time, b->frame_time, ct_bvh_duration(b), b->njoint,
+         b->nchannel);
+  printf("unit: %s (guessed from the leg, hip to ankle %.4g units = %.3g m)\n",
+         ct_bvhskel_units[sk->unit].name, sk->leg, sk->leg * ct_bvhskel_units[sk->unit].metres);
+  printf("up: %s (the legs %.1f deg from it)\n", ct_bvhskel_axis_name(sk->up_axis, sk->up_sign),
+         sk->up_deviation * 57.29577951308232);
+  printf("facing: %s at frame %d (the feet's direction)\n", ct_bvhskel_nearest_axis(sk->facing),
+         sk->ref_frames);
+  printf("reference pose: %s\n", sk->ref_why);
+  printf("bvh_start \"auto\": frame %d, %.6g s\n", sk->ref_frames, sk->ref_frames * b->frame_time);
+  printf("roles:\n");
+  for (int r = 0; r < CT_BVHROLE_N; r++)
+    printf("  %-15s %-28s %s\n", ct_bvhrole_names[r],
+           sk->joint[r] >= 0 ? b->joint[sk->joint[r]].name : "-", sk->why[r]);
+}
+
+int ct_cli_bvhinfo(int argc, char** argv) {
+  const char* path = NULL;
+  int json = 0, rc = 0;
+  char err[2048];
+  ct_bvhskel_def def = ct_default_bvhskel_def();
+  ct_bvh* b;
+  ct_bvhskel sk;
+  for (int i = 1; i < argc; i++) {
+    const char* a = argv[i];
+    if (!strcmp(a, "-h") || !strcmp(a, "--help")) {
+      usage(stdout);
+      return 0;
+    } else if (!strcmp(a, "--json")) {
+      json = 1;
+    } else if (!strcmp(a, "--map") || !strncmp(a, "--map=", 6)) {
+      const char* v = a[5] == '=' ? a + 6 : (i + 1 < argc ? argv[++i] : NULL);
+      if (!v || !add_map(&def, v)) {
+        fprintf(stderr, "ct bvh-info: --map needs ROLE=JOINT with ROLE one of:");
+        for (int r = 0; r < CT_BVHROLE_N; r++) fprintf(stderr, " %s", ct_bvhrole_names[r]);
+        fprintf(stderr, "\n");
+        return usage_error(NULL);
+      }
+    } else if (a[0] == '-' && a[1]) {
+      fprintf(stderr, "ct bvh-info: unknown option '%s'\n", a);
+      return usage_error(NULL);
+    } else if (path) {
+      fprintf(stderr, "ct bvh-info: more than one FILE ('%s', '%s')\n", path, a);
+      return usage_error(NULL);
+    } else {
+      path = a;
+    }
+  }
+  if (!path) return usage_error("no FILE given");
+  if (!(b = (ct_bvh*)calloc(1, sizeof(*b)))) return 1;
+  if (ct_bvh_load(b, path, err, (int)sizeof(err)) != CT_OK ||
+      ct_bvhskel_find(&sk, b, &def, err, (int)sizeof(err)) != CT_OK) {
+    fprintf(stderr, "ct bvh-info: %s\n", err);
+    rc = 1;
+  } else if (json) {
+    cJSON* o = ct_bvhskel_json(&sk, b);
+    char* text = o ? cJSON_Print(o) : NULL;
+    if (text) printf("%s\n", text);
+    else rc = 1;
+    cJSON_free(text);
+    cJSON_Delete(o);
+  } else {
+    print_text(&sk, b);
+  }
+  ct_bvh_free(b);
+  free(b);
+  return rc;
+}

@@ -1,0 +1,19 @@
+// ct_walkexp_int.h: the parts of the walk experiment's config (ct_walkexp.h) kept in their own
+// file: the BVH coach's keys (ct_walkexp_bvh.c).
+#ifndef CT_WALKEXP_INT_H
+#define CT_WALKEXP_INT_H
+
+#include "ct/exp/ct_walkexp.h"
+
+// coach.bvh, coach.bvh_start (a number of s or "auto") and coach.bvh_map (role -> joint name)
+void ct_walkexp_read_bvh(ct_cfg* c, ct_cfg_obj* coach, ct_walkexp_def* def);
+
+// the clip of a BVH coach: it must load, hold a humanoid skeleton (with the map's joints), and
+// hold the run after its start; duration_clip (1: $.duration "clip" or absent) sets the
+// duration to the clip's after its start
+void ct_walkexp_check_bvh(ct_cfg* c, ct_walkexp_def* def, int duration_clip);
+
+// the BVH keys of the effective coach object
+void ct_walkexp_bvh_json(cJSON* coach, const ct_walkexp_def* d);
+
+#endif

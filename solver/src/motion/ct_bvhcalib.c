@@ -1,0 +1,338 @@
+// ct_bvhcalib.c: the anatomical frames of the BVH coach (ct_bvhcoach_int.h), each a constant
+// rotation C_s in the frame of the joint that carries segment s, calibrated on the clip's own
+// frames after its start, so that no rest pose, standing frame or joint axis convention of the
+// file is assumed (docs/coach-bvh.md, "Anatomical frames"):
+//   - feet and toes: x along the foot (ankle to toe), z up, at the frames where the foot is
+//     still and flat (the clip's stance frames);
+//   - pelvis and thorax: y along the hip (shoulder) line, z the file's up made orthogonal to
+//     it, at the same frames (both feet's);
+//   - thigh and shank: z along the bone, y the knee's axis (thigh x shank) at the frames where
+//     the knee is flexed.
+// A mean of rotations is the normalised mean of their quaternions (ctu_mat3_quat_accumulate).
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "ct/base/ct_clock.h"
+#include "ct/math/ct_mat3.h"
+#include "ct_bvhcoach_int.h"
+
+static double dot3(const double a[3], const double b[3]) {
+  return a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
+}
+
+static void cross3(double o[3], const double a[3], const double b[3]) {
+  double t[3] = {a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]};
+  memcpy(o, t, sizeof(t));
+}
+
+static void sub3(double o[3], const double a[3], const double b[3]) {
+  for (int i = 0; i < 3; i++) o[i] = a[i] - b[i];
+}
+
+static int unit3(double v[3]) {
+  double n = sqrt(dot3(v, v));
+  if (!(n > 1e-12)) return 0;
+  for (int i = 0; i < 3; i++) v[i] /= n;
+  return 1;
+}
+
+int ct_bvhcoach_frame_from(double out[9], const double x_in[3], const double z_in[3]) {
+  double z[3], x[3], y[3], d;
+  memcpy(z, z_in, sizeof(z));
+  if (!unit3(z)) return 0;
+  d = dot3(x_in, z);
+  for (int i = 0; i < 3; i++) x[i] = x_in[i] - d * z[i];
+  if (!unit3(x)) return 0;
+  cross3(y, z, x);
+  for (int i = 0; i < 3; i++) {
+    out[3 * i] = x[i];
+    out[3 * i + 1] = y[i];
+    out[3 * i + 2] = z[i];
+  }
+  return 1;
+}
+
+// ---------------------------------------------------------------- the frames of the clip
+
+// per frame after t0: the sites of each leg and the shoulders (file units)
+typedef struct calib_ {
+  int f0, nf;
+  double (*hip)[2][3], (*knee)[2][3], (*ankle)[2][3], (*tip)[2][3], (*sh)[2][3];
+  unsigned char *flat[2], *bent[2];
+} calib;
+
+static void calib_free(calib* c) {
+  free(c->hip);
+  free(c->knee);
+  free(c->ankle);
+  free(c->tip);
+  free(c->sh);
+  for (int s = 0; s < 2; s++) {
+    free(c->flat[s]);
+    free(c->bent[s]);
+  }
+}
+
+static ct_status calib_alloc(calib* c, int nf) {
+  size_t n = (size_t)nf;
+  memset(c, 0, sizeof(*c));
+  c->nf = nf;
+  c->hip = malloc(n * sizeof(*c->hip));
+  c->knee = malloc(n * sizeof(*c->knee));
+  c->ankle = malloc(n * sizeof(*c->ankle));
+  c->tip = malloc(n * sizeof(*c->tip));
+  c->sh = malloc(n * sizeof(*c->sh));
+  for (int s = 0; s < 2; s++) {
+    c->flat[s] = calloc(n, 1);
+    c->bent[s] = calloc(n, 1);
+  }
+  if (!c->hip || !c->knee || !c->ankle || !c->tip || !c->sh || !c->flat[0] || !c->flat[1] ||
+      !c->bent[0] || !c->bent[1]) {
+    calib_free(c);
+    return CT_ERR_NOMEM;
+  }
+  return CT_OK;
+}
+
+// the sites at every frame
+static void sites(const ct_bvhcoach* bc, calib* c, double R[][9], double p[][3]) {
+  const ct_bvh* b = bc->bvh;
+  const ct_bvhskel* sk = &bc->skel;
+  for (int k = 0; k < c->nf; k++) {
+    ct_bvh_global(b, (c->f0 + k) * b->frame_time, CT_BVH_LINEAR, R, p);
+    for (int s = 0; s < 2; s++) {
+      memcpy(c->hip[k][s], p[bc->j_thigh[s]], sizeof(double[3]));
+      memcpy(c->knee[k][s], p[bc->j_knee[s]], sizeof(double[3]));
+      memcpy(c->ankle[k][s], p[bc->j_ankle[s]], sizeof(double[3]));
+      ct_bvhskel_point(b, sk->tip[s], (const double(*)[9])R, (const double(*)[3])p, c->tip[k][s]);
+      if (bc->has_upper) memcpy(c->sh[k][s], p[bc->j_shoulder[s]], sizeof(double[3]));
+    }
+  }
+}
+
+static int cmp_double(const void* a, const void* b) {
+  double x = *(const double*)a, y = *(const double*)b;
+  return x < y ? -1 : x > y;
+}
+
+// the pitch of the foot (deg, the ankle above the toe positive) and its speed (leg lengths
+// per s: the faster of ankle and tip over a central window) at frame k
+static void foot_state(const ct_bvhcoach* bc, const calib* c, int s, int k, double* pitch,
+                       double* speed) {
+  const double dt = bc->bvh->frame_time;
+  int h = (int)lround(CT_BVHCALIB_WINDOW / dt), a, z;
+  double d[3], v1[3], v2[3], len;
+  if (h < 1) h = 1;
+  a = k - h < 0 ? 0 : k - h;
+  z = k + h >= c->nf ? c->nf - 1 : k + h;
+  sub3(d, c->ankle[k][s], c->tip[k][s]);
+  len = sqrt(dot3(d, d));
+  *pitch = len > 0 ? asin(fmax(-1, fmin(1, dot3(d, bc->skel.up) / len))) * 180 / CT_PI : 0;
+  sub3(v1, c->ankle[z][s], c->ankle[a][s]);
+  sub3(v2, c->tip[z][s], c->tip[a][s]);
+  *speed = z > a ? fmax(sqrt(dot3(v1, v1)), sqrt(dot3(v2, v2))) / ((z - a) * dt * bc->bvh_leg) : 0;
+}
+
+// the flat frames of foot s: still, and within CT_BVHCALIB_PITCH of the still frames' median
+// pitch; with no still frame, the slowest frames. Returns the count.
+static int flat_frames(ct_bvhcoach* bc, calib* c, int s) {
+  double* pitch = malloc(sizeof(double) * (size_t)c->nf);
+  double* speed = malloc(sizeof(double) * (size_t)c->nf);
+  double* tmp = malloc(sizeof(double) * (size_t)c->nf);
+  double cut = CT_BVHCALIB_STILL, med;
+  int n = 0, m = 0;
+  if (!pitch || !speed || !tmp) goto end;
+  for (int k = 0; k < c->nf; k++) foot_state(bc, c, s, k, &pitch[k], &speed[k]);
+  for (int k = 0; k < c->nf; k++) m += speed[k] <= cut;
+  bc->stance_fallback[s] = m < 3;
+  if (m < 3) {  // no still foot: the slowest frames
+    int want = (int)ceil(CT_BVHCALIB_SLOWEST * c->nf);
+    memcpy(tmp, speed, sizeof(double) * (size_t)c->nf);
+    qsort(tmp, (size_t)c->nf, sizeof(double), cmp_double);
+    cut = tmp[(want < 3 ? 3 : want) > c->nf ? c->nf - 1 : (want < 3 ? 3 : want) - 1];
+  }
+  m = 0;
+  for (int k = 0; k < c->nf; k++)
+    if (speed[k] <= cut) tmp[m++] = pitch[k];
+  qsort(tmp, (size_t)m, sizeof(double), cmp_double);
+  med = m ? tmp[m / 2] : 0;
+  for (int k = 0; k < c->nf; k++) {
+    c->flat[s][k] = speed[k] <= cut && fabs(pitch[k] - med) <= CT_BVHCALIB_PITCH;
+    n += c->flat[s][k];
+  }
+end:
+  free(pitch);
+  free(speed);
+  free(tmp);
+  return n;
+}
+
+// the frames where knee s is flexed more than CT_BVHCALIB_KNEE
+static int bent_frames(calib* c, int s) {
+  int n = 0;
+  for (int k = 0; k < c->nf; k++) {
+    double t[3], h[3], cs;
+    sub3(t, c->knee[k][s], c->hip[k][s]);
+    sub3(h, c->ankle[k][s], c->knee[k][s]);
+    cs = dot3(t, h) / (sqrt(dot3(t, t) * dot3(h, h)) + 1e-300);
+    c->bent[s][k] = acos(fmax(-1, fmin(1, cs))) * 180 / CT_PI > CT_BVHCALIB_KNEE;
+    n += c->bent[s][k];
+  }
+  return n;
+}
+
+// ---------------------------------------------------------------- the means
+
+typedef struct sums_ {
+  double pelvis[4], torso[4], foot[2][4], toe[2][4];  // quaternion sums
+  int npelvis, ntorso, nfoot[2];
+  double zt[2][3], zs[2][3], yt[2][3], ys[2][3], lt[2][3], ls[2][3];  // vectors in carriers
+} sums;
+
+// v (world) in the frame R, added to acc
+static void add_local(double acc[3], const double R[9], const double v[3]) {
+  double l[3];
+  ctu_mat3_mul_tv(l, R, v);
+  for (int i = 0; i < 3; i++) acc[i] += l[i];
+}
+
+// the level frame of a left-right line (right point a, left point b): y along it, z up
+static int level_frame(double A[9], const double a[3], const double b[3], const double up[3]) {
+  double y[3], z[3], x[3], k;
+  sub3(y, b, a);
+  if (!unit3(y)) return 0;
+  k = dot3(up, y);
+  for (int i = 0; i < 3; i++) z[i] = up[i] - k * y[i];
+  cross3(x, y, z);
+  return ct_bvhcoach_frame_from(A, x, z);
+}
+
+static void accumulate(const ct_bvhcoach* bc, const calib* c, int k, const double R[][9],
+                       sums* m) {
+  const double* up = bc->skel.up;
+  double A[9], L[9], v[3], x[3], n[3], t[3], h[3];
+  int flat = c->flat[0][k] || c->flat[1][k];
+  if (flat && level_frame(A, c->hip[k][0], c->hip[k][1], up)) {
+    ctu_mat3_mul_tn(L, R[bc->j_pelvis], A);
+    m->npelvis = ctu_mat3_quat_accumulate(m->pelvis, L, m->npelvis);
+  }
+  if (flat && bc->has_upper && level_frame(A, c->sh[k][0], c->sh[k][1], up)) {
+    ctu_mat3_mul_tn(L, R[bc->j_torso], A);
+    m->ntorso = ctu_mat3_quat_accumulate(m->torso, L, m->ntorso);
+  }
+  sub3(v, c->hip[k][1], c->hip[k][0]);
+  unit3(v);
+  for (int s = 0; s < 2; s++) {
+    sub3(t, c->knee[k][s], c->hip[k][s]);
+    sub3(h, c->ankle[k][s], c->knee[k][s]);
+    cross3(n, t, h);
+    for (int i = 0; i < 3; i++) {
+      t[i] = -t[i];
+      h[i] = -h[i];
+    }
+    if (unit3(t)) add_local(m->zt[s], R[bc->c_thigh[s]], t);
+    if (unit3(h)) add_local(m->zs[s], R[bc->c_shank[s]], h);
+    if (c->flat[s][k]) {  // the hip line while the foot is flat: the fallback knee axis
+      add_local(m->lt[s], R[bc->c_thigh[s]], v);
+      add_local(m->ls[s], R[bc->c_shank[s]], v);
+    }
+    if (c->bent[s][k] && unit3(n)) {
+      add_local(m->yt[s], R[bc->c_thigh[s]], n);
+      add_local(m->ys[s], R[bc->c_shank[s]], n);
+    }
+    if (c->flat[s][k]) {
+      sub3(x, c->tip[k][s], c->ankle[k][s]);
+      if (!ct_bvhcoach_frame_from(A, x, up)) continue;
+      ctu_mat3_mul_tn(L, R[bc->c_foot[s]], A);
+      m->nfoot[s] = ctu_mat3_quat_accumulate(m->foot[s], L, m->nfoot[s]);
+      if (bc->j_toe[s] >= 0) {
+        ctu_mat3_mul_tn(L, R[bc->j_toe[s]], A);
+        ctu_mat3_quat_accumulate(m->toe[s], L, 0);
+      }
+    }
+  }
+}
+
+// z along the mean bone, y the mean knee axis (or the hip line), x = y cross z
+static int bone_frame(double C[9], const double z[3], const double y[3]) {
+  double x[3];
+  cross3(x, y, z);
+  return ct_bvhcoach_frame_from(C, x, z);
+}
+
+ct_status ct_bvhcoach_calibrate(ct_bvhcoach* bc, char* err, int err_sz) {
+  const ct_bvh* b = bc->bvh;
+  double(*R)[9] = malloc(sizeof(double[9]) * (size_t)b->njoint);
+  double(*p)[3] = malloc(sizeof(double[3]) * (size_t)b->njoint);
+  int f0 = (int)ceil(bc->t0 / b->frame_time - 1e-9);
+  calib c;
+  sums m;
+  ct_status s = CT_ERR_NOMEM;
+  if (f0 > b->nframe - 1) f0 = b->nframe - 1;
+  if (!R || !p || calib_alloc(&c, b->nframe - f0) != CT_OK) {
+    free(R);
+    free(p);
+    return CT_ERR_NOMEM;
+  }
+  c.f0 = f0;
+  memset(&m, 0, sizeof(m));
+  sites(bc, &c, R, p);
+  for (int k = 0; k < 2; k++) {
+    bc->n_stance[k] = flat_frames(bc, &c, k);
+    bc->n_knee[k] = bent_frames(&c, k);
+  }
+  for (int k = 0; k < c.nf; k++) {
+    ct_bvh_global(b, (f0 + k) * b->frame_time, CT_BVH_LINEAR, R, p);
+    accumulate(bc, &c, k, (const double(*)[9])R, &m);
+  }
+  ctu_mat3_from_quat(bc->C_pelvis, m.pelvis);
+  ctu_mat3_from_quat(bc->C_torso, m.torso);
+  s = CT_OK;
+  for (int k = 0; k < 2 && s == CT_OK; k++) {
+    ctu_mat3_from_quat(bc->C_foot[k], m.foot[k]);
+    ctu_mat3_from_quat(bc->C_toe[k], m.toe[k]);
+    if (!bone_frame(bc->C_thigh[k], m.zt[k], bc->n_knee[k] ? m.yt[k] : m.lt[k]) ||
+        !bone_frame(bc->C_shank[k], m.zs[k], bc->n_knee[k] ? m.ys[k] : m.ls[k])) {
+      snprintf(err, (size_t)err_sz, "%s: joint '%s': the thigh or shank has no direction", b->file,
+               b->joint[bc->j_knee[k]].name);
+      s = CT_ERR_MODEL;
+    }
+    if (s == CT_OK && (m.nfoot[k] == 0 || m.npelvis == 0)) {
+      snprintf(err, (size_t)err_sz, "%s: joint '%s': the foot has no direction at its stance "
+               "frames", b->file, b->joint[bc->j_ankle[k]].name);
+      s = CT_ERR_MODEL;
+    }
+  }
+  calib_free(&c);
+  free(R);
+  free(p);
+  return s;
+}
+
+int ct_bvhcoach_flat_frames(const ct_bvhcoach* bc, int side, unsigned char* flat, int n) {
+  const ct_bvh* b;
+  double(*R)[9], (*p)[3];
+  int f0, count = -1;
+  ct_bvhcoach tmp;
+  calib c;
+  if (!bc || !bc->bvh || side < 0 || side > 1 || !flat) return -1;
+  b = bc->bvh;
+  f0 = (int)ceil(bc->t0 / b->frame_time - 1e-9);
+  if (f0 > b->nframe - 1) f0 = b->nframe - 1;
+  if (n < b->nframe - f0) return -1;
+  R = malloc(sizeof(double[9]) * (size_t)b->njoint);
+  p = malloc(sizeof(double[3]) * (size_t)b->njoint);
+  if (R && p && calib_alloc(&c, b->nframe - f0) == CT_OK) {
+    c.f0 = f0;
+    tmp = *bc;  // flat_frames records its fallback in the coach
+    sites(&tmp, &c, R, p);
+    count = flat_frames(&tmp, &c, side);
+    memcpy(flat, c.flat[side], (size_t)c.nf);
+    calib_free(&c);
+  }
+  free(R);
+  free(p);
+  return count;
+}

@@ -1,0 +1,464 @@
+// test_bvhskel.c: the skeleton found by shape (ct_bvhskel.h, docs/coach-bvh.md):
+//   - every shared clip (four layouts): the joint of each role, the up axis, the unit guessed,
+//     the reference-pose frames skipped, the toes and the upper body;
+//   - the same motion (the MotionBuilder walk 02_01) rewritten in other layouts by
+//     ct_test_bvhgen.h: names without meaning, a namespace prefix, children reordered, Z up,
+//     centimetres, inches and metres, six channels a joint, the research datasets' layout
+//     (a root on the ground above the hips, six channels whose positions are the OFFSETs,
+//     bones along each joint's +X, _L / _R names, XYZ order, 30 fps, starting mid-stride), a
+//     MakeHuman-like leg split mid-bone by rolling joints with twist branches, no toe joints,
+//     60 and 30 fps: each role found on the joint that follows the source's, and the coach's
+//     pose the same as the source's (to 1e-5 rad where the frames are the same, 3 deg where
+//     they are resampled or cut);
+//   - the map: a role named overrides it, names the sides, a name not in the file and a role
+//     out of chain order are errors at that role;
+//   - what is no humanoid: one leg, no root translation, legs without feet, a single chain,
+//     two pairs of legs (ambiguous, the candidates listed; resolved by the map): each refused
+//     with the role named.
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "ct/motion/ct_bvhcoach.h"
+#include "ct/motion/ct_bvhskel.h"
+#include "ct_test.h"
+#include "ct_test_bvhgen.h"
+
+#define MOCAP "../shared/data/mocap/"
+#define DEG (3.14159265358979323846 / 180.0)
+
+// ---------------------------------------------------------------- the shared clips
+
+typedef struct {
+  const char* file;
+  const char* roles[CT_BVHROLE_N];  // in enum order, NULL: absent
+  const char* unit;
+  int ref_frames;
+} clip_case;
+
+static const clip_case clips[] = {
+    {"cmu_131_01_start_walk_stop.bvh",
+     {"Hips", "RightHip", "RightKnee", "RightAnkle", "RightToe", "LeftHip", "LeftKnee",
+      "LeftAnkle", "LeftToe", "Chest2", "RightShoulder", "RightElbow", "RightWrist",
+      "LeftShoulder", "LeftElbow", "LeftWrist"}, "CMU units", 0},
+    {"cmu_02_01_walk_mb.bvh",
+     {"Hips", "RightUpLeg", "RightLeg", "RightFoot", "RightToeBase", "LeftUpLeg", "LeftLeg",
+      "LeftFoot", "LeftToeBase", "Spine1", "RightArm", "RightForeArm", "RightHand", "LeftArm",
+      "LeftForeArm", "LeftHand"}, "CMU units", 0},
+    {"cmu_49_04_run_leap_mb.bvh",
+     {"Hips", "RightUpLeg", "RightLeg", "RightFoot", "RightToeBase", "LeftUpLeg", "LeftLeg",
+      "LeftFoot", "LeftToeBase", "Spine1", "RightArm", "RightForeArm", "RightHand", "LeftArm",
+      "LeftForeArm", "LeftHand"}, "CMU units", 1},
+    {"cmu_02_03_run_jog_daz.bvh",
+     {"hip", "rThigh", "rShin", "rFoot", NULL, "lThigh", "lShin", "lFoot", NULL, "chest",
+      "rShldr", "rForeArm", "rHand", "lShldr", "lForeArm", "lHand"}, "centimetres", 5},
+    {"cmu_07_04_slow_walk_ccrig.bvh",
+     {"CC_Base_Pelvis", "CC_Base_R_Thigh", "CC_Base_R_Calf", "CC_Base_R_Foot",
+      "CC_Base_R_ToeBase", "CC_Base_L_Thigh", "CC_Base_L_Calf", "CC_Base_L_Foot",
+      "CC_Base_L_ToeBase", "CC_Base_Spine02", "CC_Base_R_Upperarm", "CC_Base_R_Forearm",
+      "CC_Base_R_Hand", "CC_Base_L_Upperarm", "CC_Base_L_Forearm", "CC_Base_L_Hand"},
+     "centimetres", 1},
+};
+
+static void test_shared_clips(void) {
+  static ct_bvh b;
+  for (size_t i = 0; i < sizeof(clips) / sizeof(clips[0]); i++) {
+    const clip_case* c = &clips[i];
+    char path[256], err[2048];
+    ct_bvhskel sk;
+    ct_bvhskel_def def = ct_default_bvhskel_def();
+    snprintf(path, sizeof(path), MOCAP "%s", c->file);
+    CT_CHECK(ct_bvh_load(&b, path, err, (int)sizeof(err)) == CT_OK);
+    if (ct_bvhskel_find(&sk, &b, &def, err, (int)sizeof(err)) != CT_OK) {
+      fprintf(stderr, "%s: %s\n", c->file, err);
+      CT_CHECK(0);
+      ct_bvh_free(&b);
+      continue;
+    }
+    for (int r = 0; r < CT_BVHROLE_N; r++) {
+      const char* got = sk.joint[r] >= 0 ? b.joint[sk.joint[r]].name : NULL;
+      int ok = c->roles[r] ? got && !strcmp(got, c->roles[r]) : !got;
+      if (!ok) fprintf(stderr, "%s: %s is %s, expected %s\n", c->file, ct_bvhrole_names[r],
+                       got ? got : "(none)", c->roles[r] ? c->roles[r] : "(none)");
+      CT_CHECK(ok);
+    }
+    CT_CHECK(sk.up_axis == 1 && sk.up_sign == 1);
+    CT_CHECK(fabs(sk.facing[2]) > 0.9);  // they face +-Z at their start
+    CT_CHECK(!strcmp(ct_bvhskel_units[sk.unit].name, c->unit));
+    CT_CHECK(sk.ref_frames == c->ref_frames);
+    CT_CHECK(sk.has_upper == 1 && sk.has_toe[0] == (c->roles[CT_BVHROLE_R_TOE] != NULL));
+    CT_CHECK(sk.lr_agreement > 0.85);
+    printf("%-32s up %s (legs %.1f deg off), %s (leg %.3g units), %d reference frame%s, L/R %.0f %%\n",
+           c->file, ct_bvhskel_axis_name(sk.up_axis, sk.up_sign), sk.up_deviation / DEG,
+           ct_bvhskel_units[sk.unit].name, sk.leg, sk.ref_frames, sk.ref_frames == 1 ? "" : "s",
+           100 * sk.lr_agreement);
+    ct_bvh_free(&b);
+  }
+}
+
+// ---------------------------------------------------------------- the same motion, other layouts
+
+static const char* no_meaning(const char* name, char* buf, int sz) {
+  static int n;
+  (void)name;
+  snprintf(buf, (size_t)sz, "j%02d", n++ % 100);
+  return buf;
+}
+
+static const char* mixamo(const char* name, char* buf, int sz) {
+  snprintf(buf, (size_t)sz, "mixamorig:%s", name);
+  return buf;
+}
+
+// MotionBuilder names to the research datasets' (Hips, UpperLeg_L, LowerLeg_R, ...)
+static const char* research(const char* name, char* buf, int sz) {
+  static const char* const map[][2] = {
+      {"UpLeg", "UpperLeg"}, {"Leg", "LowerLeg"}, {"Foot", "Foot"},   {"ToeBase", "Toes"},
+      {"Arm", "UpperArm"},   {"ForeArm", "LowerArm"}, {"Hand", "Hand"}, {"Shoulder", "Shoulder"}};
+  for (int side = 0; side < 2; side++) {
+    const char* pre = side ? "Left" : "Right";
+    if (!strncmp(name, pre, strlen(pre)))
+      for (size_t i = 0; i < sizeof(map) / sizeof(map[0]); i++)
+        if (!strcmp(name + strlen(pre), map[i][0])) {
+          snprintf(buf, (size_t)sz, "%s_%c", map[i][1], side ? 'L' : 'R');
+          return buf;
+        }
+  }
+  snprintf(buf, (size_t)sz, "%s", name);
+  return buf;
+}
+
+// MotionBuilder names to MakeHuman's (upperleg01.L, lowerleg01.R, foot.L, toe1-1.L, ...)
+static const char* makehuman(const char* name, char* buf, int sz) {
+  static const char* const map[][2] = {{"UpLeg", "upperleg01"}, {"Leg", "lowerleg01"},
+                                       {"Foot", "foot"},        {"ToeBase", "toe1-1"}};
+  for (int side = 0; side < 2; side++) {
+    const char* pre = side ? "Left" : "Right";
+    if (!strncmp(name, pre, strlen(pre)))
+      for (size_t i = 0; i < sizeof(map) / sizeof(map[0]); i++)
+        if (!strcmp(name + strlen(pre), map[i][0])) {
+          snprintf(buf, (size_t)sz, "%s.%c", map[i][1], side ? 'L' : 'R');
+          return buf;
+        }
+  }
+  snprintf(buf, (size_t)sz, "%s", name);
+  return buf;
+}
+
+typedef struct {
+  const char* name;
+  gen_opts o;
+  const char* unit;     // NULL: CMU units
+  int same_frames;      // 1: the source's frames (the pose compared to 1e-9)
+} variant;
+
+static variant variants[] = {
+    {"no meaning", {.rename = no_meaning}, NULL, 1},
+    {"namespace", {.rename = mixamo}, NULL, 1},
+    {"reordered", {.reverse = 1}, NULL, 1},
+    {"Z up", {.z_up = 1}, NULL, 1},
+    {"centimetres", {.scale = 5.6444}, "centimetres", 1},
+    {"inches", {.scale = 2.2222}, "inches", 1},
+    {"metres", {.scale = 0.056444}, "metres", 1},
+    {"six channels", {.six = 1}, NULL, 1},
+    {"bones along +X", {.along_x = 1, .order = "XYZ"}, NULL, 1},
+    {"research", {.rename = research, .ground_root = 1, .six = 1, .along_x = 1, .drop = "HipJoint",
+                  .fps = 30, .t_first = 0.5, .order = "XYZ", .scale = 0.056444}, "metres", 0},
+    {"MakeHuman legs", {.rename = makehuman, .split_legs = 1, .twist = 1}, NULL, 1},
+    {"no toes", {.drop_toes = 1, .rename = no_meaning}, NULL, 1},
+    {"60 fps", {.fps = 60}, NULL, 0},
+    {"30 fps, mid-stride", {.fps = 30, .t_first = 0.6}, NULL, 0},
+};
+
+// the angles of a pose as one list
+static int pose_angles(const ct_gait_pose* p, double* a) {
+  int n = 0;
+  a[n++] = p->pelvis_tilt;
+  a[n++] = p->pelvis_list;
+  a[n++] = p->pelvis_torsion;
+  a[n++] = p->trunk_tilt;
+  a[n++] = p->thorax_torsion;
+  for (int s = 0; s < 2; s++) {
+    a[n++] = p->hip_flex[s];
+    a[n++] = p->hip_abd[s];
+    a[n++] = p->hip_rot[s];
+    a[n++] = p->knee_flex[s];
+    a[n++] = p->ankle_flex[s];
+    a[n++] = p->ankle_inv[s];
+    a[n++] = p->shoulder_flex[s];
+    a[n++] = p->elbow_flex[s];
+  }
+  return n;
+}
+
+static double pose_diff(const ct_gait_pose* a, const ct_gait_pose* b, int toes) {
+  double x[32], y[32], worst = 0;
+  int n = pose_angles(a, x);
+  pose_angles(b, y);
+  for (int i = 0; i < n; i++) worst = fmax(worst, fabs(x[i] - y[i]));
+  if (toes)
+    for (int s = 0; s < 2; s++) worst = fmax(worst, fabs(a->toe_flex[s] - b->toe_flex[s]));
+  return worst;
+}
+
+static void test_layouts(void) {
+  static ct_bvh src, b;
+  static gen_layout L;
+  static ct_bvhcoach bs, bc;
+  ct_bvhskel_def def = ct_default_bvhskel_def();
+  ct_bvhcoach_def cd = ct_default_bvhcoach_def();
+  char err[2048];
+  CT_CHECK(ct_bvh_load(&src, MOCAP "cmu_02_01_walk_mb.bvh", err, (int)sizeof(err)) == CT_OK);
+  CT_CHECK(ct_bvhcoach_init(&bs, &src, &cd, err, (int)sizeof(err)) == CT_OK);
+  if (!src.data) return;
+  for (size_t v = 0; v < sizeof(variants) / sizeof(variants[0]); v++) {
+    const variant* va = &variants[v];
+    char* text;
+    double worst = 0, tmax;
+    int roles_ok = 1;
+    gen_layout_of(&src, &va->o, &L);
+    text = gen_text(&src, &L);
+    CT_CHECK(text != NULL);
+    if (!text || ct_bvh_parse(&b, text, va->name, err, (int)sizeof(err)) != CT_OK) {
+      fprintf(stderr, "%s: %s\n", va->name, text ? err : "not written");
+      CT_CHECK(0);
+      free(text);
+      continue;
+    }
+    free(text);
+    if (ct_bvhcoach_init(&bc, &b, &cd, err, (int)sizeof(err)) != CT_OK) {
+      fprintf(stderr, "%s: %s\n", va->name, err);
+      CT_CHECK(0);
+      ct_bvh_free(&b);
+      continue;
+    }
+    // each role on the joint that follows the source's role joint
+    for (int r = 0; r < CT_BVHROLE_N; r++) {
+      int k = bc.skel.joint[r], want = bs.skel.joint[r];
+      int drop = va->o.drop_toes && (r == CT_BVHROLE_R_TOE || r == CT_BVHROLE_L_TOE);
+      int ok = drop ? k < 0 : (k >= 0 && L.j[k].kind == GEN_FOLLOW && L.j[k].src == want);
+      if (!ok) fprintf(stderr, "%s: %s on '%s' (follows %d), expected the follower of '%s'\n",
+                       va->name, ct_bvhrole_names[r], k >= 0 ? b.joint[k].name : "-",
+                       k >= 0 ? L.j[k].src : -1, src.joint[want].name);
+      roles_ok &= ok;
+    }
+    CT_CHECK(roles_ok);
+    CT_CHECK(bc.skel.up_axis == (va->o.z_up ? 2 : 1) && bc.skel.up_sign == 1);
+    CT_CHECK(!strcmp(ct_bvhskel_units[bc.skel.unit].name, va->unit ? va->unit : "CMU units"));
+    CT_CHECK(bc.skel.ref_frames == 0);
+    // the coach: the same pose at the same instants of the motion
+    tmax = fmin(bc.duration, bs.duration - va->o.t_first);
+    for (double t = 0; t <= tmax; t += 0.05) {
+      ct_gait_pose p, q;
+      CT_CHECK(ct_bvhcoach_pose(&bc, t, &p) == CT_OK && ct_bvhcoach_pose(&bs, t + va->o.t_first, &q) == CT_OK);
+      worst = fmax(worst, pose_diff(&p, &q, !va->o.drop_toes && va->same_frames));
+    }
+    if (!(worst < (va->same_frames ? 1e-5 : 3 * DEG))) {
+      ct_gait_pose p, q;
+      double x[32], y[32];
+      int n;
+      fprintf(stderr, "%s: the pose differs by %.3g deg:", va->name, worst / DEG);
+      ct_bvhcoach_pose(&bc, 0.5, &p);
+      ct_bvhcoach_pose(&bs, 0.5 + va->o.t_first, &q);
+      n = pose_angles(&p, x);
+      pose_angles(&q, y);
+      for (int i = 0; i < n; i++) fprintf(stderr, " %.2f", (x[i] - y[i]) / DEG);
+      fprintf(stderr, "\n");
+    }
+    CT_CHECK(worst < (va->same_frames ? 1e-5 : 3 * DEG));
+    printf("layout %-20s %3d joints %3d channels: roles as the source's, pose within %.2g deg\n",
+           va->name, b.njoint, b.nchannel, worst / DEG);
+    ct_bvh_free(&b);
+  }
+  (void)def;
+  ct_bvh_free(&src);
+}
+
+// ---------------------------------------------------------------- the map
+
+static int find_variant(const ct_bvh* src, const gen_opts* o, ct_bvh* b, const ct_bvhskel_def* def,
+                        ct_bvhskel* sk, char* err, int err_sz) {
+  static gen_layout L;
+  char* text;
+  ct_status s;
+  gen_layout_of(src, o, &L);
+  text = gen_text(src, &L);
+  if (!text || ct_bvh_parse(b, text, "variant.bvh", err, err_sz) != CT_OK) {
+    free(text);
+    return -1;
+  }
+  free(text);
+  s = ct_bvhskel_find(sk, b, def, err, err_sz);
+  return (int)s;
+}
+
+static void test_map(void) {
+  static ct_bvh src, b;
+  ct_bvhskel sk, auto_sk;
+  ct_bvhskel_def def = ct_default_bvhskel_def();
+  gen_opts none = {0};
+  char err[2048];
+  CT_CHECK(ct_bvh_load(&src, MOCAP "cmu_02_01_walk_mb.bvh", err, (int)sizeof(err)) == CT_OK);
+  if (!src.data) return;
+  CT_CHECK(ct_bvhskel_find(&auto_sk, &src, &def, err, (int)sizeof(err)) == CT_OK);
+  // the same as found, named: the same result, marked named
+  snprintf(def.map[CT_BVHROLE_L_KNEE], CT_BVH_NAME_MAX, "LeftLeg");
+  CT_CHECK(ct_bvhskel_find(&sk, &src, &def, err, (int)sizeof(err)) == CT_OK);
+  CT_CHECK(!memcmp(sk.joint, auto_sk.joint, sizeof(sk.joint)) && sk.named[CT_BVHROLE_L_KNEE]);
+  // the sides named the other way round: the chains follow the map
+  def = ct_default_bvhskel_def();
+  snprintf(def.map[CT_BVHROLE_R_THIGH], CT_BVH_NAME_MAX, "LeftUpLeg");
+  snprintf(def.map[CT_BVHROLE_L_THIGH], CT_BVH_NAME_MAX, "RightUpLeg");
+  CT_CHECK(ct_bvhskel_find(&sk, &src, &def, err, (int)sizeof(err)) == CT_OK);
+  CT_CHECK(sk.joint[CT_BVHROLE_R_KNEE] == auto_sk.joint[CT_BVHROLE_L_KNEE]);
+  CT_CHECK(sk.joint[CT_BVHROLE_L_ANKLE] == auto_sk.joint[CT_BVHROLE_R_ANKLE]);
+  // a joint not in the file, a role out of chain order: errors naming the role
+  def = ct_default_bvhskel_def();
+  snprintf(def.map[CT_BVHROLE_R_ANKLE], CT_BVH_NAME_MAX, "RightFootX");
+  CT_CHECK(ct_bvhskel_find(&sk, &src, &def, err, (int)sizeof(err)) == CT_ERR_CONFIG);
+  CT_CHECK(strstr(err, "bvh_map.right_ankle: no joint 'RightFootX'") != NULL);
+  def = ct_default_bvhskel_def();
+  snprintf(def.map[CT_BVHROLE_R_ANKLE], CT_BVH_NAME_MAX, "RightUpLeg");
+  CT_CHECK(ct_bvhskel_find(&sk, &src, &def, err, (int)sizeof(err)) == CT_ERR_CONFIG);
+  CT_CHECK(strstr(err, "bvh_map.right_ankle: 'RightUpLeg' is not below the role before it 'RightLeg'") != NULL);
+  // a knee named on the other leg: that leg is the right one
+  def = ct_default_bvhskel_def();
+  snprintf(def.map[CT_BVHROLE_R_KNEE], CT_BVH_NAME_MAX, "LeftLeg");
+  CT_CHECK(ct_bvhskel_find(&sk, &src, &def, err, (int)sizeof(err)) == CT_OK);
+  CT_CHECK(sk.joint[CT_BVHROLE_R_THIGH] == auto_sk.joint[CT_BVHROLE_L_THIGH]);
+  // a name-less clip, its knees named: found on them
+  def = ct_default_bvhskel_def();
+  none.rename = no_meaning;
+  CT_CHECK(find_variant(&src, &none, &b, &def, &sk, err, (int)sizeof(err)) == CT_OK);
+  ct_bvh_free(&b);
+  ct_bvh_free(&src);
+}
+
+// ---------------------------------------------------------------- no humanoid
+
+static void expect_refusal(const ct_bvh* src, const gen_opts* o, const char* what, const char* needle) {
+  static ct_bvh b;
+  ct_bvhskel sk;
+  ct_bvhskel_def def = ct_default_bvhskel_def();
+  char err[2048] = "";
+  int s = find_variant(src, o, &b, &def, &sk, err, (int)sizeof(err));
+  CT_CHECK(s != CT_OK && s != -1);
+  if (!strstr(err, needle)) {
+    fprintf(stderr, "%s: '%s' does not say '%s'\n", what, err, needle);
+    CT_CHECK(0);
+  }
+  printf("refused, %s: %s\n", what, err);
+  ct_bvh_free(&b);
+}
+
+// a figure whose arms (r, s, below b) are held straight up and are as long as its legs (p, q,
+// below the root a), swaying
+static const char* arms_up(void) {
+  static char text[8192];
+  const char* limb =
+      "JOINT %s\n{\nOFFSET %g %d 0\nCHANNELS 3 Zrotation Yrotation Xrotation\n"
+      "JOINT %sk\n{\nOFFSET 0 %d 0\nCHANNELS 3 Zrotation Yrotation Xrotation\n"
+      "JOINT %sa\n{\nOFFSET 0 %d 0\nCHANNELS 3 Zrotation Yrotation Xrotation\n"
+      "End Site\n{\nOFFSET 0 %g 1.5\n}\n}\n}\n}\n";
+  int n = snprintf(text, sizeof(text),
+                   "HIERARCHY\nROOT a\n{\nOFFSET 0 0 0\nCHANNELS 6 Xposition Yposition Zposition "
+                   "Zrotation Yrotation Xrotation\n");
+  n += snprintf(text + n, sizeof(text) - (size_t)n, limb, "p", -1.0, -1, "p", -4, "p", -4, -0.5);
+  n += snprintf(text + n, sizeof(text) - (size_t)n, limb, "q", 1.0, -1, "q", -4, "q", -4, -0.5);
+  n += snprintf(text + n, sizeof(text) - (size_t)n,
+                "JOINT b\n{\nOFFSET 0 4 0\nCHANNELS 3 Zrotation Yrotation Xrotation\n"
+                "JOINT h\n{\nOFFSET 0 1 0\nCHANNELS 3 Zrotation Yrotation Xrotation\n"
+                "End Site\n{\nOFFSET 0 1 0\n}\n}\n");
+  n += snprintf(text + n, sizeof(text) - (size_t)n, limb, "r", -1.0, 1, "r", 4, "r", 4, 0.5);
+  n += snprintf(text + n, sizeof(text) - (size_t)n, limb, "s", 1.0, 1, "s", 4, "s", 4, 0.5);
+  n += snprintf(text + n, sizeof(text) - (size_t)n, "}\n}\nMOTION\nFrames: 20\nFrame Time: 0.05\n");
+  for (int f = 0; f < 20; f++) {
+    double a = 15 * sin(0.5 * f);
+    n += snprintf(text + n, sizeof(text) - (size_t)n, "%d 9 0 0 0 0", f);
+    // each limb's three joints bend about X, knees and elbows twice as much
+    for (int k = 0; k < 2 * 9; k++)
+      n += snprintf(text + n, sizeof(text) - (size_t)n, " %g", k % 3 == 2 ? (k % 9 == 5 ? 2 : 1) * (k < 9 ? a : -a) : 0.0);
+    n += snprintf(text + n, sizeof(text) - (size_t)n, " 0 0 0 0 0 0");
+    for (int k = 0; k < 2 * 9; k++)
+      n += snprintf(text + n, sizeof(text) - (size_t)n, " %g", k % 3 == 2 ? (k % 9 == 5 ? 2 : 1) * (k < 9 ? -a : a) : 0.0);
+    n += snprintf(text + n, sizeof(text) - (size_t)n, "\n");
+  }
+  return text;
+}
+
+static void test_refusals(void) {
+  static ct_bvh src, b;
+  gen_opts o;
+  char err[2048] = "";
+  ct_bvhskel sk;
+  ct_bvhskel_def def = ct_default_bvhskel_def();
+  CT_CHECK(ct_bvh_load(&src, MOCAP "cmu_02_01_walk_mb.bvh", err, (int)sizeof(err)) == CT_OK);
+  if (!src.data) return;
+  memset(&o, 0, sizeof(o));
+  o.prune = "RHipJoint";
+  expect_refusal(&src, &o, "one leg", "right_thigh, left_thigh: no pair of legs");
+  memset(&o, 0, sizeof(o));
+  o.no_root_pos = 1;
+  expect_refusal(&src, &o, "no root translation", "pelvis: the root 'Hips' has no position channels");
+  memset(&o, 0, sizeof(o));
+  o.prune = "Foot";
+  expect_refusal(&src, &o, "legs without feet", "needs a thigh, a shank and a foot");
+  // a single chain (a snake): no pair of legs
+  {
+    static char text[4096];
+    int n = snprintf(text, sizeof(text), "HIERARCHY\nROOT c0\n{\nOFFSET 0 0 0\nCHANNELS 6 "
+                     "Xposition Yposition Zposition Zrotation Yrotation Xrotation\n");
+    for (int k = 1; k < 6; k++)
+      n += snprintf(text + n, sizeof(text) - (size_t)n, "JOINT c%d\n{\nOFFSET 0 -2 0\nCHANNELS "
+                    "3 Zrotation Yrotation Xrotation\n", k);
+    n += snprintf(text + n, sizeof(text) - (size_t)n, "End Site\n{\nOFFSET 0 -1 0\n}\n");
+    for (int k = 0; k < 6; k++) n += snprintf(text + n, sizeof(text) - (size_t)n, "}\n");
+    n += snprintf(text + n, sizeof(text) - (size_t)n, "MOTION\nFrames: 3\nFrame Time: 0.1\n");
+    for (int f = 0; f < 3; f++) {
+      n += snprintf(text + n, sizeof(text) - (size_t)n, "%d 10 0 0 0 0", f);
+      for (int k = 1; k < 6; k++) n += snprintf(text + n, sizeof(text) - (size_t)n, " %d 0 0", 5 * f);
+      n += snprintf(text + n, sizeof(text) - (size_t)n, "\n");
+    }
+    CT_CHECK(ct_bvh_parse(&b, text, "snake.bvh", err, (int)sizeof(err)) == CT_OK);
+    CT_CHECK(ct_bvhskel_find(&sk, &b, &def, err, (int)sizeof(err)) == CT_ERR_MODEL);
+    CT_CHECK(strstr(err, "snake.bvh: right_thigh, left_thigh: no pair of legs") != NULL);
+    printf("refused, a single chain: %s\n", err);
+    ct_bvh_free(&b);
+  }
+  // the clip turned upside down: the arms still hang along the trunk, towards the legs, so
+  // the legs are found without names; up is where the legs are not
+  memset(&o, 0, sizeof(o));
+  o.upside_down = 1;
+  o.rename = no_meaning;
+  {
+    static gen_layout L;
+    gen_layout_of(&src, &o, &L);
+    CT_CHECK(find_variant(&src, &o, &b, &def, &sk, err, (int)sizeof(err)) == CT_OK);
+    CT_CHECK(sk.joint[CT_BVHROLE_L_KNEE] >= 0 && L.j[sk.joint[CT_BVHROLE_L_KNEE]].src == ct_bvh_find(&src, "LeftLeg"));
+    CT_CHECK(sk.up_axis == 1 && sk.up_sign == -1);
+    ct_bvh_free(&b);
+  }
+  // arms held straight up, as long as the legs: two pairs of limbs point away from the rest
+  // of the body; ambiguous without names, the candidates listed; the map decides
+  CT_CHECK(ct_bvh_parse(&b, arms_up(), "arms_up.bvh", err, (int)sizeof(err)) == CT_OK);
+  CT_CHECK(ct_bvhskel_find(&sk, &b, &def, err, (int)sizeof(err)) == CT_ERR_MODEL);
+  CT_CHECK(strstr(err, "the legs are ambiguous") && strstr(err, "'p' and 'q' below 'a'") &&
+           strstr(err, "'r' and 's' below 'b'"));
+  printf("refused, arms up as long as the legs: %s\n", err);
+  snprintf(def.map[CT_BVHROLE_R_THIGH], CT_BVH_NAME_MAX, "p");
+  snprintf(def.map[CT_BVHROLE_L_THIGH], CT_BVH_NAME_MAX, "q");
+  CT_CHECK(ct_bvhskel_find(&sk, &b, &def, err, (int)sizeof(err)) == CT_OK);
+  CT_CHECK(sk.joint[CT_BVHROLE_PELVIS] == ct_bvh_find(&b, "a") &&
+           sk.joint[CT_BVHROLE_R_ANKLE] == ct_bvh_find(&b, "pa") && sk.up_axis == 1 && sk.up_sign == 1);
+  ct_bvh_free(&b);
+  ct_bvh_free(&src);
+}
+
+int main(void) {
+  test_shared_clips();
+  test_layouts();
+  test_map();
+  test_refusals();
+  return ct_test_finish("test_bvhskel");
+}
