@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # cli_bench.sh BUILD_DIR: smoke test of the step benchmark (solver/bench/bench_step.c) with a
 # tiny repetition count: the checks pass, the table and the ratio lines are printed, the CSV
-# is written. No timing is asserted (the numbers of a 20-call batch mean nothing).
+# is written; and of the clip benchmark (solver/bench/bench_bvh.c): its stages and target line.
+# No timing is asserted (the numbers of a 20-call batch mean nothing).
 set -uo pipefail
 BENCH="$1/bench_step"
 T=$(mktemp -d)
@@ -52,6 +53,24 @@ grep -q "^six_full_lapack,[0-9.]*,[0-9.]*,[0-9.]*,[0-9.]*,20,3$" "$T/bench.csv" 
 "$BENCH" --reps 0 > /dev/null 2>&1; [ $? -eq 2 ] || fail "--reps 0: expected exit 2"
 "$BENCH" --bogus > /dev/null 2>&1; [ $? -eq 2 ] || fail "unknown option: expected exit 2"
 "$BENCH" --help | grep -q -- "--csv FILE" || fail "--help does not document --csv"
+
+# the clip benchmark (solver/bench/bench_bvh.c): the 1 MB clip is built, each stage timed and
+# reported against the file read, the target line printed; a clip with no humanoid exits 1
+BVH="$1/bench_bvh"
+if [ -x "$BVH" ]; then
+  "$BVH" --reps 2 > "$T/bvh.txt" 2>&1 || fail "bench_bvh: exit $?: $(cat "$T/bvh.txt")"
+  grep -Eq "^bench_bvh: .*: 1\.[0-9]+ MB, 100 joints" "$T/bvh.txt" || fail "bench_bvh: the 1 MB clip line"
+  for stage in "parse (ct_bvh_load)" "find the skeleton (ct_bvhskel_find)" "load and find" "coach set-up"; do
+    grep -qF "  $stage" "$T/bvh.txt" || fail "bench_bvh: no line for $stage"
+  done
+  grep -Eq "^target: load and find the skeleton of a 1 MB clip in at most 50 ms: median [0-9.]+ ms \((met|missed)\)$" \
+    "$T/bvh.txt" || fail "bench_bvh: the target line"
+  printf 'HIERARCHY\nROOT a\n{\nOFFSET 0 0 0\nCHANNELS 3 Xposition Yposition Zposition\n}\nMOTION\nFrames: 1\nFrame Time: 0.1\n0 0 0\n' > "$T/a.bvh"
+  "$BVH" --clip "$T/a.bvh" --reps 1 > /dev/null 2>&1; [ $? -eq 1 ] || fail "bench_bvh: no humanoid: expected exit 1"
+  "$BVH" --bogus > /dev/null 2>&1; [ $? -eq 2 ] || fail "bench_bvh: unknown option: expected exit 2"
+else
+  fail "$BVH not built"
+fi
 
 [ $fails -eq 0 ] && echo "cli_bench: all checks passed"
 exit $fails

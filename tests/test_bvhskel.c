@@ -20,6 +20,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "ct/base/ct_io.h"
 #include "ct/motion/ct_bvhcoach.h"
 #include "ct/motion/ct_bvhskel.h"
 #include "ct_test.h"
@@ -455,7 +456,45 @@ static void test_refusals(void) {
   ct_bvh_free(&src);
 }
 
+// tests/data/research_layout.bvh: 02_01 in the research datasets' layout (as in test_layouts),
+// for the command-line and Blender tests; CT_WRITE_FIXTURES=1 rewrites it, else it must hold
+// what the generator writes (every value within 1e-6)
+static void test_fixture(void) {
+  static ct_bvh src, fix, gen;
+  static gen_layout L;
+  const char* path = CT_SOURCE_DIR "/tests/data/research_layout.bvh";
+  const variant* va = NULL;
+  char err[2048], *text;
+  double worst = 0;
+  for (size_t v = 0; v < sizeof(variants) / sizeof(variants[0]); v++)
+    if (!strcmp(variants[v].name, "research")) va = &variants[v];
+  CT_CHECK(va && ct_bvh_load(&src, MOCAP "cmu_02_01_walk_mb.bvh", err, (int)sizeof(err)) == CT_OK);
+  if (!va || !src.data) return;
+  gen_layout_of(&src, &va->o, &L);
+  text = gen_text(&src, &L);
+  CT_CHECK(text && ct_bvh_parse(&gen, text, "generated", err, (int)sizeof(err)) == CT_OK);
+  if (getenv("CT_WRITE_FIXTURES") && !strcmp(getenv("CT_WRITE_FIXTURES"), "1")) {
+    CT_CHECK(text && ct_write_atomic(path, text, strlen(text), err, (int)sizeof(err)) == CT_OK);
+    printf("wrote %s\n", path);
+  }
+  free(text);
+  if (ct_bvh_load(&fix, path, err, (int)sizeof(err)) != CT_OK) {
+    fprintf(stderr, "%s\n(regenerate: CT_WRITE_FIXTURES=1 <build>/tests/test_bvhskel)\n", err);
+    CT_CHECK(0);
+  } else {
+    CT_CHECK(fix.njoint == gen.njoint && fix.nchannel == gen.nchannel && fix.nframe == gen.nframe);
+    for (size_t i = 0; fix.nchannel == gen.nchannel && fix.nframe == gen.nframe &&
+                       i < (size_t)fix.nframe * (size_t)fix.nchannel; i++)
+      worst = fmax(worst, fabs(fix.data[i] - gen.data[i]));
+    CT_CHECK(worst < 1e-6);
+    ct_bvh_free(&fix);
+  }
+  ct_bvh_free(&gen);
+  ct_bvh_free(&src);
+}
+
 int main(void) {
+  test_fixture();
   test_shared_clips();
   test_layouts();
   test_map();

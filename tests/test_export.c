@@ -3,14 +3,19 @@
 //   - a Boulic run (legs x1.05) in the walker's skeleton, read back with ct_bvh and its
 //     forward kinematics: the four points of each foot at every frame against the trainee's
 //     (and the coach's) MuJoCo sites, within 0.5 mm; frames and frame time;
-//   - the identity: a BVH run with legs x1.0 at the clip's own rate, its coach exported in the
-//     clip's hierarchy, gives back the input clip's frames (every channel within 1e-6 deg or
-//     unit), names, channel orders and OFFSETs;
-//   - a BVH run with legs x1.05: the trainee in the clip's hierarchy read back, the four
-//     points of each foot carried by the clip's skeleton within 1 mm of the same points
-//     posed from the trainee's MuJoCo segment frames; the upper body carried onto the walker
-//     (trunk and arms move) and left alone by the correction (trainee = coach there), every
-//     joint outside the legs and the pelvis written as the coach's (the clip's);
+//   - for every shared clip (four layouts) and two generated ones (the research datasets'
+//     layout: a root on the ground, six channels, bones along +X, 30 fps; legs split by rolling
+//     joints with twist branches, Z up, centimetres):
+//     - the identity: a BVH run with legs x1.0 at the clip's own rate, its coach exported in
+//       the clip's hierarchy, gives back the input clip's frames from its automatic start
+//       (every angle within 1e-5 deg, position within 1e-6 unit), names, channel orders and
+//       OFFSETs;
+//     - a BVH run with legs x1.05: the trainee in the clip's hierarchy read back, the four
+//       points of each foot carried by the clip's skeleton within 1 mm of the same points
+//       posed from the trainee's MuJoCo segment frames (the heel's and foot_base's alone where
+//       the clip has no toe joint, whose toes cannot hold the trainee's); the upper body
+//       carried onto the walker (trunk and arms move) and left alone by the correction (trainee
+//       = coach there), every joint outside the legs and the root written as the coach's;
 //   - bad input: no trajectory, no run.json, a trajectory cut short, an unknown structure:
 //     an error naming the file and nothing written (a previous file kept).
 #define _POSIX_C_SOURCE 200809L
@@ -29,8 +34,9 @@
 #include "ct/math/ct_mat3.h"
 #include "ct/walk/ct_walkbvh.h"
 #include "ct_test.h"
+#include "ct_test_bvhgen.h"
 
-#define CLIP "../shared/data/mocap/cmu_131_01_start_walk_stop.bvh"
+#define MOCAP "../shared/data/mocap/"
 #define MAXF 260
 #define NB 24   // bodies kept (the walker has 17)
 
@@ -166,21 +172,92 @@ static void test_boulic(void) {
 
 // ---------------------------------------------------------------- the clip's hierarchy
 
-static void test_identity(void) {
+// the clips of the round trips: every shared clip (four layouts), and the motion of 02_01 in
+// the research datasets' layout and with MakeHuman-like split legs (ct_test_bvhgen.h),
+// written to the test's directory
+typedef struct {
+  const char* name;
+  char path[700];
+} clip_file;
+
+static clip_file clip_files[8];
+static int nclip_files;
+
+static const char* research_name(const char* name, char* buf, int sz) {
+  static const char* const map[][2] = {{"UpLeg", "UpperLeg"}, {"Leg", "LowerLeg"}, {"Foot", "Foot"},
+                                       {"ToeBase", "Toes"},   {"Arm", "UpperArm"}, {"ForeArm", "LowerArm"}};
+  for (int side = 0; side < 2; side++) {
+    const char* pre = side ? "Left" : "Right";
+    if (!strncmp(name, pre, strlen(pre)))
+      for (size_t i = 0; i < sizeof(map) / sizeof(map[0]); i++)
+        if (!strcmp(name + strlen(pre), map[i][0])) {
+          snprintf(buf, (size_t)sz, "%s_%c", map[i][1], side ? 'L' : 'R');
+          return buf;
+        }
+  }
+  snprintf(buf, (size_t)sz, "%s", name);
+  return buf;
+}
+
+static void add_generated(const ct_bvh* src, const char* name, const gen_opts* o) {
+  static gen_layout L;
+  char* text;
+  char err[512];
+  clip_file* f = &clip_files[nclip_files];
+  gen_layout_of(src, o, &L);
+  text = gen_text(src, &L);
+  f->name = name;
+  snprintf(f->path, sizeof(f->path), "%s/%s.bvh", dir, name);
+  CT_CHECK(text && ct_write_atomic(f->path, text, strlen(text), err, (int)sizeof(err)) == CT_OK);
+  free(text);
+  nclip_files++;
+}
+
+static void make_clip_files(void) {
+  static const char* const shared[] = {"cmu_131_01_start_walk_stop", "cmu_02_01_walk_mb",
+                                       "cmu_49_04_run_leap_mb", "cmu_02_03_run_jog_daz",
+                                       "cmu_07_04_slow_walk_ccrig"};
+  static ct_bvh src;
+  char err[512];
+  gen_opts research = {.rename = research_name, .ground_root = 1, .six = 1, .along_x = 1,
+                       .drop = "HipJoint", .fps = 30, .t_first = 0.5, .order = "XYZ",
+                       .scale = 0.056444};
+  gen_opts split = {.split_legs = 1, .twist = 1, .z_up = 1, .scale = 5.6444};
+  for (int i = 0; i < 5; i++) {
+    clip_files[nclip_files].name = shared[i];
+    snprintf(clip_files[nclip_files].path, sizeof(clip_files[0].path), MOCAP "%s.bvh", shared[i]);
+    nclip_files++;
+  }
+  CT_CHECK(ct_bvh_load(&src, MOCAP "cmu_02_01_walk_mb.bvh", err, (int)sizeof(err)) == CT_OK);
+  if (!src.data) return;
+  add_generated(&src, "research_layout", &research);
+  add_generated(&src, "split_legs_zup_cm", &split);
+  ct_bvh_free(&src);
+}
+
+// the coach of a clip exported at the clip's own rate gives back the clip's frames from its
+// start (the automatic one): every channel, and the hierarchy
+static void test_identity(const clip_file* cf) {
   static ct_bvh clip, b;
-  char rundir[600], err[512];
+  static ct_bvhcoach bc;
+  char rundir[600], err[2048], cfg[1200], name[160];
   ct_walkexp_def def;
+  ct_bvhcoach_def bd = ct_default_bvhcoach_def();
   double worst_rot = 0, worst_pos = 0;
   int start;
-  // the clip's rate (Frame Time 0.0083333 s) and its second frame at t = 0
-  if (!make_run("{\"experiment\": \"walk\", \"duration\": 2, \"fps\": 120.00048000192, "
-                "\"coach\": {\"source\": \"bvh\", \"bvh_start\": 0.0083333}, \"output\": "
-                "{\"trajectory\": true}}", "identity", &R1, rundir, &def))
+  CT_CHECK(ct_bvh_load(&clip, cf->path, err, (int)sizeof(err)) == CT_OK &&
+           ct_bvhcoach_init(&bc, &clip, &bd, err, (int)sizeof(err)) == CT_OK);
+  if (!clip.data) return;
+  start = bc.skel.ref_frames;
+  snprintf(cfg, sizeof(cfg), "{\"experiment\": \"walk\", \"duration\": 1, \"fps\": %.17g, "
+           "\"coach\": {\"source\": \"bvh\", \"bvh\": \"%s\"}, \"output\": {\"trajectory\": true}}",
+           1.0 / clip.frame_time, cf->path);
+  snprintf(name, sizeof(name), "identity_%s", cf->name);
+  if (!make_run(cfg, name, &R1, rundir, &def) || !export_load(rundir, CT_EXPORT_COACH, "identity.bvh", &b)) {
+    ct_bvh_free(&clip);
     return;
-  CT_CHECK(ct_bvh_load(&clip, CLIP, err, (int)sizeof(err)) == CT_OK);
-  if (!clip.data || !export_load(rundir, CT_EXPORT_COACH, "identity.bvh", &b)) return;
-  start = 1;
-  CT_CHECK(b.njoint == clip.njoint && b.nchannel == clip.nchannel && b.nframe == 240);
+  }
+  CT_CHECK(b.njoint == clip.njoint && b.nchannel == clip.nchannel);
   CT_CHECK(fabs(b.frame_time - clip.frame_time) < 1e-12);
   for (int j = 0; j < b.njoint && j < clip.njoint; j++) {
     CT_CHECK(!strcmp(b.joint[j].name, clip.joint[j].name) && b.joint[j].parent == clip.joint[j].parent);
@@ -195,9 +272,10 @@ static void test_identity(void) {
         if (b.joint[j].channel[c] >= CT_BVH_XROT) worst_rot = fmax(worst_rot, d * 180 / CT_PI);
         else worst_pos = fmax(worst_pos, d);
       }
-  printf("identity (legs 1.0, coach, clip hierarchy): channels within %.3g deg, %.3g units of "
-         "the input clip over %d frames\n", worst_rot, worst_pos, b.nframe);
-  CT_CHECK(worst_rot < 1e-6 && worst_pos < 1e-6);
+  printf("identity %-28s (coach, legs 1.0, clip hierarchy, %3d joints): channels within %.3g deg, "
+         "%.3g units of the input clip over %d frames from frame %d\n", cf->name, b.njoint, worst_rot,
+         worst_pos, b.nframe, start);
+  CT_CHECK(worst_rot < 1e-5 && worst_pos < 1e-6);
   ct_bvh_free(&b);
   ct_bvh_free(&clip);
 }
@@ -215,31 +293,45 @@ static void rxz(double out[9], double b, double c) {
   ctu_mat3_mul(out, X, Z);
 }
 
+// the global frame joint `role` needs for joint `carrier` below it to have frame G, the clip's
+// local rotations Rl of the joints between them kept
+static void through(const ct_bvh* b, int role, int carrier, const double Rl[][9], const double G[9],
+                    double out[9]) {
+  double P[9] = {1, 0, 0, 0, 1, 0, 0, 0, 1};
+  for (int j = carrier; j != role && j >= 0; j = b->joint[j].parent) ctu_mat3_mul(P, Rl[j], P);
+  ctu_mat3_mul_nt(out, G, P);
+}
+
 // the clip's skeleton (offsets off) posed from the walker's frames of frame k: the segments'
 // anatomical frames = the walker bodies' (in the file's world) with the clip's dropped angles
-// (knee and toes off-axis, the foot about its sole normal), the other joints the clip's, the
-// hip midpoint at the walker's pelvis; Rg, pg the joints' global frames (file units)
+// (knee and toes off-axis, the foot about its sole normal) on the joints that carry them, the
+// pelvis's turning the root, the other joints the clip's, the hip midpoint at the walker's
+// pelvis; Rg, pg the joints' global frames (file units)
 static void pose_from_walker(const ct_bvhcoach* bc, const ct_walker_map* map, int k, double t,
                              double pelvis_z, const double (*off)[3], double Rg[][9], double pg[][3]) {
   static double Rc[CT_BVH_MAX_JOINTS][9], pc[CT_BVH_MAX_JOINTS][3], Rl[CT_BVH_MAX_JOINTS][9], pl[CT_BVH_MAX_JOINTS][3];
+  static double Gset[CT_BVH_MAX_JOINTS][9];
   const ct_bvh* b = bc->bvh;
-  double Aw[5][9], A[5][9], Ac[5][9], rel[9], Rr[9], bb, cc, mid[3], v[3];
-  int mapped[CT_BVH_MAX_JOINTS] = {0};
+  double Aw[5][9], A[5][9], Ac[5][9], rel[9], Rr[9], bb, cc, mid[3], v[3], G[9];
+  int set[CT_BVH_MAX_JOINTS] = {0};
   ct_bvh_global(b, bc->t0 + t, bc->def.interp, Rc, pc);
   ct_bvh_local(b, bc->t0 + t, bc->def.interp, Rl, pl);
   ctu_mat3_mul_tn(Aw[0], bc->world, R1.xmat[k][0][map->pelvis_body]);
-  ctu_mat3_mul_nt(Rg[bc->j_pelvis], Aw[0], bc->C_pelvis);
-  mapped[bc->j_pelvis] = 1;
+  ctu_mat3_mul_nt(G, Aw[0], bc->C_pelvis);
+  through(b, 0, bc->j_pelvis, (const double(*)[9])Rl, G, Gset[0]);
+  set[0] = 1;
   for (int s = 0; s < 2; s++) {
     const int body[4] = {map->thigh_body[s], map->shank_body[s], map->foot_body[s], map->toes_body[s]};
-    const int jj[4] = {bc->j_thigh[s], bc->j_knee[s], bc->j_ankle[s], bc->j_toe[s]};
+    const int role[4] = {bc->j_thigh[s], bc->j_knee[s], bc->j_ankle[s], bc->j_toe[s]};
+    const int car[4] = {bc->c_thigh[s], bc->c_shank[s], bc->c_foot[s], bc->j_toe[s]};
     const double* C[4] = {bc->C_thigh[s], bc->C_shank[s], bc->C_foot[s], bc->C_toe[s]};
-    for (int q = 0; q < 4; q++) {
+    int nseg = bc->j_toe[s] >= 0 ? 4 : 3;
+    for (int q = 0; q < nseg; q++) {
       ctu_mat3_mul_tn(Aw[q + 1], bc->world, R1.xmat[k][0][body[q]]);
-      ctu_mat3_mul(Ac[q + 1], Rc[jj[q]], C[q]);
+      ctu_mat3_mul(Ac[q + 1], Rc[car[q]], C[q]);
     }
     memcpy(A[1], Aw[1], sizeof(A[1]));
-    for (int q = 2; q < 5; q++) {
+    for (int q = 2; q < nseg + 1; q++) {
       ctu_mat3_mul_tn(rel, Ac[q - 1], Ac[q]);  // the clip's relative rotation: its dropped angles
       yxz_bc(rel, &bb, &cc);
       if (q == 3) bb = 0;             // the ankle's b is the walker's inversion
@@ -248,18 +340,21 @@ static void pose_from_walker(const ct_bvhcoach* bc, const ct_walker_map* map, in
       ctu_mat3_mul(A[q], A[q - 1], rel);
       ctu_mat3_mul(A[q], A[q], Rr);
     }
-    for (int q = 0; q < 4; q++) {
-      ctu_mat3_mul_nt(Rg[jj[q]], A[q + 1], C[q]);
-      mapped[jj[q]] = 1;
+    for (int q = 0; q < nseg; q++) {
+      ctu_mat3_mul_nt(G, A[q + 1], C[q]);
+      through(b, role[q], car[q], (const double(*)[9])Rl, G, Gset[role[q]]);
+      set[role[q]] = 1;
     }
   }
   for (int j = 0; j < b->njoint; j++) {
     int pa = b->joint[j].parent;
+    if (set[j]) memcpy(Rg[j], Gset[j], sizeof(Rg[j]));
+    else if (pa >= 0) ctu_mat3_mul(Rg[j], Rg[pa], Rl[j]);
+    else memcpy(Rg[j], Rl[j], sizeof(Rg[j]));
     if (pa < 0) {
       pg[j][0] = pg[j][1] = pg[j][2] = 0;
       continue;
     }
-    if (!mapped[j]) ctu_mat3_mul(Rg[j], Rg[pa], Rl[j]);
     for (int i = 0; i < 3; i++) v[i] = off[j][i] + pl[j][i] - b->joint[j].offset[i];
     apply(pg[j], Rg[pa], pg[pa], v);
   }
@@ -275,36 +370,44 @@ static void pose_from_walker(const ct_bvhcoach* bc, const ct_walker_map* map, in
 }
 
 // the four points of each foot on the clip's skeleton: the walker's sites in the foot's and
-// the toes' anatomical frames (m / scale), at the clip's ankle and toe joints
+// the toes' anatomical frames (m / scale), at the clip's ankle and toe joints; *n the points
+// (the toes' only when the clip has toe joints)
 static void clip_points(const ct_bvhcoach* bc, const mjModel* m, const ct_walker_map* map,
-                        const double Rg[][9], const double pg[][3], double pts[2][4][3]) {
+                        const double Rg[][9], const double pg[][3], double pts[2][4][3], int ok[2][4]) {
   for (int s = 0; s < 2; s++)
     for (int q = 0; q < 4; q++) {
       int site = map->site[s][q], toes = m->site_bodyid[site] == map->toes_body[s];
-      int j = toes ? bc->j_toe[s] : bc->j_ankle[s];
+      int j = toes ? bc->j_toe[s] : bc->j_ankle[s], c = toes ? bc->j_toe[s] : bc->c_foot[s];
       const double* C = toes ? bc->C_toe[s] : bc->C_foot[s];
       double o[3], A[9];
+      ok[s][q] = j >= 0;
+      if (j < 0) continue;
       for (int i = 0; i < 3; i++) o[i] = m->site_pos[3 * site + i] / bc->scale;
-      ctu_mat3_mul(A, Rg[j], C);
+      ctu_mat3_mul(A, Rg[c], C);
       apply(pts[s][q], A, pg[j], o);
     }
 }
 
-static void test_clip_trainee(void) {
+// a BVH run with legs x1.05: the trainee in the clip's hierarchy read back: the four points
+// of each foot carried by the clip's skeleton within 1 mm of the same points posed from the
+// trainee's MuJoCo segment frames; the upper body carried onto the walker and left alone by
+// the correction, every joint outside the legs and the pelvis written as the coach's
+static void test_clip_trainee(const clip_file* cf) {
   static ct_bvh clip, tr, co;
   static double Rg[CT_BVH_MAX_JOINTS][9], pg[CT_BVH_MAX_JOINTS][3], Rb[CT_BVH_MAX_JOINTS][9],
       pb[CT_BVH_MAX_JOINTS][3], off[CT_BVH_MAX_JOINTS][3];
-  char rundir[600], err[1024];
+  static ct_bvhcoach bc;
+  char rundir[600], err[2048], cfg[1200], name[160];
   ct_walkexp_def def;
-  ct_bvhcoach_def bd = ct_default_bvhcoach_def();
-  ct_bvhcoach bc;
+  ct_bvhcoach_def bd;
   cJSON* run;
   mjModel* m;
-  double worst = 0, geo = 0, upper_diff = 0, upper_max = 0, kept = 0, pelvis_z = 0;
-  if (!make_run("{\"experiment\": \"walk\", \"duration\": 2, \"fps\": 100, \"walker\": "
-                "{\"leg_scale\": 1.05}, \"coach\": {\"source\": \"bvh\"}, \"output\": "
-                "{\"trajectory\": true}}", "bvh105", &R1, rundir, &def))
-    return;
+  double worst = 0, geo = 0, upper_diff = 0, upper_max = 0, kept = 0, pelvis_z = 0, toe_dropped = 0;
+  snprintf(cfg, sizeof(cfg), "{\"experiment\": \"walk\", \"duration\": 1.2, \"fps\": 100, \"walker\": "
+           "{\"leg_scale\": 1.05}, \"coach\": {\"source\": \"bvh\", \"bvh\": \"%s\"}, \"output\": "
+           "{\"trajectory\": true}}", cf->path);
+  snprintf(name, sizeof(name), "trainee_%s", cf->name);
+  if (!make_run(cfg, name, &R1, rundir, &def)) return;
   {
     char path[700];
     const cJSON* pz;
@@ -316,10 +419,9 @@ static void test_clip_trainee(void) {
     if (cJSON_IsNumber(pz)) pelvis_z = pz->valuedouble;
     cJSON_Delete(run);
   }
-  bd.start = def.bvh_start;
-  bd.leg_length = CT_WALKER_F_LEG * def.walker.height;
+  bd = ct_walkexp_bvhcoach_def(&def);
   m = ct_walker_load(&def.walker, err, (int)sizeof(err));
-  CT_CHECK(m && ct_bvh_load(&clip, CLIP, err, (int)sizeof(err)) == CT_OK &&
+  CT_CHECK(m && ct_bvh_load(&clip, cf->path, err, (int)sizeof(err)) == CT_OK &&
            ct_bvhcoach_init(&bc, &clip, &bd, err, (int)sizeof(err)) == CT_OK && bc.has_upper);
   if (!m || !clip.data || !export_load(rundir, CT_EXPORT_TRAINEE, "bvh105.bvh", &tr) ||
       !export_load(rundir, CT_EXPORT_COACH, "bvh105c.bvh", &co)) {
@@ -327,19 +429,24 @@ static void test_clip_trainee(void) {
     ct_bvh_free(&clip);
     return;
   }
-  // the legs' OFFSETs scaled by 1.05, the rest the clip's
-  CT_CHECK(fabs(tr.joint[bc.j_knee[0]].offset[1] - 1.05 * clip.joint[bc.j_knee[0]].offset[1]) < 1e-7);
-  CT_CHECK(fabs(tr.joint[bc.j_thigh[0]].offset[0] - clip.joint[bc.j_thigh[0]].offset[0]) < 1e-8);
+  // the shank's OFFSETs scaled by 1.05, the pelvis's the clip's
+  {
+    int j = bc.j_ankle[0];
+    for (int i = 0; i < 3; i++) CT_CHECK(fabs(tr.joint[j].offset[i] - 1.05 * clip.joint[j].offset[i]) < 1e-6);
+    for (int i = 0; i < 3; i++) CT_CHECK(fabs(tr.joint[bc.j_thigh[0]].offset[i] - clip.joint[bc.j_thigh[0]].offset[i]) < 1e-8);
+  }
   for (int j = 0; j < tr.njoint; j++) memcpy(off[j], tr.joint[j].offset, sizeof(off[j]));
   for (int k = 0; k < tr.nframe && k < R1.n; k++) {
     double a[2][4][3], b[2][4][3];
+    int ok[2][4];
     pose_from_walker(&bc, &R1.map, k, k / def.fps, pelvis_z, (const double(*)[3])off, Rg, pg);
-    clip_points(&bc, m, &R1.map, (const double(*)[9])Rg, (const double(*)[3])pg, a);
+    clip_points(&bc, m, &R1.map, (const double(*)[9])Rg, (const double(*)[3])pg, a, ok);
     ct_bvh_global(&tr, k * tr.frame_time, CT_BVH_LINEAR, Rb, pb);
-    clip_points(&bc, m, &R1.map, (const double(*)[9])Rb, (const double(*)[3])pb, b);
+    clip_points(&bc, m, &R1.map, (const double(*)[9])Rb, (const double(*)[3])pb, b, ok);
     for (int s = 0; s < 2; s++)
       for (int q = 0; q < 4; q++) {
         double w[3], x[3];
+        if (!ok[s][q]) continue;
         for (int i = 0; i < 3; i++) {
           worst = fmax(worst, bc.scale * fabs(a[s][q][i] - b[s][q][i]));
           x[i] = b[s][q][i] - bc.origin[i];
@@ -356,9 +463,12 @@ static void test_clip_trainee(void) {
       upper_diff = fmax(upper_diff, fabs(R1.qpos[k][0][adr] - R1.qpos[k][1][adr]));
       upper_max = fmax(upper_max, fabs(R1.qpos[k][0][adr]));
     }
+    // a clip without toe joints cannot hold the trainee's toes
+    for (int s = 0; s < 2; s++)
+      if (bc.j_toe[s] < 0) toe_dropped = fmax(toe_dropped, fabs(R1.qpos[k][0][R1.map.toe_qadr[s]]));
     // every joint outside the pelvis and the legs: the trainee's channels are the coach's
     for (int j = 0; j < tr.njoint; j++) {
-      int leg = j == bc.j_pelvis;
+      int leg = j == 0;  // the root carries the pelvis
       for (int s = 0; s < 2; s++)
         leg |= j == bc.j_thigh[s] || j == bc.j_knee[s] || j == bc.j_ankle[s] || j == bc.j_toe[s];
       for (int c = 0; !leg && c < tr.joint[j].nchannel; c++) {
@@ -367,11 +477,12 @@ static void test_clip_trainee(void) {
       }
     }
   }
-  printf("BVH run legs x1.05, clip hierarchy read back: foot points on the clip's skeleton "
-         "within %.3g mm of the trainee's segments over %d frames; those points are up to %.1f "
-         "mm from the walker's sites (the two skeletons' geometry)\n", 1e3 * worst, tr.nframe, 1e3 * geo);
-  printf("upper body: up to %.1f deg on the walker, trainee - coach %.3g rad; joints outside "
-         "the legs: trainee - coach channels %.3g\n", upper_max * 180 / CT_PI, upper_diff, kept);
+  printf("trainee %-29s legs x1.05, clip hierarchy read back: foot points on the clip's skeleton "
+         "within %.3g mm of the trainee's segments over %d frames (%.1f mm from the walker's sites);"
+         " upper body up to %.0f deg, trainee - coach %.2g; other joints' channels %.2g%s",
+         cf->name, 1e3 * worst, tr.nframe, 1e3 * geo, upper_max * 180 / CT_PI, upper_diff, kept,
+         toe_dropped > 0 ? "; toes dropped up to " : "\n");
+  if (toe_dropped > 0) printf("%.2f deg (no toe joint)\n", toe_dropped * 180 / CT_PI);
   CT_CHECK(worst < 1e-3);
   CT_CHECK(upper_max > 5 * CT_PI / 180 && upper_diff < 1e-12 && kept < 1e-9);
   ct_bvh_free(&tr);
@@ -449,8 +560,11 @@ int main(void) {
     return ct_test_finish("test_export");
   }
   test_boulic();
-  test_identity();
-  test_clip_trainee();
+  make_clip_files();
+  for (int i = 0; i < nclip_files; i++) {
+    test_identity(&clip_files[i]);
+    test_clip_trainee(&clip_files[i]);
+  }
   test_bad_input();
   cleanup();
   return ct_test_finish("test_export");

@@ -31,6 +31,18 @@ static void test_config_errors(void) {
       {"{\"coach\": {\"source\": \"bvh\", \"bvh\": \"/nonexistent.bvh\"}}", "$.coach.bvh"},
       {"{\"coach\": {\"source\": \"bvh\", \"bvh_start\": 100}}", "$.coach.bvh_start"},
       {"{\"duration\": 60, \"coach\": {\"source\": \"bvh\"}}", "$.duration"},
+      {"{\"coach\": {\"source\": \"bvh\", \"bvh_start\": \"first\"}}", "$.coach.bvh_start"},
+      {"{\"coach\": {\"source\": \"bvh\", \"bvh_map\": {\"left_kne\": \"LeftKnee\"}}}",
+       "$.coach.bvh_map.left_kne: unknown key"},
+      {"{\"coach\": {\"source\": \"bvh\", \"bvh_map\": {\"left_knee\": \"LeftLeg\"}}}",
+       "$.coach.bvh_map.left_knee: "},
+      {"{\"coach\": {\"source\": \"bvh\", \"bvh_map\": {\"left_knee\": 3}}}", "$.coach.bvh_map.left_knee"},
+      {"{\"coach\": {\"source\": \"bvh\", \"bvh_map\": {\"left_ankle\": \"LeftHip\"}}}",
+       "$.coach.bvh_map.left_ankle: "},
+      {"{\"coach\": {\"source\": \"bvh\", \"bvh\": \"" CT_SOURCE_DIR "/mujoco_models/walker.xml\"}}",
+       "$.coach.bvh"},
+      {"{\"duration\": \"clip\"}", "$.duration: \"clip\" needs coach.source \"bvh\""},
+      {"{\"duration\": \"all\", \"coach\": {\"source\": \"bvh\"}}", "$.duration"},
       {"{\"correction\": {\"mode\": \"magnetic\"}}", "$.correction.mode"},
       {"{\"correction\": {\"thickness\": -1}}", "$.correction.thickness"},
       {"{\"correction\": {\"points\": \"all\"}}", "$.correction.points"},
@@ -83,6 +95,8 @@ static void test_round_trip(void) {
       " \"band_bottom\": 0.002}, \"output\": {\"trajectory\": true}}",
       "{\"coach\": {\"source\": \"gaitdata\", \"speed\": 1.1, \"knee_gain\": 1.2}}",
       "{\"duration\": 2, \"coach\": {\"source\": \"bvh\", \"bvh_start\": 0.5}}",
+      "{\"duration\": \"clip\", \"coach\": {\"source\": \"bvh\", \"bvh_start\": \"auto\", \"bvh_map\": "
+      "{\"left_knee\": \"LeftKnee\", \"trunk\": \"Chest\"}}}",
       "{\"coach\": {\"source\": \"blend\", \"blend\": {\"a\": {\"speed\": 1.1}, \"b\": {\"source\":"
       " \"gaitdata\", \"speed\": 1.4}, \"t0\": 1, \"t1\": 2}}}",
   };
@@ -125,6 +139,35 @@ static void test_round_trip(void) {
     CT_CHECK(def.walk.loop.max_iter == 50 && def.walk.loop.pinv.svd == def.walk.correct.pinv.svd);
     CT_CHECK(def.metrics.band_bottom == 0.002 && def.trajectory == 1);
   }
+}
+
+// the BVH coach's keys: the start "auto" by default, the whole clip after it when the
+// duration is absent or "clip", the map kept in the effective config
+static void test_bvh_keys(void) {
+  static const char* const clip = CT_SOURCE_DIR "/../shared/data/mocap/cmu_49_04_run_leap_mb.bvh";
+  char text[1024], err[1024];
+  ct_walkexp_def def;
+  cJSON *eff, *coach;
+  snprintf(text, sizeof(text), "{\"coach\": {\"source\": \"bvh\", \"bvh\": \"%s\"}}", clip);
+  CT_CHECK(ct_test_walk_read(text, &def, err, sizeof(err)));
+  CT_CHECK(def.bvh_start == CT_BVHCOACH_START_AUTO);
+  CT_CHECK_NEAR(def.duration, 250 * 0.0083333, 1e-9);  // 252 frames, the first a T-pose
+  snprintf(text, sizeof(text), "{\"duration\": \"clip\", \"coach\": {\"source\": \"bvh\", \"bvh\": "
+           "\"%s\", \"bvh_start\": 0.5, \"bvh_map\": {\"right_toe\": \"RightToeBase\"}}}", clip);
+  CT_CHECK(ct_test_walk_read(text, &def, err, sizeof(err)));
+  CT_CHECK_NEAR(def.duration, 251 * 0.0083333 - 0.5, 1e-9);
+  CT_CHECK(!strcmp(def.bvh_map.map[CT_BVHROLE_R_TOE], "RightToeBase") && !def.bvh_map.map[0][0]);
+  eff = ct_walkexp_config_json(&def);
+  coach = cJSON_GetObjectItem(eff, "coach");
+  CT_CHECK(cJSON_GetObjectItem(coach, "bvh_start")->valuedouble == 0.5);
+  CT_CHECK(!strcmp(cJSON_GetObjectItem(cJSON_GetObjectItem(coach, "bvh_map"), "right_toe")->valuestring,
+                   "RightToeBase"));
+  CT_CHECK(cJSON_GetArraySize(cJSON_GetObjectItem(coach, "bvh_map")) == 1);
+  cJSON_Delete(eff);
+  def.bvh_start = CT_BVHCOACH_START_AUTO;
+  eff = ct_walkexp_config_json(&def);
+  CT_CHECK(!strcmp(cJSON_GetObjectItem(cJSON_GetObjectItem(eff, "coach"), "bvh_start")->valuestring, "auto"));
+  cJSON_Delete(eff);
 }
 
 static void test_names(void) {
@@ -282,6 +325,7 @@ static void test_trajectory(void) {
 }
 
 int main(void) {
+  test_bvh_keys();
   test_config_errors();
   test_round_trip();
   test_names();

@@ -1,13 +1,17 @@
-// fuzz_bvh.c: the BVH reader (ct_bvh_parse, the text of ct_bvh_load) on any bytes, and the
+// fuzz_bvh.c: the BVH reader (ct_bvh_parse, the text of ct_bvh_load) on any bytes, the
 // evaluation of every clip it accepts (local and global frames at times inside, at the ends
-// of and outside the clip, both interpolations). Properties: an accepted clip is consistent
-// (joints, parents before children, channel slices, frame count); a refused one names the
-// input and leaves no data; every frame evaluated from finite data is finite.
+// of and outside the clip, both interpolations), and the skeleton detection and the BVH
+// coach on it. Properties: an accepted clip is consistent (joints, parents before children,
+// channel slices, frame count); a refused one names the input and leaves no data; every frame
+// evaluated from finite data is finite; the detection either finds every required role on a
+// joint of the clip (each carrier at or below its role, up a unit axis) or names the input;
+// a coach found on finite data poses finitely.
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
 
 #include "ct/motion/ct_bvh.h"
+#include "ct/motion/ct_bvhcoach.h"
 #include "ct_fuzz.h"
 
 // the clip's structure is what the header promises
@@ -48,6 +52,34 @@ static int moderate(const ct_bvh* b) {
   return 1;
 }
 
+// the skeleton and the coach of an accepted clip
+static void skeleton(const ct_bvh* b, int finite) {
+  static ct_bvhcoach bc;  // its skeleton's explanations: not on the stack
+  ct_bvhcoach_def def = ct_default_bvhcoach_def();
+  char err[2048] = "";
+  ct_status st = ct_bvhcoach_init(&bc, b, &def, err, (int)sizeof(err));
+  if (st != CT_OK) {
+    CT_FUZZ_ASSERT(!strncmp(err, "fuzz.bvh", 8) || !strncmp(err, "bvh coach", 9));
+    return;
+  }
+  for (int r = 0; r < CT_BVHROLE_N; r++) {
+    int j = bc.skel.joint[r], c = bc.skel.carrier[r];
+    CT_FUZZ_ASSERT(j >= -1 && j < b->njoint && c >= -1 && c < b->njoint && (j < 0) == (c < 0));
+    if (j < 0) continue;
+    for (; c >= 0 && c != j; c = b->joint[c].parent) {}
+    CT_FUZZ_ASSERT(c == j);  // the carrier at or below its role
+  }
+  CT_FUZZ_ASSERT(bc.skel.up_axis >= 0 && bc.skel.up_axis < 3 && abs(bc.skel.up_sign) == 1);
+  CT_FUZZ_ASSERT(bc.t0 >= 0 && bc.duration > 0);
+  if (finite) {
+    for (int k = 0; k <= 4; k++) {
+      ct_gait_pose p;
+      CT_FUZZ_ASSERT(ct_bvhcoach_pose(&bc, 0.25 * k * bc.duration, &p) == CT_OK);
+      CT_FUZZ_ASSERT(isfinite(p.hip_flex[0]) && isfinite(p.knee_flex[1]) && isfinite(p.pelvis_pos[2]));
+    }
+  }
+}
+
 int ct_fuzz_bvh(const uint8_t* data, size_t size) {
   static ct_bvh b;  // 20 kB of joints: not on the stack
   char err[512] = "";
@@ -73,6 +105,7 @@ int ct_fuzz_bvh(const uint8_t* data, size_t size) {
       evaluate(&b, ts[i], CT_BVH_SLERP, finite);
       evaluate(&b, ts[i], CT_BVH_LINEAR, finite);
     }
+    skeleton(&b, finite);
   }
   ct_bvh_free(&b);
   CT_FUZZ_ASSERT(b.data == NULL);

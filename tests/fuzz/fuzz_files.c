@@ -3,7 +3,8 @@
 // BVH clip of $.coach.bvh (the shared CMU clip by default, 700 kB). The targets are linked
 // with -Wl,--wrap=ct_model_from_file,--wrap=ct_bvh_load, so the library's calls land here:
 // no model is compiled (the path of the walker's names check is not fuzzed), and every clip
-// is a small one held in memory (3 s, so the duration and bvh_start checks still decide).
+// is a small humanoid held in memory (3 s, so the skeleton is found and the duration and
+// bvh_start checks still decide).
 // The BVH reader itself is the target fuzz_bvh.
 #include <stdio.h>
 #include <stdlib.h>
@@ -26,17 +27,34 @@ mjModel* __wrap_ct_model_from_file(const char* path, char* err, int err_sz) {
   return NULL;
 }
 
-// a 3 s clip: 31 frames of 0.1 s, one root with 6 channels
+// a 3 s clip: 31 frames of 0.1 s of a small humanoid (hips, two legs with toes, a chest) that
+// stands for 1 s, then walks forward bending its knees, so that its skeleton is found and the
+// duration and bvh_start checks decide
 static const char* clip_text(void) {
-  static char text[4096];
+  static char text[16384];
+  static const char* const leg =
+      " JOINT %sHip\n {\n  OFFSET %d 0 0\n  CHANNELS 3 Zrotation Yrotation Xrotation\n"
+      "  JOINT %sKnee\n  {\n   OFFSET 0 -4 0\n   CHANNELS 3 Zrotation Yrotation Xrotation\n"
+      "   JOINT %sAnkle\n   {\n    OFFSET 0 -4 0\n    CHANNELS 3 Zrotation Yrotation Xrotation\n"
+      "    JOINT %sToe\n    {\n     OFFSET 0 -0.5 1.5\n     CHANNELS 3 Zrotation Yrotation Xrotation\n"
+      "     End Site\n     {\n      OFFSET 0 0 1\n     }\n    }\n   }\n  }\n }\n";
   int n;
   if (text[0]) return text;
-  n = snprintf(text, sizeof(text),
-               "HIERARCHY\nROOT Hips\n{\n OFFSET 0 0 0\n"
-               " CHANNELS 6 Xposition Yposition Zposition Zrotation Yrotation Xrotation\n"
-               " End Site\n {\n  OFFSET 0 -1 0\n }\n}\nMOTION\nFrames: 31\nFrame Time: 0.1\n");
-  for (int f = 0; f < 31 && n < (int)sizeof(text) - 64; f++)
-    n += snprintf(text + n, sizeof(text) - (size_t)n, "%d 1 0 0 %d 0\n", f, f);
+  n = snprintf(text, sizeof(text), "HIERARCHY\nROOT Hips\n{\n OFFSET 0 0 0\n"
+               " CHANNELS 6 Xposition Yposition Zposition Zrotation Yrotation Xrotation\n");
+  n += snprintf(text + n, sizeof(text) - (size_t)n, leg, "Right", -1, "Right", "Right", "Right");
+  n += snprintf(text + n, sizeof(text) - (size_t)n, leg, "Left", 1, "Left", "Left", "Left");
+  n += snprintf(text + n, sizeof(text) - (size_t)n,
+                " JOINT Chest\n {\n  OFFSET 0 3 0\n  CHANNELS 3 Zrotation Yrotation Xrotation\n"
+                "  End Site\n  {\n   OFFSET 0 2 0\n  }\n }\n}\nMOTION\nFrames: 31\nFrame Time: 0.1\n");
+  for (int f = 0; f < 31 && n < (int)sizeof(text) - 256; f++) {
+    int w = f < 10 ? 0 : f - 9;  // walking from frame 10
+    double kr = w ? 20 + 20 * (w % 2) : 0, kl = w ? 40 - 20 * (w % 2) : 0;
+    n += snprintf(text + n, sizeof(text) - (size_t)n, "0 8 %g 0 0 0", 0.4 * w);
+    n += snprintf(text + n, sizeof(text) - (size_t)n, " 0 0 %g 0 0 %g 0 0 0 0 0 0", -0.5 * kr, kr);
+    n += snprintf(text + n, sizeof(text) - (size_t)n, " 0 0 %g 0 0 %g 0 0 0 0 0 0", -0.5 * kl, kl);
+    n += snprintf(text + n, sizeof(text) - (size_t)n, " 0 0 0\n");
+  }
   return text;
 }
 

@@ -3,8 +3,9 @@
 project's own files into OUTDIR/bvh, OUTDIR/cfg and OUTDIR/sweep:
 
   bvh    the corrupt cases of tests/test_bvh.c (its template with one line replaced, as the
-         test writes them), the template itself, and the shared CMU clip cut short: its
-         hierarchy with the first 2 and 20 frames (Frames: fixed), and its first 4 kB;
+         test writes them), the template itself, and a clip of every layout (the shared clips,
+         tests/data/research_layout.bvh) cut short: its hierarchy with the first 2 and 20
+         frames (Frames: fixed), and its first 4 kB;
   cfg    the run configs of experiments/*.json (each base, and the first and last run of
          its product), and the JSON string literals of the config tests;
   sweep  experiments/*.json as they are, and the JSON string literals of tests/test_sweep.c.
@@ -22,7 +23,11 @@ import re
 import sys
 
 ROOT = os.path.normpath(os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", ".."))
-CMU = os.path.join(ROOT, "..", "shared", "data", "mocap", "cmu_131_01_start_walk_stop.bvh")
+MOCAP = os.path.join(ROOT, "..", "shared", "data", "mocap")
+# a clip of every layout: the shared clips and the research-layout fixture of the tests
+CLIPS = [os.path.join(MOCAP, f) for f in ("cmu_131_01_start_walk_stop.bvh", "cmu_02_01_walk_mb.bvh",
+                                         "cmu_02_03_run_jog_daz.bvh", "cmu_07_04_slow_walk_ccrig.bvh")]
+CLIPS.append(os.path.join(ROOT, "tests", "data", "research_layout.bvh"))
 CFG_TESTS = ["test_cfg.c", "test_walkexp.c", "test_run.c", "test_glass.c", "test_limits.c",
              "test_blend.c", "test_json.c"]
 SWEEP_TESTS = ["test_sweep.c"]
@@ -70,17 +75,21 @@ def bvh_cases():
 
 
 def cmu_cuts():
-    if not os.path.exists(CMU):
-        return []
-    text = open(CMU, encoding="utf-8").read()
-    head, _, motion = text.partition("MOTION")
-    rows = motion.strip().split("\n")[3:]
-    ft = [l for l in motion.split("\n") if l.startswith("Frame Time")][0]
+    """every layout's clip cut short: its hierarchy with its first 2 and 20 frames (Frames:
+    fixed), and its first 4 kB"""
     out = []
-    for n in (2, 20):
-        out.append(("cmu_%dframes" % n,
-                    head + "MOTION\nFrames: %d\n%s\n" % (n, ft) + "\n".join(rows[:n]) + "\n"))
-    out.append(("cmu_first4k", text[:4096]))
+    for path in CLIPS:
+        if not os.path.exists(path):
+            continue
+        name = os.path.basename(path).split(".")[0]
+        text = open(path, encoding="utf-8").read()
+        head, _, motion = text.partition("MOTION")
+        rows = [l for l in motion.strip().split("\n")[2:] if l.strip()]
+        ft = [l for l in motion.split("\n") if l.startswith("Frame Time")][0]
+        for n in (2, 20):
+            out.append(("%s_%dframes" % (name, n),
+                        head + "MOTION\nFrames: %d\n%s\n" % (n, ft) + "\n".join(rows[:n]) + "\n"))
+        out.append(("%s_first4k" % name, text[:4096]))
     return out
 
 

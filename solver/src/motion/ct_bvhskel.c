@@ -87,14 +87,18 @@ static int tip_of(const ct_sk_geom* g, int k) {
 
 // a pair of limbs a, b below J: |m| (m the mean of the two unit directions from J to their
 // tips: 1 when parallel, 0 when opposite) times how much m points away from the rest of the
-// body (the mean of the joints outside the two limbs, seen from J; |m| alone when there is no
-// other joint)
+// body: the midpoints of its bones seen from J, weighted by their lengths (so that many short
+// finger bones do not outweigh the trunk), the bones of the two limbs and those from the root
+// down to J left out (a root on the ground below the hips is no part of the body); |m| alone
+// when there is no other bone
 static double pair_score(const ct_sk_geom* g, int J, int a, int b) {
-  static unsigned char out[CT_BVH_MAX_JOINTS];
+  static unsigned char out[CT_SK_MAXPT];
   int ta = tip_of(g, a), tb = tip_of(g, b), nout = 0;
   double m[3] = {0, 0, 0}, C[3] = {0, 0, 0}, nm, nc;
-  for (int k = 0; k < g->nj; k++) {
-    out[k] = k != J && !ct_sk_in_subtree(g, k, a) && !ct_sk_in_subtree(g, k, b);
+  for (int k = 0; k < g->np; k++) {
+    int pa = ct_sk_parent_pt(g, k);
+    out[k] = g->has_pt[k] && pa >= 0 && !ct_sk_in_subtree(g, J, k) && !ct_sk_in_subtree(g, k, a) &&
+             !ct_sk_in_subtree(g, k, b) && g->len[k] > 0;
     nout += out[k];
   }
   for (int s = 0; s < g->ns; s++) {
@@ -108,9 +112,11 @@ static double pair_score(const ct_sk_geom* g, int J, int a, int b) {
     nb = ct_sk_norm(db);
     if (!(na > 0 && nb > 0)) continue;
     for (int i = 0; i < 3; i++) m[i] += 0.5 * (da[i] / na + db[i] / nb) / g->ns;
-    for (int k = 0; k < g->nj; k++)
-      if (out[k])
-        for (int i = 0; i < 3; i++) C[i] += ct_sk_pos(g, s, k)[i] - pj[i];
+    for (int k = 0; k < g->np; k++)
+      if (out[k]) {
+        const double *x = ct_sk_pos(g, s, k), *y = ct_sk_pos(g, s, ct_sk_parent_pt(g, k));
+        for (int i = 0; i < 3; i++) C[i] += g->len[k] * (0.5 * (x[i] + y[i]) - pj[i]);
+      }
   }
   nm = ct_sk_norm(m);
   nc = ct_sk_norm(C);

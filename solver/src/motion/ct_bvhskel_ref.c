@@ -121,9 +121,12 @@ ct_status ct_bvhskel_ref_frames(ct_bvhskel* sk, const ct_bvh* b) {
   v0 = speed(sk, b, 0, js, n, R, p);
   shape = tpose(sk, b, 0, R, p, &arm);
   if (!(fast > 0) || !(shape || v0 > fast)) {
+    char arms[64];
+    if (sk->has_upper) snprintf(arms, sizeof(arms), "arms %.0f deg from hanging", arm);
+    else snprintf(arms, sizeof(arms), "no arms found");
     snprintf(sk->ref_why, sizeof(sk->ref_why),
-             "none: frame 0 is no T or A pose (arms %.0f deg from hanging) and moves at %.2g "
-             "times the clip's 95th percentile of speed", arm, fast > 0 ? REF_FAST * v0 / fast : 0);
+             "none: frame 0 is no T or A pose (%s) and moves at %.2g times the clip's 95th "
+             "percentile of speed", arms, fast > 0 ? REF_FAST * v0 / fast : 0);
     goto end;
   }
   // the reference pose, then the frames that still hold it or move faster than the clip does
