@@ -212,6 +212,65 @@ static char* gen_text(const ct_bvh* src, const gen_layout* L) {
   return text;
 }
 
+// ---------------------------------------------------------------- other vocabularies
+
+// MotionBuilder names (LeftUpLeg, RightForeArm, ...) in another vocabulary: each suffix after
+// Left / Right has a word, written with the side letter by fmt (word then side, or side then
+// word when side_first); other names kept, with `other` before them ("%s" to keep them as is)
+typedef struct gen_word_ {
+  const char* mb;
+  const char* word;
+} gen_word;
+
+static const char* gen_rename_mb(const char* name, const gen_word* map, int n, const char* fmt,
+                                 int side_first, const char* other, char* buf, int sz) {
+  for (int side = 0; side < 2; side++) {
+    const char* pre = side ? "Left" : "Right";
+    char lr = side ? 'L' : 'R';
+    if (strncmp(name, pre, strlen(pre))) continue;
+    for (int i = 0; i < n; i++)
+      if (!strcmp(name + strlen(pre), map[i].mb)) {
+        if (side_first) snprintf(buf, (size_t)sz, fmt, lr, map[i].word);
+        else snprintf(buf, (size_t)sz, fmt, map[i].word, lr);
+        return buf;
+      }
+  }
+  snprintf(buf, (size_t)sz, other, name);
+  return buf;
+}
+
+// the research datasets' names (UpperLeg_L, LowerLeg_R, Toes_L, UpperArm_R, ...)
+static inline const char* gen_research_names(const char* name, char* buf, int sz) {
+  static const gen_word map[] = {{"UpLeg", "UpperLeg"}, {"Leg", "LowerLeg"},  {"Foot", "Foot"},
+                                 {"ToeBase", "Toes"},   {"Arm", "UpperArm"}, {"ForeArm", "LowerArm"},
+                                 {"Hand", "Hand"},      {"Shoulder", "Shoulder"}};
+  return gen_rename_mb(name, map, (int)(sizeof(map) / sizeof(map[0])), "%s_%c", 0, "%s", buf, sz);
+}
+
+// MakeHuman's (upperleg01.L, lowerleg01.R, foot.L, toe1-1.L)
+static inline const char* gen_makehuman_names(const char* name, char* buf, int sz) {
+  static const gen_word map[] = {{"UpLeg", "upperleg01"}, {"Leg", "lowerleg01"}, {"Foot", "foot"},
+                                 {"ToeBase", "toe1-1"}};
+  return gen_rename_mb(name, map, (int)(sizeof(map) / sizeof(map[0])), "%s.%c", 0, "%s", buf, sz);
+}
+
+// 3ds Max Biped's, with spaces (Bip01 L Thigh, Bip01 R Calf, Bip01 Hips, ...)
+static inline const char* gen_biped_names(const char* name, char* buf, int sz) {
+  static const gen_word map[] = {{"UpLeg", "Thigh"},   {"Leg", "Calf"},         {"Foot", "Foot"},
+                                 {"ToeBase", "Toe0"},  {"Arm", "UpperArm"},     {"ForeArm", "Forearm"},
+                                 {"Hand", "Hand"},     {"Shoulder", "Clavicle"}};
+  return gen_rename_mb(name, map, (int)(sizeof(map) / sizeof(map[0])), "Bip01 %c %s", 1, "Bip01 %s",
+                       buf, sz);
+}
+
+// names that say nothing: j00, j01, ...
+static inline const char* gen_no_names(const char* name, char* buf, int sz) {
+  static int n;
+  (void)name;
+  snprintf(buf, (size_t)sz, "j%02d", n++ % 100);
+  return buf;
+}
+
 // ---------------------------------------------------------------- layouts from a source
 
 typedef struct gen_opts_ {

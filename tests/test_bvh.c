@@ -56,6 +56,39 @@ static void write_case(const char* path, int line, const char* text) {
   fclose(fp);
 }
 
+// what other exporters write: keywords and channel names in other cases, a brace on the
+// joint's line, names with spaces (3ds Max Biped's "Bip01 L Thigh"); position channels that
+// restate the OFFSET (research datasets: they replace it) or move from it (they add)
+static void test_other_writers(void) {
+  static const char* const text =
+      "hierarchy\nroot Bip01 Pelvis {\n offset 0 10 0\n channels 6 XPOSITION yposition Zposition "
+      "ZROTATION Xrotation yrotation\n joint Bip01 L Thigh {\n  Offset 1 -1 0\n  CHANNELS 6 "
+      "Xposition Yposition Zposition Zrotation Xrotation Yrotation\n  End Site\n  {\n   OFFSET "
+      "0 -4 0\n  }\n }\n}\nmotion\nframes: 2\nframe time: 0.5\n"
+      "0 0.5 0 0 0 0 1 -1 0 0 0 0\n1 0.5 0 0 0 0 1.001 -1 0 0 0 0\n";
+  ct_bvh b;
+  double R[CT_BVH_MAX_JOINTS][9], p[CT_BVH_MAX_JOINTS][3];
+  char err[512] = "";
+  CT_CHECK(ct_bvh_parse(&b, text, "writers.bvh", err, sizeof(err)) == CT_OK);
+  if (!b.data) {
+    fprintf(stderr, "%s\n", err);
+    return;
+  }
+  CT_CHECK(b.njoint == 2 && !strcmp(b.joint[0].name, "Bip01 Pelvis") && !strcmp(b.joint[1].name, "Bip01 L Thigh"));
+  CT_CHECK(ct_bvh_find(&b, "Bip01 L Thigh") == 1 && b.joint[1].has_end);
+  CT_CHECK(b.joint[0].channel[0] == CT_BVH_XPOS && b.joint[0].channel[5] == CT_BVH_YROT);
+  // the root's channels move from its OFFSET: added (y = 10 + 0.5); the thigh's restate it:
+  // they replace it (the thigh 1 unit to the side, not 2)
+  CT_CHECK(!b.joint[0].pos_abs && b.joint[1].pos_abs);
+  ct_bvh_global(&b, 0, CT_BVH_LINEAR, R, p);
+  CT_CHECK_NEAR(p[0][1], 10.5, 1e-12);
+  CT_CHECK_NEAR(p[1][0], 1, 1e-12);
+  CT_CHECK_NEAR(p[1][1], 9.5, 1e-12);
+  ct_bvh_global(&b, 0.5, CT_BVH_LINEAR, R, p);
+  CT_CHECK_NEAR(p[1][0], 1 + 1.001, 1e-12);  // the root moved by 1
+  ct_bvh_free(&b);
+}
+
 static void test_small_file(void) {
   char path[256], err[512];
   ct_bvh b;
@@ -427,6 +460,7 @@ static void test_config(void) {
 }
 
 int main(void) {
+  test_other_writers();
   test_small_file();
   test_corrupt_files();
   test_fuzz_findings();

@@ -100,50 +100,8 @@ static void test_shared_clips(void) {
 
 // ---------------------------------------------------------------- the same motion, other layouts
 
-static const char* no_meaning(const char* name, char* buf, int sz) {
-  static int n;
-  (void)name;
-  snprintf(buf, (size_t)sz, "j%02d", n++ % 100);
-  return buf;
-}
-
 static const char* mixamo(const char* name, char* buf, int sz) {
   snprintf(buf, (size_t)sz, "mixamorig:%s", name);
-  return buf;
-}
-
-// MotionBuilder names to the research datasets' (Hips, UpperLeg_L, LowerLeg_R, ...)
-static const char* research(const char* name, char* buf, int sz) {
-  static const char* const map[][2] = {
-      {"UpLeg", "UpperLeg"}, {"Leg", "LowerLeg"}, {"Foot", "Foot"},   {"ToeBase", "Toes"},
-      {"Arm", "UpperArm"},   {"ForeArm", "LowerArm"}, {"Hand", "Hand"}, {"Shoulder", "Shoulder"}};
-  for (int side = 0; side < 2; side++) {
-    const char* pre = side ? "Left" : "Right";
-    if (!strncmp(name, pre, strlen(pre)))
-      for (size_t i = 0; i < sizeof(map) / sizeof(map[0]); i++)
-        if (!strcmp(name + strlen(pre), map[i][0])) {
-          snprintf(buf, (size_t)sz, "%s_%c", map[i][1], side ? 'L' : 'R');
-          return buf;
-        }
-  }
-  snprintf(buf, (size_t)sz, "%s", name);
-  return buf;
-}
-
-// MotionBuilder names to MakeHuman's (upperleg01.L, lowerleg01.R, foot.L, toe1-1.L, ...)
-static const char* makehuman(const char* name, char* buf, int sz) {
-  static const char* const map[][2] = {{"UpLeg", "upperleg01"}, {"Leg", "lowerleg01"},
-                                       {"Foot", "foot"},        {"ToeBase", "toe1-1"}};
-  for (int side = 0; side < 2; side++) {
-    const char* pre = side ? "Left" : "Right";
-    if (!strncmp(name, pre, strlen(pre)))
-      for (size_t i = 0; i < sizeof(map) / sizeof(map[0]); i++)
-        if (!strcmp(name + strlen(pre), map[i][0])) {
-          snprintf(buf, (size_t)sz, "%s.%c", map[i][1], side ? 'L' : 'R');
-          return buf;
-        }
-  }
-  snprintf(buf, (size_t)sz, "%s", name);
   return buf;
 }
 
@@ -155,7 +113,8 @@ typedef struct {
 } variant;
 
 static variant variants[] = {
-    {"no meaning", {.rename = no_meaning}, NULL, 1},
+    {"no meaning", {.rename = gen_no_names}, NULL, 1},
+    {"Biped names with spaces", {.rename = gen_biped_names}, NULL, 1},
     {"namespace", {.rename = mixamo}, NULL, 1},
     {"reordered", {.reverse = 1}, NULL, 1},
     {"Z up", {.z_up = 1}, NULL, 1},
@@ -164,10 +123,10 @@ static variant variants[] = {
     {"metres", {.scale = 0.056444}, "metres", 1},
     {"six channels", {.six = 1}, NULL, 1},
     {"bones along +X", {.along_x = 1, .order = "XYZ"}, NULL, 1},
-    {"research", {.rename = research, .ground_root = 1, .six = 1, .along_x = 1, .drop = "HipJoint",
+    {"research", {.rename = gen_research_names, .ground_root = 1, .six = 1, .along_x = 1, .drop = "HipJoint",
                   .fps = 30, .t_first = 0.5, .order = "XYZ", .scale = 0.056444}, "metres", 0},
-    {"MakeHuman legs", {.rename = makehuman, .split_legs = 1, .twist = 1}, NULL, 1},
-    {"no toes", {.drop_toes = 1, .rename = no_meaning}, NULL, 1},
+    {"MakeHuman legs", {.rename = gen_makehuman_names, .split_legs = 1, .twist = 1}, NULL, 1},
+    {"no toes", {.drop_toes = 1, .rename = gen_no_names}, NULL, 1},
     {"60 fps", {.fps = 60}, NULL, 0},
     {"30 fps, mid-stride", {.fps = 30, .t_first = 0.6}, NULL, 0},
 };
@@ -330,7 +289,7 @@ static void test_map(void) {
   CT_CHECK(sk.joint[CT_BVHROLE_R_THIGH] == auto_sk.joint[CT_BVHROLE_L_THIGH]);
   // a name-less clip, its knees named: found on them
   def = ct_default_bvhskel_def();
-  none.rename = no_meaning;
+  none.rename = gen_no_names;
   CT_CHECK(find_variant(&src, &none, &b, &def, &sk, err, (int)sizeof(err)) == CT_OK);
   ct_bvh_free(&b);
   ct_bvh_free(&src);
@@ -431,7 +390,7 @@ static void test_refusals(void) {
   // the legs are found without names; up is where the legs are not
   memset(&o, 0, sizeof(o));
   o.upside_down = 1;
-  o.rename = no_meaning;
+  o.rename = gen_no_names;
   {
     static gen_layout L;
     gen_layout_of(&src, &o, &L);

@@ -183,22 +183,6 @@ typedef struct {
 static clip_file clip_files[8];
 static int nclip_files;
 
-static const char* research_name(const char* name, char* buf, int sz) {
-  static const char* const map[][2] = {{"UpLeg", "UpperLeg"}, {"Leg", "LowerLeg"}, {"Foot", "Foot"},
-                                       {"ToeBase", "Toes"},   {"Arm", "UpperArm"}, {"ForeArm", "LowerArm"}};
-  for (int side = 0; side < 2; side++) {
-    const char* pre = side ? "Left" : "Right";
-    if (!strncmp(name, pre, strlen(pre)))
-      for (size_t i = 0; i < sizeof(map) / sizeof(map[0]); i++)
-        if (!strcmp(name + strlen(pre), map[i][0])) {
-          snprintf(buf, (size_t)sz, "%s_%c", map[i][1], side ? 'L' : 'R');
-          return buf;
-        }
-  }
-  snprintf(buf, (size_t)sz, "%s", name);
-  return buf;
-}
-
 static void add_generated(const ct_bvh* src, const char* name, const gen_opts* o) {
   static gen_layout L;
   char* text;
@@ -219,7 +203,7 @@ static void make_clip_files(void) {
                                        "cmu_07_04_slow_walk_ccrig"};
   static ct_bvh src;
   char err[512];
-  gen_opts research = {.rename = research_name, .ground_root = 1, .six = 1, .along_x = 1,
+  gen_opts research = {.rename = gen_research_names, .ground_root = 1, .six = 1, .along_x = 1,
                        .drop = "HipJoint", .fps = 30, .t_first = 0.5, .order = "XYZ",
                        .scale = 0.056444};
   gen_opts split = {.split_legs = 1, .twist = 1, .z_up = 1, .scale = 5.6444};

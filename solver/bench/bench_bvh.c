@@ -31,13 +31,13 @@ static int cmp(const void* a, const void* b) {
   return x < y ? -1 : x > y;
 }
 
-// the clip's text with its frame rows repeated until it holds at least `bytes` (NULL on failure)
+// the clip's text with its frame rows repeated until it holds `bytes` (NULL on failure)
 static char* grow(const char* path, size_t bytes, size_t* len) {
   FILE* fp = fopen(path, "rb");
   char *text = NULL, *out = NULL, *motion, *rows, *frames;
   long n;
   size_t head, body, cap, k = 0;
-  int nrows = 0, copies;
+  int nrows = 0;
   if (!fp || fseek(fp, 0, SEEK_END) != 0 || (n = ftell(fp)) < 0 || fseek(fp, 0, SEEK_SET) != 0 ||
       !(text = malloc((size_t)n + 1)) || fread(text, 1, (size_t)n, fp) != (size_t)n)
     goto end;
@@ -49,20 +49,27 @@ static char* grow(const char* path, size_t bytes, size_t* len) {
   head = (size_t)(motion - text);
   body = (size_t)n - (size_t)(rows - text);
   for (const char* p = rows; *p; p++) nrows += *p == '\n';
-  copies = (int)(bytes / (size_t)n) + 1;
-  cap = head + (size_t)copies * body + 256;
+  cap = head + bytes + body + 256;
   if (!(out = malloc(cap))) goto end;
   memcpy(out, text, head);
   k = head;
   {
+    // the rows again and again until the text holds `bytes`: count them first
+    size_t want = bytes > head ? bytes - head : 0, per = body / (size_t)(nrows ? nrows : 1) + 1;
+    int total = (int)(want / per) + 1;
     char frametime[64];
+    const char* p = rows;
     sscanf(frames, "Frame Time: %63s", frametime);
-    k += (size_t)snprintf(out + k, cap - k, "MOTION\nFrames: %d\nFrame Time: %s\n", nrows * copies, frametime);
-  }
-  for (int c = 0; c < copies; c++) {
-    memcpy(out + k, rows, body);
-    k += body;
-    if (out[k - 1] != '\n') out[k++] = '\n';
+    k += (size_t)snprintf(out + k, cap - k, "MOTION\nFrames: %d\nFrame Time: %s\n", total, frametime);
+    for (int r = 0; r < total; r++) {
+      const char* e = strchr(p, '\n');
+      size_t l = e ? (size_t)(e - p) + 1 : strlen(p);
+      if (k + l + 2 >= cap) break;
+      memcpy(out + k, p, l);
+      k += l;
+      if (out[k - 1] != '\n') out[k++] = '\n';
+      p = e && e[1] ? e + 1 : rows;
+    }
   }
   out[k] = 0;
   *len = k;

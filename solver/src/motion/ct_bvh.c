@@ -66,6 +66,20 @@ static int next_token(reader* r) {
   return 1;
 }
 
+// the name after ROOT or JOINT: the rest of the line up to a '{', its spaces kept inside
+// ("Bip01 L Thigh"), trimmed; 0 when empty
+static int read_name(reader* r, char* out, int out_sz) {
+  int n = 0;
+  while (*r->s == ' ' || *r->s == '\t') r->s++;
+  while (*r->s && *r->s != '\n' && *r->s != '{' && *r->s != '}') {
+    if (n < out_sz - 1) out[n++] = *r->s;
+    r->s++;
+  }
+  while (n > 0 && strchr(" \t\r", out[n - 1])) n--;
+  out[n] = 0;
+  return n > 0;
+}
+
 // a finite number from a whole token
 static int parse_number(const char* tok, double* out) {
   char* end;
@@ -76,7 +90,7 @@ static int parse_number(const char* tok, double* out) {
 
 static ct_status expect(reader* r, const char* what, const char* context) {
   if (!next_token(r)) return fail(r, r->tok_line, "unexpected end of file, expected '%s' %s", what, context);
-  if (strcmp(r->tok, what) != 0)
+  if (strcasecmp(r->tok, what) != 0)  // keywords in any case, as Blender reads them
     return fail(r, r->tok_line, "expected '%s' %s, found '%s'", what, context, r->tok);
   return CT_OK;
 }
@@ -144,14 +158,13 @@ static ct_status read_joint(reader* r, ct_bvh* b, int parent, const char* name, 
       return fail(r, r->tok_line, "unbalanced braces: joint '%s' (opened at line %d) is not closed",
                   name, open_line);
     if (strcmp(r->tok, "}") == 0) return CT_OK;
-    if (strcmp(r->tok, "JOINT") == 0) {
+    if (strcasecmp(r->tok, "JOINT") == 0) {
       int jl = r->tok_line;
       char child[256];
-      if (!next_token(r) || strcmp(r->tok, "{") == 0 || strcmp(r->tok, "}") == 0)
+      if (!read_name(r, child, (int)sizeof(child)))
         return fail(r, jl, "JOINT without a name in joint '%s'", name);
-      snprintf(child, sizeof(child), "%s", r->tok);
       if ((s = read_joint(r, b, j, child, jl)) != CT_OK) return s;
-    } else if (strcmp(r->tok, "End") == 0) {
+    } else if (strcasecmp(r->tok, "End") == 0) {
       int el = r->tok_line;
       snprintf(ctx, sizeof(ctx), "after 'End' in joint '%s'", name);
       if ((s = expect(r, "Site", ctx)) != CT_OK) return s;
@@ -164,7 +177,7 @@ static ct_status read_joint(reader* r, ct_bvh* b, int parent, const char* name, 
       snprintf(ctx, sizeof(ctx), "to close the End Site of joint '%s' (unbalanced braces)", name);
       if ((s = expect(r, "}", ctx)) != CT_OK) return s;
       b->joint[j].has_end = 1;
-    } else if (strcmp(r->tok, "MOTION") == 0) {
+    } else if (strcasecmp(r->tok, "MOTION") == 0) {
       return fail(r, r->tok_line,
                   "unbalanced braces: MOTION inside joint '%s' (opened at line %d)", name,
                   open_line);
@@ -315,18 +328,17 @@ ct_status ct_bvh_parse(ct_bvh* b, const char* text, const char* name, char* err,
     s = fail(&r, r.tok_line, "unexpected end of file, expected 'ROOT'");
     goto end;
   }
-  if (strcmp(r.tok, "ROOT") != 0) {
+  if (strcasecmp(r.tok, "ROOT") != 0) {
     s = fail(&r, r.tok_line, "unknown keyword '%s', expected 'ROOT'", r.tok);
     goto end;
   }
   {
     int rl = r.tok_line;
     char root[256];
-    if (!next_token(&r) || strcmp(r.tok, "{") == 0) {
+    if (!read_name(&r, root, (int)sizeof(root))) {
       s = fail(&r, rl, "ROOT without a name");
       goto end;
     }
-    snprintf(root, sizeof(root), "%s", r.tok);
     if ((s = read_joint(&r, b, -1, root, rl)) != CT_OK) goto end;
   }
   if (!next_token(&r)) {
@@ -337,17 +349,17 @@ ct_status ct_bvh_parse(ct_bvh* b, const char* text, const char* name, char* err,
     s = fail(&r, r.tok_line, "unbalanced braces: '}' after the root joint is closed");
     goto end;
   }
-  if (strcmp(r.tok, "ROOT") == 0) {
+  if (strcasecmp(r.tok, "ROOT") == 0) {
     s = fail(&r, r.tok_line, "a second ROOT is not supported");
     goto end;
   }
-  if (strcmp(r.tok, "MOTION") != 0) {
+  if (strcasecmp(r.tok, "MOTION") != 0) {
     s = fail(&r, r.tok_line, "unknown keyword '%s', expected 'MOTION'", r.tok);
     goto end;
   }
 
   // Frames: N and Frame Time: dt
-  if (!next_token(&r) || strcmp(r.tok, "Frames:") != 0) {
+  if (!next_token(&r) || strcasecmp(r.tok, "Frames:") != 0) {
     s = fail(&r, r.tok_line, "missing 'Frames:' after MOTION%s%s%s", r.tok[0] ? " (found '" : "",
              r.tok, r.tok[0] ? "')" : "");
     goto end;
@@ -357,8 +369,8 @@ ct_status ct_bvh_parse(ct_bvh* b, const char* text, const char* name, char* err,
     goto end;
   }
   b->nframe = (int)v;
-  if (!next_token(&r) || strcmp(r.tok, "Frame") != 0 || !next_token(&r) ||
-      strcmp(r.tok, "Time:") != 0) {
+  if (!next_token(&r) || strcasecmp(r.tok, "Frame") != 0 || !next_token(&r) ||
+      strcasecmp(r.tok, "Time:") != 0) {
     s = fail(&r, r.tok_line, "missing 'Frame Time:' after Frames%s%s%s", r.tok[0] ? " (found '" : "",
              r.tok, r.tok[0] ? "')" : "");
     goto end;

@@ -169,9 +169,9 @@ int ct_sk_name_side(const char* name) {
   if (strchr("LlRr", p[n - 1]) &&
       (strchr("_.- ", p[n - 2]) || (isupper((unsigned char)p[n - 1]) && islower((unsigned char)p[n - 2]))))
     return tolower((unsigned char)p[n - 1]) == 'l' ? 1 : -1;
-  // a marker in the middle: CC_Base_L_Thigh, Bip01.L.Foot
+  // a marker in the middle: CC_Base_L_Thigh, Bip01.L.Foot, Bip01 L Thigh
   for (size_t i = 1; i + 1 < n; i++)
-    if (strchr("_.", p[i - 1]) && strchr("LlRr", p[i]) && strchr("_.", p[i + 1]))
+    if (strchr("_. ", p[i - 1]) && strchr("LlRr", p[i]) && strchr("_. ", p[i + 1]))
       return tolower((unsigned char)p[i]) == 'l' ? 1 : -1;
   return 0;
 }

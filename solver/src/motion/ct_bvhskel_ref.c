@@ -16,7 +16,7 @@
                              // speed: a jump from a reference pose, or settling from it
 #define REF_ARM_DEG 35.0     // a T or A pose: both upper arms this far from hanging, ...
 #define REF_KNEE_DEG 15.0    // ... and both knees straighter than this
-#define REF_PAIRS 200        // frame pairs of the median speed
+#define REF_PAIRS 100        // frame pairs of the speed percentile
 
 const ct_bvhskel_unit ct_bvhskel_units[] = {
     {"metres", 1.0},    {"centimetres", 0.01}, {"millimetres", 0.001}, {"inches", 0.0254},
