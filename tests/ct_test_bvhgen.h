@@ -6,9 +6,10 @@
 // dropped (their children hang on the joint above), renamed, reordered, given six channels
 // whose positions are their OFFSETs (replacing them, as research datasets write them), split
 // mid-bone by a joint that rolls about the bone, given side branches (twist bones), or a root
-// on the ground below the hips; the frames can be resampled and cut. The source's motion is
-// unchanged by construction: only its description is, so the coach read from any layout must
-// be the source's.
+// on the ground below the hips (with Unreal's IK bones); the frames can be resampled and cut.
+// The source's motion is unchanged by construction (a dropped joint's children get position
+// channels where it moved them): only its description is, so the coach read from any layout
+// must be the source's.
 #ifndef CT_TEST_BVHGEN_H
 #define CT_TEST_BVHGEN_H
 
@@ -263,6 +264,26 @@ static inline const char* gen_biped_names(const char* name, char* buf, int sz) {
                        buf, sz);
 }
 
+// Unreal's mannequin (thigh_l, calf_r, foot_l, ball_r, clavicle_l, upperarm_r, lowerarm_l,
+// hand_r; pelvis, spine_01, ...)
+static inline const char* gen_unreal_names(const char* name, char* buf, int sz) {
+  static const gen_word map[] = {{"UpLeg", "thigh"},       {"Leg", "calf"},          {"Foot", "foot"},
+                                 {"ToeBase", "ball"},      {"Arm", "upperarm"},      {"ForeArm", "lowerarm"},
+                                 {"Hand", "hand"},         {"Shoulder", "clavicle"}, {"HipJoint", "hipjoint"}};
+  static const char* const spine[][2] = {{"Hips", "pelvis"}, {"LowerBack", "spine_01"}, {"Spine", "spine_02"},
+                                         {"Spine1", "spine_03"}, {"Neck", "neck_01"}, {"Head", "head"}};
+  char lr[CT_BVH_NAME_MAX];
+  for (size_t i = 0; i < sizeof(spine) / sizeof(spine[0]); i++)
+    if (!strcmp(name, spine[i][0])) {
+      snprintf(buf, (size_t)sz, "%s", spine[i][1]);
+      return buf;
+    }
+  gen_rename_mb(name, map, (int)(sizeof(map) / sizeof(map[0])), "%s_%c", 0, "%s", lr, (int)sizeof(lr));
+  for (int i = 0; lr[i]; i++) lr[i] = (char)tolower((unsigned char)lr[i]);
+  snprintf(buf, (size_t)sz, "%s", lr);
+  return buf;
+}
+
 // names that say nothing: j00, j01, ...
 static inline const char* gen_no_names(const char* name, char* buf, int sz) {
   static int n;
@@ -288,6 +309,8 @@ typedef struct gen_opts_ {
   const char* drop;   // a name whose joints are dropped when it appears in them ("HipJoint")
   const char* prune;  // the joints whose names hold this are left out with their subtrees
   int no_root_pos;    // 1: the root without position channels
+  int ik_feet;        // 1 (with ground_root): Unreal's IK bones, ik_foot_root on the root with
+                      // ik_foot_l / ik_foot_r following the feet (six channels)
   double fps;         // 0: the source's
   double t_first;     // s
   char order[4];
@@ -351,7 +374,14 @@ static void gen_add(const ct_bvh* b, const gen_opts* o, gen_layout* L, int j, in
   if (gen_has(nm, "HipJoint") || gen_has(nm, "Hips") || gen_has(nm, "Collar")) leg_bone = 0;
   if (o->prune && strstr(nm, o->prune)) return;
   if ((o->drop && gen_has(nm, o->drop)) || (o->drop_toes && gen_has(nm, "Toe"))) {
-    if (!(o->drop_toes && gen_has(nm, "Toe"))) gen_children(b, o, L, j, parent);
+    if (!(o->drop_toes && gen_has(nm, "Toe"))) {
+      // the children hang on the joint above: where the dropped joint rotated (MotionBuilder's
+      // LHipJoint does), their positions there move, so they get position channels
+      int first = L->n;
+      gen_children(b, o, L, j, parent);
+      for (int c = first; c < L->n; c++)
+        if (L->j[c].parent == parent) L->j[c].six = 1;
+    }
     return;
   }
   k = gen_push(L, o->rename ? o->rename(nm, buf, (int)sizeof(buf)) : nm, parent, GEN_FOLLOW, j, -1);
@@ -412,6 +442,15 @@ static void gen_layout_of(const ct_bvh* b, const gen_opts* o, gen_layout* L) {
     L->j[r].six = 1;
     gen_add(b, o, L, 0, r);
     L->j[r + 1].six = 1;  // the hips move above the root: their position channels
+    if (o->ik_feet) {
+      int ik = gen_push(L, "ik_foot_root", r, GEN_GROUND, 0, -1);
+      for (int side = 0; side < 2; side++) {
+        int foot = ct_bvh_find(b, side ? "LeftFoot" : "RightFoot"), k;
+        if (foot < 0) continue;
+        k = gen_push(L, side ? "ik_foot_l" : "ik_foot_r", ik, GEN_FOLLOW, foot, -1);
+        L->j[k].six = 1;
+      }
+    }
   } else {
     gen_add(b, o, L, 0, -1);
   }

@@ -126,6 +126,8 @@ static variant variants[] = {
     {"research", {.rename = gen_research_names, .ground_root = 1, .six = 1, .along_x = 1, .drop = "HipJoint",
                   .fps = 30, .t_first = 0.5, .order = "XYZ", .scale = 0.056444}, "metres", 0},
     {"MakeHuman legs", {.rename = gen_makehuman_names, .split_legs = 1, .twist = 1}, NULL, 1},
+    {"Unreal mannequin", {.rename = gen_unreal_names, .ground_root = 1, .twist = 1, .ik_feet = 1,
+                          .z_up = 1, .scale = 5.6444, .drop = "HipJoint"}, "centimetres", 1},
     {"no toes", {.drop_toes = 1, .rename = gen_no_names}, NULL, 1},
     {"60 fps", {.fps = 60}, NULL, 0},
     {"30 fps, mid-stride", {.fps = 30, .t_first = 0.6}, NULL, 0},

@@ -85,16 +85,29 @@ static int tip_of(const ct_sk_geom* g, int k) {
   return k;
 }
 
+// the point halfway along the longest chain from J through a (the knee of a leg)
+static int halfway(const ct_sk_geom* g, int a) {
+  double total = g->len[a] + (a < g->nj ? g->reach[a] : 0), run = g->len[a];
+  int k = a;
+  while (k < g->nj && g->deep[k] >= 0 && run < 0.5 * total) {
+    k = g->deep[k];
+    run += g->len[k];
+  }
+  return k;
+}
+
 // a pair of limbs a, b below J: |m| (m the mean of the two unit directions from J to their
-// tips: 1 when parallel, 0 when opposite) times how much m points away from the rest of the
-// body: the midpoints of its bones seen from J, weighted by their lengths (so that many short
-// finger bones do not outweigh the trunk), the bones of the two limbs and those from the root
-// down to J left out (a root on the ground below the hips is no part of the body); |m| alone
-// when there is no other bone
+// tips: 1 when parallel, 0 when opposite) times how much of the rest of the body lies behind
+// them: 2 f - 1 (0 when negative), f the share of the rest's bone length whose midpoints lie
+// behind the limbs' halfway points (the knees of legs) along m, over the frames. A share, not
+// a centroid, so a few bones far away (a game rig's IK bones at the feet) cannot outweigh the
+// trunk; the halfway points, not J, so hands hanging by the hips are behind legs. The bones
+// of the two limbs and those from the root down to J are left out (a root on the ground below
+// the hips is no part of the body). |m| alone when there is no other bone.
 static double pair_score(const ct_sk_geom* g, int J, int a, int b) {
   static unsigned char out[CT_SK_MAXPT];
-  int ta = tip_of(g, a), tb = tip_of(g, b), nout = 0;
-  double m[3] = {0, 0, 0}, C[3] = {0, 0, 0}, nm, nc;
+  int ta = tip_of(g, a), tb = tip_of(g, b), ha = halfway(g, a), hb = halfway(g, b), nout = 0;
+  double m[3] = {0, 0, 0}, nm, behind = 0, total = 0;
   for (int k = 0; k < g->np; k++) {
     int pa = ct_sk_parent_pt(g, k);
     out[k] = g->has_pt[k] && pa >= 0 && !ct_sk_in_subtree(g, J, k) && !ct_sk_in_subtree(g, k, a) &&
@@ -112,17 +125,22 @@ static double pair_score(const ct_sk_geom* g, int J, int a, int b) {
     nb = ct_sk_norm(db);
     if (!(na > 0 && nb > 0)) continue;
     for (int i = 0; i < 3; i++) m[i] += 0.5 * (da[i] / na + db[i] / nb) / g->ns;
+  }
+  nm = ct_sk_norm(m);
+  if (nout == 0 || !(nm > 1e-9)) return nm;  // nothing but the two limbs: how parallel they are
+  for (int s = 0; s < g->ns; s++) {
+    double c[3];
+    for (int i = 0; i < 3; i++) c[i] = 0.5 * (ct_sk_pos(g, s, ha)[i] + ct_sk_pos(g, s, hb)[i]);
     for (int k = 0; k < g->np; k++)
       if (out[k]) {
         const double *x = ct_sk_pos(g, s, k), *y = ct_sk_pos(g, s, ct_sk_parent_pt(g, k));
-        for (int i = 0; i < 3; i++) C[i] += g->len[k] * (0.5 * (x[i] + y[i]) - pj[i]);
+        double d = 0;
+        for (int i = 0; i < 3; i++) d += (0.5 * (x[i] + y[i]) - c[i]) * m[i];
+        total += g->len[k];
+        if (d < 0) behind += g->len[k];
       }
   }
-  nm = ct_sk_norm(m);
-  nc = ct_sk_norm(C);
-  if (nout == 0) return nm;  // nothing but the two limbs: how parallel they are
-  if (!(nm > 1e-9 && nc > 1e-12)) return 0;
-  return nm * fmax(0, -ct_sk_dot(m, C) / (nm * nc));
+  return total > 0 ? nm * fmax(0, 2 * behind / total - 1) : nm;
 }
 
 typedef struct cand_ {
