@@ -105,7 +105,7 @@ static int halfway(const ct_sk_geom* g, int a) {
 // of the two limbs and those from the root down to J are left out (a root on the ground below
 // the hips is no part of the body). |m| alone when there is no other bone.
 static double pair_score(const ct_sk_geom* g, int J, int a, int b) {
-  static unsigned char out[CT_SK_MAXPT];
+  unsigned char out[CT_SK_MAXPT];
   int ta = tip_of(g, a), tb = tip_of(g, b), ha = halfway(g, a), hb = halfway(g, b), nout = 0;
   double m[3] = {0, 0, 0}, nm, behind = 0, total = 0;
   for (int k = 0; k < g->np; k++) {

@@ -130,7 +130,7 @@ static double longest_pair(const ct_sk_chain* c) {
 // are the chains below J through a and b mirror images: their longest two consecutive
 // segments of similar length (a leg and an arm hanging on the spine are not)
 int ct_sk_mirrored(const ct_sk_geom* g, int J, int a, int b) {
-  static ct_sk_chain ca, cb;
+  ct_sk_chain ca, cb;  // 21 kB on the stack: the library keeps no state between calls
   double la, lb;
   ct_sk_chain_build(g, J, a, &ca);
   ct_sk_chain_build(g, J, b, &cb);
