@@ -168,7 +168,6 @@ static void test_layouts(void) {
   static ct_bvh src, b;
   static gen_layout L;
   static ct_bvhcoach bs, bc;
-  ct_bvhskel_def def = ct_default_bvhskel_def();
   ct_bvhcoach_def cd = ct_default_bvhcoach_def();
   char err[2048];
   CT_CHECK(ct_bvh_load(&src, MOCAP "cmu_02_01_walk_mb.bvh", err, (int)sizeof(err)) == CT_OK);
@@ -233,7 +232,6 @@ static void test_layouts(void) {
            va->name, b.njoint, b.nchannel, worst / DEG);
     ct_bvh_free(&b);
   }
-  (void)def;
   ct_bvh_free(&src);
 }
 

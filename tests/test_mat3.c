@@ -3,7 +3,8 @@
 // rotations: composition about one axis adds the angles, the product of two quarter turns
 // is the hand-derived permutation, products of rotations stay orthonormal, associativity; the
 // transposed products and the matrix-vector products against explicit transposes, with
-// aliasing; the axis rotations against the hand-written Rx, Ry, Rz.
+// aliasing; the axis rotations against the hand-written Rx, Ry, Rz; 3-vectors; rotations as
+// quaternions (every branch, either sign) and their mean.
 #include <math.h>
 #include <string.h>
 
@@ -166,7 +167,56 @@ static void test_axis(void) {
   }
 }
 
+// 3-vectors against hand values; quaternions: a rotation and back, every branch of Shepperd's
+// method (traces above 0, and each diagonal entry largest), q and -q the same rotation; the
+// mean of rotations: equal ones give themselves, signs aligned, two about one axis give the
+// half angle
+static void test_vectors_quaternions(void) {
+  const double a[3] = {1, 2, 3}, b[3] = {-2, 0.5, 4};
+  double c[3], q[4], R[9], Q[9], acc[4] = {0, 0, 0, 0}, M[9], ref[9];
+  int n = 0;
+  CT_CHECK_NEAR(ctu_vec3_dot(a, b), 11, 0);
+  CT_CHECK_NEAR(ctu_vec3_norm(a), sqrt(14.0), 1e-15);
+  ctu_vec3_cross(c, a, b);  // (2*4 - 3*0.5, 3*-2 - 1*4, 1*0.5 - 2*-2)
+  CT_CHECK(c[0] == 6.5 && c[1] == -10 && c[2] == 4.5);
+  ctu_vec3_cross(c, c, b);  // aliasing
+  CT_CHECK_NEAR(ctu_vec3_dot(c, b), 0, 1e-12);
+  for (int axis = 0; axis < 3; axis++)
+    for (double ang = -3.0; ang <= 3.0; ang += 0.75) {  // traces from -1 to 3
+      double m[9], qn[4];
+      ctu_mat3_axis(R, axis, ang);
+      ctu_mat3_axis(m, (axis + 1) % 3, 0.3);
+      ctu_mat3_mul(R, R, m);
+      ctu_mat3_to_quat(q, R);
+      CT_CHECK_NEAR(q[0] * q[0] + q[1] * q[1] + q[2] * q[2] + q[3] * q[3], 1, 1e-12);
+      ctu_mat3_from_quat(Q, q);
+      CT_CHECK(max_diff9(Q, R) < 1e-12);
+      for (int i = 0; i < 4; i++) qn[i] = -3 * q[i];  // any scale, either sign
+      ctu_mat3_from_quat(Q, qn);
+      CT_CHECK(max_diff9(Q, R) < 1e-12);
+    }
+  {
+    const double zero[4] = {0, 0, 0, 0};
+    ctu_mat3_from_quat(Q, zero);
+    CT_CHECK(max_diff9(Q, I3) == 0);
+  }
+  // the mean: three copies of one rotation (a quaternion of either sign each time) is itself
+  ctu_mat3_axis(R, 1, 2.9);
+  for (int k = 0; k < 3; k++) n = ctu_mat3_quat_accumulate(acc, R, n);
+  ctu_mat3_from_quat(M, acc);
+  CT_CHECK(n == 3 && max_diff9(M, R) < 1e-12);
+  // rotations of 2.9 and 3.3 rad about y (quaternions of opposite hemispheres): 3.1 rad
+  memset(acc, 0, sizeof(acc));
+  n = ctu_mat3_quat_accumulate(acc, R, 0);
+  ctu_mat3_axis(Q, 1, 3.3);
+  n = ctu_mat3_quat_accumulate(acc, Q, n);
+  ctu_mat3_from_quat(M, acc);
+  ctu_mat3_axis(ref, 1, 3.1);
+  CT_CHECK(n == 2 && max_diff9(M, ref) < 1e-12);
+}
+
 int main(void) {
+  test_vectors_quaternions();
   test_products();
   test_aliasing();
   test_rotations();

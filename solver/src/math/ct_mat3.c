@@ -51,6 +51,17 @@ void ctu_mat3_axis(double out[9], int axis, double angle) {
   out[3 * k + k] = c;
 }
 
+double ctu_vec3_dot(const double a[3], const double b[3]) {
+  return a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
+}
+
+double ctu_vec3_norm(const double a[3]) { return sqrt(ctu_vec3_dot(a, a)); }
+
+void ctu_vec3_cross(double out[3], const double a[3], const double b[3]) {
+  double t[3] = {a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]};
+  memcpy(out, t, sizeof(t));
+}
+
 void ctu_mat3_to_quat(double q[4], const double m[9]) {
   double tr = m[0] + m[4] + m[8];
   if (tr > 0) {

@@ -18,21 +18,12 @@
 #include "ct/math/ct_mat3.h"
 #include "ct_bvhcoach_int.h"
 
-static double dot3(const double a[3], const double b[3]) {
-  return a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
-}
-
-static void cross3(double o[3], const double a[3], const double b[3]) {
-  double t[3] = {a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]};
-  memcpy(o, t, sizeof(t));
-}
-
 static void sub3(double o[3], const double a[3], const double b[3]) {
   for (int i = 0; i < 3; i++) o[i] = a[i] - b[i];
 }
 
 static int unit3(double v[3]) {
-  double n = sqrt(dot3(v, v));
+  double n = ctu_vec3_norm(v);
   if (!(n > 1e-12)) return 0;
   for (int i = 0; i < 3; i++) v[i] /= n;
   return 1;
@@ -42,10 +33,10 @@ int ct_bvhcoach_frame_from(double out[9], const double x_in[3], const double z_i
   double z[3], x[3], y[3], d;
   memcpy(z, z_in, sizeof(z));
   if (!unit3(z)) return 0;
-  d = dot3(x_in, z);
+  d = ctu_vec3_dot(x_in, z);
   for (int i = 0; i < 3; i++) x[i] = x_in[i] - d * z[i];
   if (!unit3(x)) return 0;
-  cross3(y, z, x);
+  ctu_vec3_cross(y, z, x);
   for (int i = 0; i < 3; i++) {
     out[3 * i] = x[i];
     out[3 * i + 1] = y[i];
@@ -128,11 +119,11 @@ static void foot_state(const ct_bvhcoach* bc, const calib* c, int s, int k, doub
   a = k - h < 0 ? 0 : k - h;
   z = k + h >= c->nf ? c->nf - 1 : k + h;
   sub3(d, c->ankle[k][s], c->tip[k][s]);
-  len = sqrt(dot3(d, d));
-  *pitch = len > 0 ? asin(fmax(-1, fmin(1, dot3(d, bc->skel.up) / len))) * 180 / CT_PI : 0;
+  len = sqrt(ctu_vec3_dot(d, d));
+  *pitch = len > 0 ? asin(fmax(-1, fmin(1, ctu_vec3_dot(d, bc->skel.up) / len))) * 180 / CT_PI : 0;
   sub3(v1, c->ankle[z][s], c->ankle[a][s]);
   sub3(v2, c->tip[z][s], c->tip[a][s]);
-  *speed = z > a ? fmax(sqrt(dot3(v1, v1)), sqrt(dot3(v2, v2))) / ((z - a) * dt * bc->bvh_leg) : 0;
+  *speed = z > a ? fmax(sqrt(ctu_vec3_dot(v1, v1)), sqrt(ctu_vec3_dot(v2, v2))) / ((z - a) * dt * bc->bvh_leg) : 0;
 }
 
 // the flat frames of foot s: still, and within CT_BVHCALIB_PITCH of the still frames' median
@@ -176,7 +167,7 @@ static int bent_frames(calib* c, int s) {
     double t[3], h[3], cs;
     sub3(t, c->knee[k][s], c->hip[k][s]);
     sub3(h, c->ankle[k][s], c->knee[k][s]);
-    cs = dot3(t, h) / (sqrt(dot3(t, t) * dot3(h, h)) + 1e-300);
+    cs = ctu_vec3_dot(t, h) / (sqrt(ctu_vec3_dot(t, t) * ctu_vec3_dot(h, h)) + 1e-300);
     c->bent[s][k] = acos(fmax(-1, fmin(1, cs))) * 180 / CT_PI > CT_BVHCALIB_KNEE;
     n += c->bent[s][k];
   }
@@ -203,9 +194,9 @@ static int level_frame(double A[9], const double a[3], const double b[3], const 
   double y[3], z[3], x[3], k;
   sub3(y, b, a);
   if (!unit3(y)) return 0;
-  k = dot3(up, y);
+  k = ctu_vec3_dot(up, y);
   for (int i = 0; i < 3; i++) z[i] = up[i] - k * y[i];
-  cross3(x, y, z);
+  ctu_vec3_cross(x, y, z);
   return ct_bvhcoach_frame_from(A, x, z);
 }
 
@@ -227,7 +218,7 @@ static void accumulate(const ct_bvhcoach* bc, const calib* c, int k, const doubl
   for (int s = 0; s < 2; s++) {
     sub3(t, c->knee[k][s], c->hip[k][s]);
     sub3(h, c->ankle[k][s], c->knee[k][s]);
-    cross3(n, t, h);
+    ctu_vec3_cross(n, t, h);
     for (int i = 0; i < 3; i++) {
       t[i] = -t[i];
       h[i] = -h[i];
@@ -258,7 +249,7 @@ static void accumulate(const ct_bvhcoach* bc, const calib* c, int k, const doubl
 // z along the mean bone, y the mean knee axis (or the hip line), x = y cross z
 static int bone_frame(double C[9], const double z[3], const double y[3]) {
   double x[3];
-  cross3(x, y, z);
+  ctu_vec3_cross(x, y, z);
   return ct_bvhcoach_frame_from(C, x, z);
 }
 

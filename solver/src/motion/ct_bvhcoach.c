@@ -21,8 +21,6 @@ ct_bvhcoach_def ct_default_bvhcoach_def(void) {
 // ---------------------------------------------------------------- small 3x3 helpers (row major;
 // the products are ct_mat3's)
 
-static double norm3(const double v[3]) { return sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]); }
-
 // R = Ry(a) Rx(b) Rz(c)
 static void euler_yxz(const double R[9], double* a, double* b, double* c) {
   double s = -R[5];
@@ -78,7 +76,7 @@ static void upper_pose(const ct_bvhcoach* bc, const double R[][9], const double 
     }
     ctu_mat3_mul_tv(ut, At, u);  // in the thorax's frame
     pose->shoulder_flex[s] = atan2(ut[0], -ut[2]);
-    d = (u[0] * f[0] + u[1] * f[1] + u[2] * f[2]) / (norm3(u) * norm3(f));
+    d = (u[0] * f[0] + u[1] * f[1] + u[2] * f[2]) / (ctu_vec3_norm(u) * ctu_vec3_norm(f));
     pose->elbow_flex[s] = acos(d > 1 ? 1 : d < -1 ? -1 : d);
   }
 }
@@ -118,17 +116,15 @@ static void init_world(ct_bvhcoach* bc) {
     bc->origin[i] = 0.5 * (p[bc->j_thigh[0]][i] + p[bc->j_thigh[1]][i]);
     x[i] = end[i] - bc->origin[i];
   }
-  k = x[0] * up[0] + x[1] * up[1] + x[2] * up[2];
+  k = ctu_vec3_dot(x, up);
   for (int i = 0; i < 3; i++) x[i] -= k * up[i];
-  n = norm3(x);
+  n = ctu_vec3_norm(x);
   if (!(n > 0.1 * bc->bvh_leg)) {  // hardly any progression: the feet's direction
     memcpy(x, bc->skel.facing, sizeof(x));
-    n = norm3(x);
+    n = ctu_vec3_norm(x);
   }
   for (int i = 0; i < 3; i++) x[i] = n > 0 ? x[i] / n : (i == (bc->skel.up_axis + 1) % 3);
-  y[0] = up[1] * x[2] - up[2] * x[1];
-  y[1] = up[2] * x[0] - up[0] * x[2];
-  y[2] = up[0] * x[1] - up[1] * x[0];
+  ctu_vec3_cross(y, up, x);
   for (int i = 0; i < 3; i++) {
     bc->world[i] = x[i];
     bc->world[3 + i] = y[i];
@@ -138,15 +134,13 @@ static void init_world(ct_bvhcoach* bc) {
   // nearest to where the feet point at t0 (+Z for the CMU conversions)
   {
     const double* fa = bc->skel.facing;
-    double f[3] = {0, 0, 0}, c, s;
+    double f[3] = {0, 0, 0}, fx[3];
     int a = bc->skel.up_axis == 0 ? 1 : 0;
     for (int i = 0; i < 3; i++)
       if (i != bc->skel.up_axis && fabs(fa[i]) > fabs(fa[a])) a = i;
     f[a] = fa[a] >= 0 ? 1 : -1;
-    c = x[0] * f[0] + x[1] * f[1] + x[2] * f[2];
-    s = (f[1] * x[2] - f[2] * x[1]) * up[0] + (f[2] * x[0] - f[0] * x[2]) * up[1] +
-        (f[0] * x[1] - f[1] * x[0]) * up[2];
-    bc->heading = atan2(s, c);
+    ctu_vec3_cross(fx, f, x);
+    bc->heading = atan2(ctu_vec3_dot(fx, up), ctu_vec3_dot(x, f));
   }
 }
 

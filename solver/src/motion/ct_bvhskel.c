@@ -4,6 +4,7 @@
 // feet point), the arms (the longest pair of chains elsewhere), the roles along each chain
 // (thigh and shank: the two longest consecutive bones; the forearm: the last long bone of the
 // arm), then the map's names. The reference-pose frames and the unit: ct_bvhskel_ref.c.
+#include "ct/math/ct_mat3.h"
 #include "ct_bvhskel_int.h"
 
 #include <math.h>
@@ -69,9 +70,9 @@ static const char* jname(const ct_sk_det* d, int j) {
 
 // the unit direction of a vector minus its component along the unit up
 static int horizontal(double out[3], const double v[3], const double up[3]) {
-  double k = ct_sk_dot(v, up), n;
+  double k = ctu_vec3_dot(v, up), n;
   for (int i = 0; i < 3; i++) out[i] = v[i] - k * up[i];
-  n = ct_sk_norm(out);
+  n = ctu_vec3_norm(out);
   if (!(n > 1e-12)) return 0;
   for (int i = 0; i < 3; i++) out[i] /= n;
   return 1;
@@ -121,12 +122,12 @@ static double pair_score(const ct_sk_geom* g, int J, int a, int b) {
       da[i] = ct_sk_pos(g, s, ta)[i] - pj[i];
       db[i] = ct_sk_pos(g, s, tb)[i] - pj[i];
     }
-    na = ct_sk_norm(da);
-    nb = ct_sk_norm(db);
+    na = ctu_vec3_norm(da);
+    nb = ctu_vec3_norm(db);
     if (!(na > 0 && nb > 0)) continue;
     for (int i = 0; i < 3; i++) m[i] += 0.5 * (da[i] / na + db[i] / nb) / g->ns;
   }
-  nm = ct_sk_norm(m);
+  nm = ctu_vec3_norm(m);
   if (nout == 0 || !(nm > 1e-9)) return nm;  // nothing but the two limbs: how parallel they are
   for (int s = 0; s < g->ns; s++) {
     double c[3];
@@ -265,7 +266,7 @@ static void find_up(ct_sk_det* d) {
     for (int s = 0; s < d->g.ns; s++) {
       double v[3], n;
       for (int i = 0; i < 3; i++) v[i] = ct_sk_pos(&d->g, s, hp)[i] - ct_sk_pos(&d->g, s, an)[i];
-      n = ct_sk_norm(v);
+      n = ctu_vec3_norm(v);
       if (n > 0)
         for (int i = 0; i < 3; i++) m[i] += v[i] / n;
     }
@@ -278,7 +279,7 @@ static void find_up(ct_sk_det* d) {
     }
   memset(sk->up, 0, sizeof(sk->up));
   sk->up[sk->up_axis] = sk->up_sign;
-  nm = ct_sk_norm(m);
+  nm = ctu_vec3_norm(m);
   sk->up_deviation = nm > 0 ? acos(fmin(1, best / nm)) : CT_PI / 2;
 }
 
@@ -290,7 +291,7 @@ static int left_at(const ct_sk_det* d, int s, double left[3]) {
     for (int i = 0; i < 3; i++) f[i] += ct_sk_pos(&d->g, s, tp)[i] - ct_sk_pos(&d->g, s, an)[i];
   }
   if (!horizontal(h, f, d->sk->up)) return 0;
-  ct_sk_cross(left, d->sk->up, h);
+  ctu_vec3_cross(left, d->sk->up, h);
   return 1;
 }
 
@@ -302,7 +303,7 @@ static double left_share(const ct_sk_det* d, int a, int b) {
     if (!left_at(d, s, left)) continue;
     for (int i = 0; i < 3; i++) v[i] = ct_sk_pos(&d->g, s, a)[i] - ct_sk_pos(&d->g, s, b)[i];
     n++;
-    on += ct_sk_dot(v, left) > 0;
+    on += ctu_vec3_dot(v, left) > 0;
   }
   return n ? (double)on / n : 0.5;
 }
@@ -458,7 +459,6 @@ static ct_status detect(ct_sk_det* d, const ct_bvhskel_def* def, char* err, int 
   if ((s = ct_sk_find_arms(d)) == CT_OK && ct_sk_arm_sites(d)) {
     share = order_sides(d, d->arm, d->fore, CT_BVHROLE_R_SHOULDER, 3);
     ct_sk_arm_roles(d, share);
-    sk->has_upper = 1;
   } else if (s == CT_ERR_CONFIG) {
     return failf(d->g.b, err, err_sz, CT_ERR_CONFIG, "bvh_map: the shoulders '%s' and '%s' are "
                  "not two arms below the trunk", jname(d, d->named[CT_BVHROLE_R_SHOULDER]),
@@ -509,7 +509,7 @@ ct_status ct_bvhskel_find(ct_bvhskel* sk, const ct_bvh* b, const ct_bvhskel_def*
         for (int t = 0; t < d->g.ns; t++) {
           double v[3];
           for (int i = 0; i < 3; i++) v[i] = ct_sk_pos(&d->g, t, c)[i] - ct_sk_pos(&d->g, t, a)[i];
-          sk->leg += 0.5 * ct_sk_norm(v) / d->g.ns;
+          sk->leg += 0.5 * ctu_vec3_norm(v) / d->g.ns;
         }
       }
     s = ct_bvhskel_ref_frames(sk, b);

@@ -2,6 +2,7 @@
 // from a junction to its deepest leaf, grouped into sites (points at one place: a joint and
 // its zero-length helpers) joined by segments (one bone; the pieces of a bone split by a roll
 // or twist joint that never bends are merged), and the name hints.
+#include "ct/math/ct_mat3.h"
 #include "ct_bvhskel_int.h"
 
 #include <ctype.h>
@@ -25,10 +26,10 @@ static void bend_range(const ct_sk_geom* g, const ct_sk_chain* c, int i1, int i2
     double a[3], b[3], na, nb, cs, ang;
     piece(g, c, i1, s, a);
     piece(g, c, i2, s, b);
-    na = ct_sk_norm(a);
-    nb = ct_sk_norm(b);
+    na = ctu_vec3_norm(a);
+    nb = ctu_vec3_norm(b);
     if (!(na > 0 && nb > 0)) continue;
-    cs = ct_sk_dot(a, b) / (na * nb);
+    cs = ctu_vec3_dot(a, b) / (na * nb);
     ang = acos(cs > 1 ? 1 : cs < -1 ? -1 : cs) * 180 / CT_PI;
     *lo = fmin(*lo, ang);
     *hi = fmax(*hi, ang);

@@ -10,17 +10,6 @@
 
 #include "ct/math/ct_mat3.h"
 
-double ct_sk_dot(const double a[3], const double b[3]) {
-  return a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
-}
-
-double ct_sk_norm(const double a[3]) { return sqrt(ct_sk_dot(a, a)); }
-
-void ct_sk_cross(double out[3], const double a[3], const double b[3]) {
-  double t[3] = {a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]};
-  memcpy(out, t, sizeof(t));
-}
-
 void ct_sk_world(const ct_bvh* b, int f, double R[][9], double p[][3]) {
   ct_bvh_global(b, f * b->frame_time, CT_BVH_LINEAR, R, p);
 }
@@ -57,7 +46,7 @@ static void lengths(ct_sk_geom* g) {
       double d[3];
       const double *a = ct_sk_pos(g, s, k), *c = ct_sk_pos(g, s, pa);
       for (int i = 0; i < 3; i++) d[i] = a[i] - c[i];
-      g->len[k] += ct_sk_norm(d) / g->ns;
+      g->len[k] += ctu_vec3_norm(d) / g->ns;
     }
   }
   for (int j = 0; j < g->nj; j++) {

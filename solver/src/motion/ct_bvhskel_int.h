@@ -101,9 +101,4 @@ int ct_sk_name_role(const char* name, int role);
 ct_status ct_bvhskel_ref_frames(ct_bvhskel* sk, const ct_bvh* b);
 void ct_bvhskel_finish(ct_bvhskel* sk, const ct_bvh* b);
 
-// small vectors
-double ct_sk_dot(const double a[3], const double b[3]);
-double ct_sk_norm(const double a[3]);
-void ct_sk_cross(double out[3], const double a[3], const double b[3]);
-
 #endif

@@ -9,6 +9,7 @@
 
 #include "ct/base/ct_clock.h"
 #include "ct/motion/ct_gait_pose.h"
+#include "ct/math/ct_mat3.h"
 #include "ct_bvhskel_int.h"
 
 #define REF_MAX_S 0.5        // s: the longest run of reference frames skipped
@@ -49,15 +50,15 @@ static double speed(const ct_bvhskel* sk, const ct_bvh* b, int f, const int* js,
   rel_pos(sk, b, f + 1, js, n, R, p, c);
   for (int k = 0; k < n; k++) {
     double v[3] = {c[3 * k] - a[3 * k], c[3 * k + 1] - a[3 * k + 1], c[3 * k + 2] - a[3 * k + 2]};
-    worst = fmax(worst, ct_sk_norm(v));
+    worst = fmax(worst, ctu_vec3_norm(v));
   }
   return worst / (b->frame_time * sk->leg);
 }
 
 static double angle_deg(const double a[3], const double c[3]) {
-  double na = ct_sk_norm(a), nc = ct_sk_norm(c), cs;
+  double na = ctu_vec3_norm(a), nc = ctu_vec3_norm(c), cs;
   if (!(na > 0 && nc > 0)) return 0;
-  cs = ct_sk_dot(a, c) / (na * nc);
+  cs = ctu_vec3_dot(a, c) / (na * nc);
   return acos(cs > 1 ? 1 : cs < -1 ? -1 : cs) * 180 / CT_PI;
 }
 
@@ -167,9 +168,9 @@ void ct_bvhskel_finish(ct_bvhskel* sk, const ct_bvh* b) {
     ct_bvhskel_point(b, sk->tip[s], (const double(*)[9])R, (const double(*)[3])p, tip);
     for (int i = 0; i < 3; i++) f[i] += tip[i] - p[sk->joint[CT_BVHROLE_LEG(s, 2)]][i];
   }
-  k = ct_sk_dot(f, sk->up);
+  k = ctu_vec3_dot(f, sk->up);
   for (int i = 0; i < 3; i++) f[i] -= k * sk->up[i];
-  k = ct_sk_norm(f);
+  k = ctu_vec3_norm(f);
   for (int i = 0; i < 3; i++) sk->facing[i] = k > 0 ? f[i] / k : 0;
 end:
   free(R);

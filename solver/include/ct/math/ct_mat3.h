@@ -1,5 +1,6 @@
-// ct_mat3.h: 3x3 row-major matrices and 3-vectors, the small kernel the motion-capture modules
-// share (the BVH reader and writer, the retargeting). Every output may alias an input.
+// ct_mat3.h: 3x3 row-major matrices, 3-vectors and quaternions, the small kernel the
+// motion-capture modules share (the BVH reader and writer, the skeleton detection, the
+// retargeting and its calibration). Every output may alias an input.
 #ifndef CT_MAT3_H
 #define CT_MAT3_H
 
@@ -20,6 +21,17 @@ void ctu_mat3_mul_tv(double out[3], const double a[9], const double v[3]);
 
 // out = the rotation by angle (rad) about axis 0 (x), 1 (y) or 2 (z).
 void ctu_mat3_axis(double out[9], int axis, double angle);
+
+// ---------------------------------------------------------------- 3-vectors
+
+// a . b.
+double ctu_vec3_dot(const double a[3], const double b[3]);
+
+// |a|.
+double ctu_vec3_norm(const double a[3]);
+
+// out = a x b.
+void ctu_vec3_cross(double out[3], const double a[3], const double b[3]);
 
 // ---------------------------------------------------------------- rotations and quaternions
 
