@@ -55,13 +55,22 @@ ct_status ct_correct_chain(ct_correct_ws* ws, const ct_correct_def* def, const m
                            const mjData* coach, const mjData* trainee, const ct_chain* chain,
                            const ct_con* rows, int nrows, const double* f_override,
                            mjtNum* qvel, ct_correct_diag* diag) {
+  return ct_correct_chain_priority(ws, def, m, coach, trainee, chain, rows, nrows, 0, f_override,
+                                   qvel, diag);
+}
+
+ct_status ct_correct_chain_priority(ct_correct_ws* ws, const ct_correct_def* def,
+                                    const mjModel* m, const mjData* coach, const mjData* trainee,
+                                    const ct_chain* chain, const ct_con* rows, int nrows, int nsec,
+                                    const double* f_override, mjtNum* qvel,
+                                    ct_correct_diag* diag) {
   double dx[CT_CORRECT_MAX_ROWS], f[CT_CORRECT_MAX_ROWS], xc, xt, comp;
   ctu_transition tr;
   ct_status st;
   int i, k, v, nv, n;
 
-  if (!ws || !def || !m || !coach || !trainee || !chain || !qvel || nrows < 0 ||
-      (nrows > 0 && !rows))
+  if (!ws || !def || !m || !coach || !trainee || !chain || !qvel || nrows < 0 || nsec < 0 ||
+      nsec > nrows || (nrows > 0 && !rows))
     return CT_ERR_ARG;
   if (nrows > CT_CORRECT_MAX_ROWS || chain->ndof < 0 || chain->ndof > CT_CHAIN_MAX_DOF ||
       m->nv != ws->nv)
@@ -106,8 +115,8 @@ ct_status ct_correct_chain(ct_correct_ws* ws, const ct_correct_def* def, const m
 
   // the general solution on the chain, with dz restricted to the chain
   for (k = 0; k < n; k++) ws->dz[k] = qvel[chain->dof[k]];
-  st = ctu_solve(&ws->solve, &def->pinv, ws->dth, ws->J, dx, f, ws->dz, nrows, n,
-                diag ? &diag->pinv : NULL);
+  st = ctu_solve_priority(&ws->solve, &def->pinv, ws->dth, ws->J, dx, f, ws->dz, nrows - nsec,
+                          nsec, n, diag ? &diag->pinv : NULL);
   if (st != CT_OK) return st;  // the chain keeps dz
   for (k = 0; k < n; k++) qvel[chain->dof[k]] = ws->dth[k];
   return CT_OK;

@@ -26,6 +26,9 @@ const char* const ct_coach_source_names[] = {CT_COACH_SOURCE_LIST(CT_COACH_SOURC
 static const char* const strict_names[] = {"limit", "coach", NULL};  // ct_strict_switch
 static const char* const svd_names[] = {"jacobi", "lapack", NULL};  // ctu_svd_kind order
 static const char* const points_names[] = {"paper", "corners", NULL};   // ct_walk_points order
+static const char* const contact_xy_names[] = {"free", "follow", NULL};  // ct_contact_xy
+static const char* const driving_names[] = {"lowest", "predicted", NULL};  // ct_walk_driving
+static const char* const contacts_names[] = {"one", "all", NULL};  // ct_walk_contacts
 static const char* const goal_time_names[] = {"step_end", "step_start", NULL};  // ct_goal_time
 static const char* const leave_names[] = {"f_zero", "f_below_one", NULL};  // ct_leave_inverse
 
@@ -196,7 +199,7 @@ static void read_coach(ct_cfg* c, ct_cfg_obj* root, ct_walkexp_def* def) {
 // $.correction.planting, .root and .plant: planted feet and the root offset
 static void read_plant(ct_cfg* c, ct_cfg_obj* corr, ct_plant_def* p) {
   ct_cfg_obj o;
-  int root = (int)p->root;
+  int root = (int)p->root, rg = (int)p->root_ground;
   ct_cfg_bool(c, corr, "planting", &p->enabled);
   ct_cfg_choice(c, corr, "root", ct_root_mode_names, &root);
   p->root = (ct_root_mode)root;
@@ -212,8 +215,14 @@ static void read_plant(ct_cfg* c, ct_cfg_obj* corr, ct_plant_def* p) {
   ct_cfg_number(c, &o, "window", &p->window, 0.01, 10);
   ct_cfg_number(c, &o, "min_stance", &p->min_stance, 0, 10);
   ct_cfg_number(c, &o, "min_swing", &p->min_swing, 0, 10);
+  ct_cfg_number(c, &o, "level_pct", &p->level_pct, 0, 100);
+  ct_cfg_bool(c, &o, "whole_foot", &p->whole_foot);
+  ct_cfg_number(c, &o, "flat_on", &p->flat_on, 0, 90);
+  ct_cfg_number(c, &o, "flat_off", &p->flat_off, 0, 90);
   ct_cfg_number(c, &o, "ramp", &p->ramp, 0, 1);
   ct_cfg_number(c, &o, "pull_speed", &p->pull_speed, 1e-3, 10);
+  ct_cfg_choice(c, &o, "root_ground", ct_root_ground_names, &rg);
+  p->root_ground = (ct_root_ground)rg;
   ct_cfg_number(c, &o, "root_smooth", &p->root_smooth, 0, 5);
   ct_cfg_number(c, &o, "root_max", &p->root_max, 0, 1);
   ct_cfg_finish(c, &o);
@@ -223,6 +232,9 @@ static void read_plant(ct_cfg* c, ct_cfg_obj* corr, ct_plant_def* p) {
   if (!c->failed && p->frac_off < p->frac_on)
     ct_cfg_error(c, "$.correction.plant.frac_off", "%g is smaller than frac_on = %g",
                  p->frac_off, p->frac_on);
+  if (!c->failed && p->flat_off < p->flat_on)
+    ct_cfg_error(c, "$.correction.plant.flat_off", "%g is smaller than flat_on = %g", p->flat_off,
+                 p->flat_on);
   if (!c->failed && p->speed_off < p->speed_on)
     ct_cfg_error(c, "$.correction.plant.speed_off", "%g is smaller than speed_on = %g",
                  p->speed_off, p->speed_on);
@@ -232,7 +244,8 @@ static void read_plant(ct_cfg* c, ct_cfg_obj* corr, ct_plant_def* p) {
 static void read_correction(ct_cfg* c, ct_cfg_obj* root, ct_walk_def* w, ct_plant_def* plant) {
   ct_cfg_obj corr, loop;
   int mode = (int)w->mode, st = (int)w->strict, pts = (int)w->points;
-  int gt = (int)w->goal_time, li = (int)w->leave_inverse;
+  int gt = (int)w->goal_time, li = (int)w->leave_inverse, cxy = (int)w->contact_xy;
+  int drv = (int)w->driving, cts = (int)w->contacts;
   double zone_deg = w->limit_zone * 180 / CT_PI;
   ct_cfg_object(c, root, "correction", &corr);
   ct_cfg_choice(c, &corr, "mode", ct_walk_mode_names, &mode);
@@ -244,6 +257,12 @@ static void read_correction(ct_cfg* c, ct_cfg_obj* root, ct_walk_def* w, ct_plan
   w->strict = (ct_strict_switch)st;
   ct_cfg_choice(c, &corr, "points", points_names, &pts);
   w->points = (ct_walk_points)pts;
+  ct_cfg_choice(c, &corr, "contact_xy", contact_xy_names, &cxy);
+  w->contact_xy = (ct_contact_xy)cxy;
+  ct_cfg_choice(c, &corr, "driving", driving_names, &drv);
+  w->driving = (ct_walk_driving)drv;
+  ct_cfg_choice(c, &corr, "contacts", contacts_names, &cts);
+  w->contacts = (ct_walk_contacts)cts;
   ct_cfg_choice(c, &corr, "goal_time", goal_time_names, &gt);
   w->goal_time = (ct_goal_time)gt;
   ct_cfg_choice(c, &corr, "leave_inverse", leave_names, &li);
@@ -410,8 +429,13 @@ static void plant_json(cJSON* corr, const ct_plant_def* p) {
   cJSON_AddNumberToObject(o, "window", p->window);
   cJSON_AddNumberToObject(o, "min_stance", p->min_stance);
   cJSON_AddNumberToObject(o, "min_swing", p->min_swing);
+  cJSON_AddNumberToObject(o, "level_pct", p->level_pct);
+  cJSON_AddBoolToObject(o, "whole_foot", p->whole_foot);
+  cJSON_AddNumberToObject(o, "flat_on", p->flat_on);
+  cJSON_AddNumberToObject(o, "flat_off", p->flat_off);
   cJSON_AddNumberToObject(o, "ramp", p->ramp);
   cJSON_AddNumberToObject(o, "pull_speed", p->pull_speed);
+  cJSON_AddStringToObject(o, "root_ground", ct_root_ground_names[p->root_ground]);
   cJSON_AddNumberToObject(o, "root_smooth", p->root_smooth);
   cJSON_AddNumberToObject(o, "root_max", p->root_max);
 }
@@ -426,6 +450,9 @@ static void correction_json(cJSON* cfg, const ct_walk_def* w, const ct_plant_def
   cJSON_AddNumberToObject(corr, "tol", w->tol);
   cJSON_AddStringToObject(corr, "strict_switch", strict_names[w->strict]);
   cJSON_AddStringToObject(corr, "points", points_names[w->points]);
+  cJSON_AddStringToObject(corr, "contact_xy", contact_xy_names[w->contact_xy]);
+  cJSON_AddStringToObject(corr, "driving", driving_names[w->driving]);
+  cJSON_AddStringToObject(corr, "contacts", contacts_names[w->contacts]);
   cJSON_AddStringToObject(corr, "goal_time", goal_time_names[w->goal_time]);
   cJSON_AddStringToObject(corr, "leave_inverse", leave_names[w->leave_inverse]);
   cJSON_AddBoolToObject(corr, "joint_limits", w->joint_limits);

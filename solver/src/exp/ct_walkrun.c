@@ -504,6 +504,9 @@ static cJSON* plant_json(const walkrun* r) {
     cJSON_AddNumberToObject(leg, "planted_fraction", p->planted_fraction[s]);
     cJSON_AddNumberToObject(leg, "plant_steps", (double)r->w.diag.plant_steps[s]);
     cJSON_AddNumberToObject(leg, "plant_holds", (double)r->w.diag.plant_holds[s]);
+    cJSON_AddNumberToObject(leg, "flats", p->nflat[s]);
+    cJSON_AddNumberToObject(leg, "flat_fraction", p->flat_fraction[s]);
+    cJSON_AddNumberToObject(leg, "flat_steps", (double)r->w.diag.flat_steps[s]);
     cJSON_AddItemToArray(legs, leg);
   }
   cJSON_AddNumberToObject(o, "pelvis_offset_min_mm", 1e3 * p->offset_min);

@@ -12,8 +12,10 @@ ct_status ctu_solve_ws_init(ctu_solve_ws* ws, int m_max, int n_max) {
   if (m_max < 1 || n_max < 1) return CT_ERR_ARG;
   st = ctu_pinv_ws_init(&ws->pinv, m_max, n_max);
   if (st != CT_OK) return st;
-  // r, y and A share one block
-  ws->r = (double*)calloc((size_t)m_max + (size_t)n_max + 2 * (size_t)m_max * (size_t)m_max,
+  // r, y, A, P, JP, r2 and t share one block
+  ws->r = (double*)calloc((size_t)m_max + (size_t)n_max + 2 * (size_t)m_max * (size_t)m_max +
+                              (size_t)n_max * (size_t)n_max + (size_t)m_max * (size_t)n_max +
+                              (size_t)m_max + (size_t)n_max,
                           sizeof(double));
   if (!ws->r) {
     ctu_pinv_ws_free(&ws->pinv);
@@ -21,6 +23,10 @@ ct_status ctu_solve_ws_init(ctu_solve_ws* ws, int m_max, int n_max) {
   }
   ws->y = ws->r + m_max;
   ws->A = ws->y + n_max;
+  ws->P = ws->A + 2 * (size_t)m_max * (size_t)m_max;
+  ws->JP = ws->P + (size_t)n_max * (size_t)n_max;
+  ws->r2 = ws->JP + (size_t)m_max * (size_t)n_max;
+  ws->t = ws->r2 + m_max;
   ws->m_max = m_max;
   ws->n_max = n_max;
   return CT_OK;
@@ -195,5 +201,42 @@ ct_status ctu_solve(ctu_solve_ws* ws, const ctu_pinv_def* def, double* dtheta,
   }
   for (k = 0; k < n; k++) dtheta[k] = dz[k] + ws->y[k];
   if (!all_finite(dtheta, n)) return fail(CT_ERR_NUMERIC, dtheta, dz, n, diag);
+  return CT_OK;
+}
+
+ct_status ctu_solve_priority(ctu_solve_ws* ws, const ctu_pinv_def* def, double* dtheta,
+                             const double* J, const double* dx, const double* f,
+                             const double* dz, int m, int m2, int n, ctu_pinv_diag* diag) {
+  const double* J2;
+  ct_status st;
+  int i, k, l;
+  if (m2 <= 0) return ctu_solve(ws, def, dtheta, J, dx, f, dz, m, n, diag);
+  if (!ws || !J || !dx || !f || !dz || !dtheta || n < 1 || m < 0)
+    return fail(CT_ERR_ARG, dtheta, dz, n, diag);
+  if (m + m2 > ws->m_max || n > ws->n_max) return fail(CT_ERR_SIZE, dtheta, dz, n, diag);
+  if (m == 0) {
+    // no primary level: the secondary rows are the general solution
+    return ctu_solve(ws, def, dtheta, J, dx, f, dz, m2, n, diag);
+  }
+  if ((st = ctu_solve(ws, def, dtheta, J, dx, f, dz, m, n, diag)) != CT_OK) return st;
+  if ((st = ctu_nullspace(&ws->pinv, def, ws->P, J, m, n, NULL)) != CT_OK) return st;
+  J2 = J + (size_t)m * (size_t)n;
+  for (i = 0; i < m2; i++) {
+    const double* row = J2 + (size_t)i * (size_t)n;
+    double jdz = 0.0, jd = 0.0, fi = clamp01(f[m + i]);
+    for (k = 0; k < n; k++) {
+      jdz += row[k] * dz[k];
+      jd += row[k] * (dz[k] - dtheta[k]);
+    }
+    ws->r2[i] = fi * (dx[m + i] - jdz) + jd;
+    for (l = 0; l < n; l++) {
+      double s = 0.0;
+      for (k = 0; k < n; k++) s += row[k] * ws->P[k * n + l];
+      ws->JP[i * n + l] = s;
+    }
+  }
+  if (!all_finite(ws->r2, m2)) return CT_ERR_NUMERIC;
+  if ((st = ctu_pinv_apply(&ws->pinv, def, ws->t, ws->JP, ws->r2, m2, n, NULL)) != CT_OK) return st;
+  for (k = 0; k < n; k++) dtheta[k] += ws->t[k];
   return CT_OK;
 }

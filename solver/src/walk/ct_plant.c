@@ -11,6 +11,7 @@
 #include "ct/math/ct_transition.h"
 
 const char* const ct_root_mode_names[] = {"fixed", "follow", NULL};
+const char* const ct_root_ground_names[] = {"float", "contact", NULL};
 
 ct_plant_def ct_default_plant_def(void) {
   ct_plant_def d;
@@ -27,10 +28,15 @@ ct_plant_def ct_default_plant_def(void) {
   d.window = 0.75;
   d.min_stance = 0.1;
   d.min_swing = 0.05;
+  d.level_pct = 0.0;
+  d.whole_foot = 1;
+  d.flat_on = 5.0;
+  d.flat_off = 10.0;
   d.ramp = 0.1;
   d.pull_speed = 0.25;
   d.dt = 0.005;
   d.root = CT_ROOT_FIXED;
+  d.root_ground = CT_ROOT_GROUND_CONTACT;
   d.root_smooth = 0.3;
   d.root_max = 0.15;
   d.floor_z = 0.0;
@@ -52,6 +58,10 @@ ct_status ct_plant_check(const ct_plant_def* d, char* err, int err_sz) {
   else if (!(d->min_stance >= 0 && d->min_swing >= 0 && isfinite(d->min_stance) &&
              isfinite(d->min_swing)))
     bad = "min_stance >= 0, min_swing >= 0";
+  else if (!(d->level_pct >= 0 && d->level_pct <= 100))
+    bad = "0 <= level_pct <= 100";
+  else if (!(d->flat_on >= 0 && d->flat_off >= d->flat_on && d->flat_off <= 90))
+    bad = "0 <= flat_on <= flat_off <= 90";
   else if (!(d->ramp >= 0 && isfinite(d->ramp)))
     bad = "ramp >= 0";
   else if (!(d->pull_speed > 0 && isfinite(d->pull_speed)))
@@ -60,6 +70,8 @@ ct_status ct_plant_check(const ct_plant_def* d, char* err, int err_sz) {
     bad = "0 < dt <= 0.1";
   else if ((int)d->root < 0 || d->root > CT_ROOT_FOLLOW)
     bad = "root is fixed or follow";
+  else if ((int)d->root_ground < 0 || d->root_ground > CT_ROOT_GROUND_CONTACT)
+    bad = "root_ground is float or contact";
   else if (!(d->root_smooth >= 0 && isfinite(d->root_smooth) && d->root_max >= 0 &&
              isfinite(d->root_max)))
     bad = "root_smooth >= 0, root_max >= 0";
@@ -87,6 +99,11 @@ typedef struct {
   double* zmax[2];
   double* vmin[2];
   double* vmax[2];
+  double* pitch[2];   // deg, the sole's pitch: heel to foot_base against the horizontal
+  double* hip[2];     // (3 n) m, the hip (the thigh body's origin)
+  double* site[2];    // (12 n) m, the four points
+  int* lo[2];         // (n) the lowest of them
+  double* scratch;    // (window) the percentile's sort
 } samples;
 
 static void samples_free(samples* s) {
@@ -99,12 +116,18 @@ static void samples_free(samples* s) {
     free(s->zmax[f]);
     free(s->vmin[f]);
     free(s->vmax[f]);
+    free(s->pitch[f]);
+    free(s->hip[f]);
+    free(s->site[f]);
+    free(s->lo[f]);
   }
+  free(s->scratch);
 }
 
-static ct_status samples_alloc(samples* s, int n) {
+static ct_status samples_alloc(samples* s, int n, int w) {
   memset(s, 0, sizeof(*s));
   s->n = n;
+  if (!(s->scratch = (double*)calloc((size_t)(2 * w + 1), sizeof(double)))) return CT_ERR_NOMEM;
   for (int f = 0; f < 2; f++) {
     s->z[f] = (double*)calloc((size_t)n, sizeof(double));
     s->v[f] = (double*)calloc((size_t)n, sizeof(double));
@@ -114,7 +137,11 @@ static ct_status samples_alloc(samples* s, int n) {
     s->zmax[f] = (double*)calloc((size_t)n, sizeof(double));
     s->vmin[f] = (double*)calloc((size_t)n, sizeof(double));
     s->vmax[f] = (double*)calloc((size_t)n, sizeof(double));
-    if (!s->z[f] || !s->v[f] || !s->x[f] || !s->y[f] || !s->zmin[f] || !s->zmax[f] ||
+    s->pitch[f] = (double*)calloc((size_t)n, sizeof(double));
+    s->hip[f] = (double*)calloc((size_t)(3 * n), sizeof(double));
+    s->site[f] = (double*)calloc((size_t)(12 * n), sizeof(double));
+    s->lo[f] = (int*)calloc((size_t)n, sizeof(int));
+    if (!s->pitch[f] || !s->hip[f] || !s->site[f] || !s->lo[f] || !s->z[f] || !s->v[f] || !s->x[f] || !s->y[f] || !s->zmin[f] || !s->zmax[f] ||
         !s->vmin[f] || !s->vmax[f])
       return CT_ERR_NOMEM;
   }
@@ -146,13 +173,21 @@ static ct_status sample_coach(samples* s, const ct_plant_def* def, const ct_coac
         (st = sites_at(coach, m, d, map, ta, pa)) != CT_OK ||
         (st = sites_at(coach, m, d, map, tb, pb)) != CT_OK)
       return st;
+    // sites_at left d at t + h: the hips of t again
+    if ((st = sites_at(coach, m, d, map, t, p)) != CT_OK) return st;
     for (int f = 0; f < 2; f++) {
       int lo = 0;
+      mju_copy3(s->hip[f] + 3 * i, d->xpos + 3 * map->thigh_body[f]);
       for (int k = 1; k < 4; k++)
         if (p[f][k][2] < p[f][lo][2]) lo = k;
       s->z[f][i] = p[f][lo][2];
+      s->lo[f][i] = lo;
+      for (int k = 0; k < 4; k++) mju_copy3(s->site[f] + 12 * i + 3 * k, p[f][k]);
       s->x[f][i] = p[f][lo][0];
       s->y[f][i] = p[f][lo][1];
+      s->pitch[f][i] = atan2(p[f][1][2] - p[f][0][2], hypot(p[f][1][0] - p[f][0][0],
+                                                            p[f][1][1] - p[f][0][1])) *
+                       180.0 / 3.14159265358979323846;
       s->v[f][i] = tb > ta
                        ? hypot(pb[f][lo][0] - pa[f][lo][0], pb[f][lo][1] - pa[f][lo][1]) / (tb - ta)
                        : 0.0;
@@ -161,9 +196,14 @@ static ct_status sample_coach(samples* s, const ct_plant_def* def, const ct_coac
   return CT_OK;
 }
 
-// zmin, zmax, vmin, vmax: the extremes of z and v over [i - w, i + w] samples (a sliding
-// window, O(n w): w is a few hundred samples, once before the run)
-static void local_ground(samples* s, int w) {
+static int cmp_double(const void* a, const void* b) {
+  double x = *(const double*)a, y = *(const double*)b;
+  return (x > y) - (x < y);
+}
+
+// zmin (the level_pct percentile of z), zmax, vmin, vmax over [i - w, i + w] samples (a
+// sliding window, O(n w log w): w is a few hundred samples, once before the run)
+static void local_ground(samples* s, int w, double pct) {
   for (int f = 0; f < 2; f++)
     for (int i = 0; i < s->n; i++) {
       int a = i - w < 0 ? 0 : i - w, b = i + w >= s->n ? s->n - 1 : i + w;
@@ -173,6 +213,16 @@ static void local_ground(samples* s, int w) {
         hi = fmax(hi, s->z[f][j]);
         vlo = fmin(vlo, s->v[f][j]);
         vhi = fmax(vhi, s->v[f][j]);
+      }
+      if (pct > 0) {
+        // the percentile by linear interpolation between the order statistics
+        int m = b - a + 1;
+        double r = pct / 100.0 * (m - 1), u;
+        int k = (int)floor(r);
+        memcpy(s->scratch, s->z[f] + a, (size_t)m * sizeof(double));
+        qsort(s->scratch, (size_t)m, sizeof(double), cmp_double);
+        u = r - k;
+        lo = k + 1 < m ? s->scratch[k] + u * (s->scratch[k + 1] - s->scratch[k]) : s->scratch[k];
       }
       s->zmin[f][i] = lo;
       s->zmax[f][i] = hi;
@@ -249,30 +299,112 @@ static void stance_rule(ct_plant_plan* p, const samples* s) {
   }
 }
 
-double ct_plant_weight(const ct_plant_plan* p, int side, double t) {
-  int lo = 0, hi;
-  double a, b, r, w = 1.0;
-  if (!p || side < 0 || side > 1) return 0.0;
-  // the first plant that ends at or after t (the plants are disjoint and in order): a binary
-  // search, since this is called at every internal step of the run
-  hi = p->n[side];
+// the flat intervals: inside each plant, the sole within flat_on deg of level from a sample,
+// until above flat_off deg (hysteresis); shorter than min_stance dropped
+static void add_flat(ct_plant_plan* p, int f, double a, double b) {
+  if (b - a >= p->def.min_stance && p->nflat[f] < CT_PLANT_MAX) {
+    p->flat_a[f][p->nflat[f]] = a;
+    p->flat_b[f][p->nflat[f]++] = b;
+  }
+}
+
+static void flat_rule(ct_plant_plan* p, const samples* s) {
+  const ct_plant_def* d = &p->def;
+  for (int f = 0; f < 2; f++) {
+    int k = 0, flat = 0, pk = 0;
+    double a = 0;
+    p->nflat[f] = 0;
+    for (int i = 0; i < s->n; i++) {
+      double t = fmin(i * d->dt, p->duration), pa = fabs(s->pitch[f][i]);
+      int in;
+      while (k < p->n[f] && p->off[f][k] < t) k++;
+      in = k < p->n[f] && t >= p->on[f][k];
+      if (flat && (!in || k != pk || pa > d->flat_off)) {
+        // the plant ended (the interval ends with it) or the sole pitched
+        add_flat(p, f, a, in && k == pk ? t : p->off[f][pk]);
+        flat = 0;
+      }
+      if (!flat && in && pa <= d->flat_on) {
+        flat = 1;
+        a = t;
+        pk = k;
+      }
+    }
+    if (flat) add_flat(p, f, a, fmin(p->duration, p->off[f][pk]));
+  }
+}
+
+// the ramped weight of t on the disjoint, ordered intervals [on_k, off_k] (ct_plant.h)
+static double interval_weight(const double* on, const double* off, int n, double ramp,
+                              double duration, double t) {
+  int lo = 0, hi = n;
+  double a, b, w = 1.0;
+  // the first interval that ends at or after t: a binary search, since this is called at
+  // every internal step of the run
   while (lo < hi) {
     int mid = (lo + hi) / 2;
-    if (p->off[side][mid] < t)
+    if (off[mid] < t)
       lo = mid + 1;
     else
       hi = mid;
   }
-  if (lo >= p->n[side] || t < p->on[side][lo]) return 0.0;
-  a = p->on[side][lo];
-  b = p->off[side][lo];
-  r = p->def.ramp;
-  if (r > 0 && a > 0) w *= ctu_transition_f(1.0, fmin(1.0, (t - a) / r));
-  if (r > 0 && b < p->duration) w *= ctu_transition_f(1.0, fmin(1.0, (b - t) / r));
+  if (lo >= n || t < on[lo]) return 0.0;
+  a = on[lo];
+  b = off[lo];
+  if (ramp > 0 && a > 0) w *= ctu_transition_f(1.0, fmin(1.0, (t - a) / ramp));
+  if (ramp > 0 && b < duration) w *= ctu_transition_f(1.0, fmin(1.0, (b - t) / ramp));
   return w;
 }
 
+double ct_plant_flat_weight(const ct_plant_plan* p, int side, double t) {
+  if (!p || side < 0 || side > 1) return 0.0;
+  return interval_weight(p->flat_a[side], p->flat_b[side], p->nflat[side], p->def.ramp,
+                         p->duration, t);
+}
+
+double ct_plant_weight(const ct_plant_plan* p, int side, double t) {
+  if (!p || side < 0 || side > 1) return 0.0;
+  return interval_weight(p->on[side], p->off[side], p->n[side], p->def.ramp, p->duration, t);
+}
+
 // ---------------------------------------------------------------- the root offset
+
+// the reach of each planted leg (ct_plant.h): on a plant whose first sample a has the lowest
+// point k0 at A (where the trainee holds the foot), o at most what keeps the hip within L of
+// A, L the coach's own longest reach from the hip to that point over the plant
+static double dist3(const double* a, const double* b) {
+  return sqrt((a[0] - b[0]) * (a[0] - b[0]) + (a[1] - b[1]) * (a[1] - b[1]) +
+              (a[2] - b[2]) * (a[2] - b[2]));
+}
+
+static void reach_bound(const ct_plant_plan* p, const samples* s, double* o) {
+  const ct_plant_def* d = &p->def;
+  for (int f = 0; f < 2; f++) {
+    int i = 0;
+    while (i < s->n) {
+      int a, b, k0;
+      const double* A;
+      double L = 0, g;
+      if (ct_plant_weight(p, f, fmin(i * d->dt, p->duration)) <= 0) {
+        i++;
+        continue;
+      }
+      a = i;
+      while (i < s->n && ct_plant_weight(p, f, fmin(i * d->dt, p->duration)) > 0) i++;
+      b = i;   // the plant's samples: [a, b)
+      k0 = s->lo[f][a];
+      A = s->site[f] + 12 * a + 3 * k0;
+      g = ground_at(d, A[0], A[1]);
+      for (int j = a; j < b; j++) L = fmax(L, dist3(s->hip[f] + 3 * j, s->site[f] + 12 * j + 3 * k0));
+      for (int j = a; j < b; j++) {
+        const double* h = s->hip[f] + 3 * j;
+        double dh2 = (h[0] - A[0]) * (h[0] - A[0]) + (h[1] - A[1]) * (h[1] - A[1]);
+        // the hip at most L from A held on the ground (A's height is g once held)
+        o[j] = fmin(o[j], g - h[2] + sqrt(fmax(L * L - dh2, 0.0)));
+      }
+    }
+  }
+}
 
 // o(t) on the grid: min over the planted feet of o_i, linear across the gaps, bounded,
 // smoothed and clamped (ct_plant.h)
@@ -287,7 +419,11 @@ static void root_offset(ct_plant_plan* p, const samples* s) {
       double g, oi;
       if (ct_plant_weight(p, f, t) <= 0) continue;
       g = ground_at(d, s->x[f][i], s->y[f][i]);
-      oi = (g - d->floor_z) - fmax(0.0, s->z[f][i] - d->floor_z);
+      // the coach's lowest point of the planted foot onto its ground: float and penetration
+      // (root_ground contact), or float only (the first release's rule, root_ground float)
+      oi = d->root_ground == CT_ROOT_GROUND_CONTACT
+               ? g - s->z[f][i]
+               : (g - d->floor_z) - fmax(0.0, s->z[f][i] - d->floor_z);
       best = fmin(best, oi);
     }
     o[i] = best;
@@ -300,6 +436,7 @@ static void root_offset(ct_plant_plan* p, const samples* s) {
     }
   }
   for (int j = last + 1; j < n; j++) o[j] = last < 0 ? 0.0 : o[last];
+  reach_bound(p, s, o);
   // never lower the pelvis below the clearance of the lower foot (swing
   // included): the lowered coach keeps every foot at or above the ground it was
   // above (before smoothing)
@@ -349,6 +486,9 @@ static void planted_fraction(ct_plant_plan* p) {
     double sum = 0;
     for (int k = 0; k < p->n[f]; k++) sum += p->off[f][k] - p->on[f][k];
     p->planted_fraction[f] = p->duration > 0 ? sum / p->duration : 0.0;
+    sum = 0;
+    for (int k = 0; k < p->nflat[f]; k++) sum += p->flat_b[f][k] - p->flat_a[f][k];
+    p->flat_fraction[f] = p->duration > 0 ? sum / p->duration : 0.0;
   }
 }
 
@@ -371,7 +511,8 @@ ct_status ct_plant_plan_build(ct_plant_plan* p, const ct_plant_def* def, const c
   p->duration = duration;
   p->nsamples = (int)ceil(duration / def->dt - 1e-9) + 1;
   p->offset = (double*)calloc((size_t)p->nsamples, sizeof(double));
-  if (!p->offset || samples_alloc(&s, p->nsamples) != CT_OK || !(d = mj_makeData(m))) {
+  if (!p->offset ||
+      samples_alloc(&s, p->nsamples, (int)ceil(def->window / def->dt)) != CT_OK || !(d = mj_makeData(m))) {
     snprintf(err, (size_t)err_sz, "planting: out of memory for %d samples", p->nsamples);
     st = CT_ERR_NOMEM;
     goto end;
@@ -380,8 +521,9 @@ ct_status ct_plant_plan_build(ct_plant_plan* p, const ct_plant_def* def, const c
     snprintf(err, (size_t)err_sz, "planting: the coach failed (%s)", ct_strerror(st));
     goto end;
   }
-  local_ground(&s, (int)ceil(def->window / def->dt));
+  local_ground(&s, (int)ceil(def->window / def->dt), def->level_pct);
   stance_rule(p, &s);
+  flat_rule(p, &s);
   planted_fraction(p);
   if (def->root == CT_ROOT_FOLLOW) {
     root_offset(p, &s);

@@ -26,6 +26,9 @@ ct_walk_def ct_default_walk_def(void) {
   d.goal_time = CT_GOAL_STEP_START;
   d.leave_inverse = CT_LEAVE_F_ZERO;
   d.points = CT_POINTS_PAPER;
+  d.contact_xy = CT_CONTACT_XY_FREE;
+  d.driving = CT_DRIVING_LOWEST;
+  d.contacts = CT_CONTACTS_ONE;
   d.dt_max = 0.01;
   d.dt_min = 1e-4;
   d.shorten = 0.5;
@@ -56,6 +59,7 @@ void ct_walk_free(ct_walk* w) {
   free(w->jrow);
   free(w->jscratch);
   free(w->qplant);
+  free(w->qflat);
   ct_correct_ws_free(&w->cws);
   ct_loop_ws_free(&w->lws);
   memset(w, 0, sizeof(*w));
@@ -68,7 +72,10 @@ static ct_status check_def(const ct_walk_def* d, char* err, int err_sz) {
   }
   if ((int)d->goal_time < 0 || d->goal_time > CT_GOAL_STEP_START || (int)d->leave_inverse < 0 ||
       d->leave_inverse > CT_LEAVE_F_BELOW_ONE || (int)d->strict < 0 ||
-      d->strict > CT_STRICT_COACH) {
+      d->strict > CT_STRICT_COACH || (int)d->contact_xy < 0 ||
+      d->contact_xy > CT_CONTACT_XY_FOLLOW || (int)d->driving < 0 ||
+      d->driving > CT_DRIVING_PREDICTED || (int)d->contacts < 0 ||
+      d->contacts > CT_CONTACTS_ALL) {
     snprintf(err, (size_t)err_sz, "walk: invalid goal_time %d, leave_inverse %d or strict %d",
              (int)d->goal_time, (int)d->leave_inverse, (int)d->strict);
     return CT_ERR_RANGE;
@@ -94,8 +101,6 @@ static ct_status check_def(const ct_walk_def* d, char* err, int err_sz) {
 
 // the loop baseline on the current coach pose, written into the trainee
 static ct_status loop_frame(ct_walk* w);
-static double point_z(const ct_walk* w, const mjData* d, int side, int k);
-static int lowest_point(const ct_walk* w, const mjData* d, int side);
 
 ct_status ct_walk_init(ct_walk* w, const ct_walk_def* def, const mjModel* m, const ct_coach* coach,
                        char* err, int err_sz) {
@@ -126,8 +131,9 @@ ct_status ct_walk_init(ct_walk* w, const ct_walk_def* def, const mjModel* m, con
   w->jrow = (mjtNum*)calloc((size_t)nv, sizeof(mjtNum));
   w->jscratch = (mjtNum*)calloc((size_t)(3 * nv), sizeof(mjtNum));
   w->qplant = (mjtNum*)calloc((size_t)nv, sizeof(mjtNum));
+  w->qflat = (mjtNum*)calloc((size_t)nv, sizeof(mjtNum));
   if (!w->coach_d || !w->coach_next_d || !w->trainee_d || !w->cand_d || !w->q_coach || !w->q_next ||
-      !w->gap || !w->inc || !w->dz || !w->qvel || !w->jrow || !w->jscratch || !w->qplant ||
+      !w->gap || !w->inc || !w->dz || !w->qvel || !w->jrow || !w->jscratch || !w->qplant || !w->qflat ||
       ct_correct_ws_init(&w->cws, nv) != CT_OK || ct_loop_ws_init(&w->lws, nv) != CT_OK) {
     ct_walk_free(w);
     snprintf(err, (size_t)err_sz, "walk: out of memory");
@@ -162,7 +168,7 @@ ct_status ct_walk_init(ct_walk* w, const ct_walk_def* def, const mjModel* m, con
   if (def->mode != CT_WALK_LOOP)
     for (int side = 0; side < 2; side++) {
       ct_walk_leg* leg = &w->leg[side];
-      double z = point_z(w, w->trainee_d, side, lowest_point(w, w->trainee_d, side));
+      double z = ct_walk_point_z(w, w->trainee_d, side, ct_walk_lowest_point(w, w->trainee_d, side));
       leg->state = z <= def->floor_z + 10 * def->tol ? CT_LEG_INVERSE : CT_LEG_DIRECT;
       leg->f = leg->state == CT_LEG_INVERSE ? 1.0 : 0.0;
       leg->tr.f = leg->f;
@@ -170,143 +176,9 @@ ct_status ct_walk_init(ct_walk* w, const ct_walk_def* def, const mjModel* m, con
   return CT_OK;
 }
 
-// ---------------------------------------------------------------- per-step
-// pieces
-
-// height of a candidate point of a leg in state d (after forward kinematics); on a terrain,
-// its height above the ground counted from floor_z, z - h(x, y) + floor_z, so that every
-// comparison with floor_z holds on either ground
-static double point_z(const ct_walk* w, const mjData* d, int side, int k) {
-  double p[3];
-  if (w->def.terrain) return ct_terrain_point_gap(&w->leg[side].tpt[k], d) + w->def.floor_z;
-  ct_body_point_pos(d, &w->leg[side].pt[k], p);
-  return p[2];
-}
-
-// the lowest of the candidate points of a leg
-static int lowest_point(const ct_walk* w, const mjData* d, int side) {
-  int best = 0;
-  for (int k = 1; k < w->leg[side].npts; k++)
-    if (point_z(w, d, side, k) < point_z(w, d, side, best)) best = k;
-  return best;
-}
-
-// zone thickness a leg uses in its current state and the run's mode
-static double leg_thickness(const ct_walk* w, const ct_walk_leg* leg) {
-  switch (w->def.mode) {
-    case CT_WALK_NONE:
-      return 0.0;
-    case CT_WALK_SYMMETRIC:
-      return w->def.thickness;
-    case CT_WALK_DISSYMMETRIC:
-      return leg->state == CT_LEG_INVERSE ? w->def.thickness : 0.0;
-    default:
-      return 0.0;
-  }
-}
-
-// the floor constraint on one point of a leg
-static void floor_row(const ct_walk* w, const ct_walk_leg* leg, int point, double thickness,
-                      ct_con* row) {
-  row->kind = CT_CON_INEQ;
-  row->ineq = ctu_default_ineq_def();
-  row->ineq.ti = w->def.floor_z;
-  row->ineq.thickness = thickness;
-  row->ineq.side = 1;
-  row->ineq.tol = w->def.tol;
-  row->ineq.coach_hold = w->def.strict == CT_STRICT_COACH;
-  row->eq = ctu_default_eq_def();
-  row->measure = ct_measure_body_point(&leg->pt[point]);
-  if (w->def.terrain) {
-    // the height above the terrain, z - h(x, y) >= 0: TI is the terrain under the point
-    row->ineq.ti = 0;
-    row->measure = ct_measure_terrain_height(&leg->tpt[point]);
-  }
-}
-
-// what one attempt gives per leg, kept by accept()
-typedef struct step_out_ {
-  int active[2];         // the driving candidate
-  ctu_transition tr[2];  // the floor row's transition (f: the f used)
-  int nlim[2];           // joint-limit rows
-  double pw[2];          // plant weight
-  double pxy[2][2];      // the held point's x, y
-} step_out;
-
-// one chain solve of a leg into v (nv: holds dz on entry), counting its
-// numerical warnings
-static ct_status leg_solve(ct_walk* w, const mjData* goal, const ct_chain* chain,
-                           const ct_con* rows, int nrows, const double* f_over, mjtNum* v,
-                           ct_correct_diag* cd) {
-  ct_status s = ct_correct_chain(&w->cws, &w->def.correct, w->m, goal, w->trainee_d, chain, rows,
-                                 nrows, f_over, v, cd);
-  if (s == CT_ERR_NUMERIC) {
-    w->diag.numeric_errors++;
-    return CT_OK;
-  }
-  if (s == CT_OK && (cd->pinv.damped > 0 || cd->pinv.rank < 1)) w->diag.singular_steps++;
-  return s;
-}
-
-// steps 2-4 for one leg: its rows (the floor row of the lowest point, the
-// separating test, the joint limits) solved on its chain into w->qvel; a
-// planted foot (weight pw > 0) blends that solution with the planted one (the
-// plant rows added, at full weight) as (1 - pw) A + pw B, so that a plant
-// starts and ends without a jump (docs/contact.md)
-static ct_status leg_step(ct_walk* w, int side, double h, const mjData* goal, step_out* out) {
-  const mjModel* m = w->m;
-  ct_walk_leg* leg = &w->leg[side];
-  ct_con rows[CT_CORRECT_MAX_ROWS], prow[CT_CORRECT_MAX_ROWS];
-  double f_over[CT_CORRECT_MAX_ROWS], pf[CT_CORRECT_MAX_ROWS];
-  int k = lowest_point(w, w->trainee_d, side), nrows = 1, need_toe = 0, over = 0, np;
-  const ct_chain* chain;
-  ct_correct_diag cd, cdp;
-  ct_status s;
-  double pw = w->plan ? ct_plant_weight(w->plan, side, w->t + h) : 0.0;
-  floor_row(w, leg, k, leg_thickness(w, leg), &rows[0]);
-  for (int i = 0; i < CT_CORRECT_MAX_ROWS; i++) f_over[i] = pf[i] = -1;
-  // mode separating: the constraint holds (f = 1, goal the floor) when the
-  // secondary task's own motion of the point over the step, J dz, would end on
-  // or below the floor, and lets go (f = 0) when that motion ends above it
-  if (w->def.mode == CT_WALK_SEPARATING) {
-    double xt, jdz = 0;
-    rows[0].measure.fn(rows[0].measure.ctx, m, w->trainee_d, &xt, w->jrow, w->jscratch);
-    for (int v = 0; v < m->nv; v++) jdz += w->jrow[v] * w->qvel[v];
-    f_over[0] = xt + jdz < rows[0].ineq.ti + w->def.tol ? 1.0 : 0.0;
-    over = 1;
-  }
-  // the joint limits join the floor row (the vectorial solution of section 4);
-  // a toe row puts the toe dof in the chain (its column is zero in the heel's
-  // floor row)
-  if (w->def.joint_limits)
-    nrows += ct_walk_limit_rows(w, leg, w->trainee_d, rows + 1, CT_CORRECT_MAX_ROWS - 3, &need_toe);
-  out->nlim[side] = nrows - 1;
-  out->active[side] = k;
-  out->pw[side] = pw;
-  chain = leg->pt_toes[k] || need_toe ? &leg->chain_toe : &leg->chain_ankle;
-  if (pw > 0) mju_copy(w->qplant, w->qvel, m->nv);
-  if ((s = leg_solve(w, goal, chain, rows, nrows, over ? f_over : NULL, w->qvel, &cd)) != CT_OK)
-    return s;
-  out->tr[side] = cd.tr[0];
-  if (over) out->tr[side].f = cd.f[0];  // the automaton reads the f actually used
-  if (!(pw > 0)) return CT_OK;
-  // the planted solution: the floor row as the equality height = TI and the two
-  // plant rows, all at f = 1, then the same limit rows
-  prow[0] = rows[0];
-  np = 1 + ct_walk_plant_rows(w, leg, k, h, prow, pf, out->pxy[side]);
-  for (int i = 1; i < nrows; i++) prow[np++] = rows[i];
-  if ((s = leg_solve(w, goal, chain, prow, np, pf, w->qplant, &cdp)) != CT_OK) return s;
-  for (int i = 0; i < chain->ndof; i++) {
-    int d = chain->dof[i];
-    w->qvel[d] = (1 - pw) * w->qvel[d] + pw * w->qplant[d];
-  }
-  out->tr[side].f = fmax(out->tr[side].f, pw);
-  return CT_OK;
-}
-
 // one attempt of a step of length h from the accepted state; fills cand_d and
 // out
-static ct_status attempt(ct_walk* w, double h, step_out* out, int* violated) {
+static ct_status attempt(ct_walk* w, double h, ct_walk_step_out* out, int* violated) {
   const mjModel* m = w->m;
   const mjData* goal_coach;
   ct_status s;
@@ -325,7 +197,7 @@ static ct_status attempt(ct_walk* w, double h, step_out* out, int* violated) {
   // set by the coach of the reading (goal_time)
   goal_coach = w->def.goal_time == CT_GOAL_STEP_START ? w->coach_d : w->coach_next_d;
   for (int side = 0; side < 2; side++)
-    if ((s = leg_step(w, side, h, goal_coach, out)) != CT_OK) return s;
+    if ((s = ct_walk_leg_step(w, side, h, goal_coach, out)) != CT_OK) return s;
 
   // the whole body integrated once
   mju_copy(w->cand_d->qpos, w->trainee_d->qpos, m->nq);
@@ -337,8 +209,8 @@ static ct_status attempt(ct_walk* w, double h, step_out* out, int* violated) {
   // = 1 again
   *violated = 0;
   for (int side = 0; side < 2; side++) {
-    int k = lowest_point(w, w->cand_d, side);
-    if (point_z(w, w->cand_d, side, k) < w->def.floor_z - w->def.tol) *violated = 1;
+    int k = ct_walk_lowest_point(w, w->cand_d, side);
+    if (ct_walk_point_z(w, w->cand_d, side, k) < w->def.floor_z - w->def.tol) *violated = 1;
   }
   // and, with the joint limits, a leg joint still beyond its range
   if (w->def.joint_limits && ct_walk_limits_violated(w, w->cand_d)) {
@@ -352,9 +224,9 @@ static ct_status attempt(ct_walk* w, double h, step_out* out, int* violated) {
 // (on a terrain, the four points' heights above it, from floor_z: point_z)
 static double lowest_site_z(const ct_walk* w, const mjData* d, int side) {
   double z = d->site_xpos[3 * w->map.site[side][0] + 2];
-  if (w->def.terrain) z = point_z(w, d, side, 0);   // the first four points are the sites
+  if (w->def.terrain) z = ct_walk_point_z(w, d, side, 0);   // the first four points are the sites
   for (int k = 1; k < 4; k++)
-    z = fmin(z, w->def.terrain ? point_z(w, d, side, k)
+    z = fmin(z, w->def.terrain ? ct_walk_point_z(w, d, side, k)
                                : d->site_xpos[3 * w->map.site[side][k] + 2]);
   return z;
 }
@@ -387,7 +259,7 @@ void ct_walk_attach_trace(ct_walk* w, ct_walk_trace* trace) {
 }
 
 // accept the candidate: swap states, advance the automata
-static void accept(ct_walk* w, double h, const step_out* out) {
+static void accept(ct_walk* w, double h, const ct_walk_step_out* out) {
   const int* active = out->active;
   const ctu_transition* tr = out->tr;
   const int* nlim = out->nlim;
@@ -417,6 +289,17 @@ static void accept(ct_walk* w, double h, const step_out* out) {
       w->diag.plant_steps[side]++;
     } else {
       leg->plant_on = 0;
+    }
+    leg->flat_w = out->pw[side] > 0 ? out->fw[side] : 0.0;
+    if (leg->flat_w > 0) {
+      leg->flat_on = 1;
+      leg->flat_pt = out->fpt[side];
+      leg->flat_xy[0] = out->fxy[side][0];
+      leg->flat_xy[1] = out->fxy[side][1];
+      leg->flat = out->flat[side];
+      w->diag.flat_steps[side]++;
+    } else {
+      leg->flat_on = 0;
     }
     if (w->def.mode != CT_WALK_DISSYMMETRIC) {
       // without the automaton the state only reports whether the leg is under
@@ -452,10 +335,10 @@ static ct_status loop_frame(ct_walk* w) {
       int best = -1;
       for (int k = 0; k < leg->npts; k++)
         if (!used[k] &&
-            (best < 0 || point_z(w, w->trainee_d, side, k) < point_z(w, w->trainee_d, side, best)))
+            (best < 0 || ct_walk_point_z(w, w->trainee_d, side, k) < ct_walk_point_z(w, w->trainee_d, side, best)))
           best = k;
       used[best] = 1;
-      floor_row(w, leg, best, 0.0, &rows[nrows++]);
+      ct_walk_floor_row(w, leg, best, 0.0, &rows[nrows++]);
     }
     ls = ct_loop_correct(&w->lws, &w->def.loop, m, w->trainee_d, w->q_coach, &leg->chain_toe, rows,
                          nrows, &res);
@@ -466,7 +349,7 @@ static ct_status loop_frame(ct_walk* w) {
     } else if (ls != CT_OK) {
       s = ls;
     }
-    leg->active = lowest_point(w, w->trainee_d, side);
+    leg->active = ct_walk_lowest_point(w, w->trainee_d, side);
     leg->f = res.iterations > 0 ? 1.0 : 0.0;
     leg->state = res.iterations > 0 ? CT_LEG_INVERSE : CT_LEG_DIRECT;
     memset(&leg->tr, 0, sizeof(leg->tr));
@@ -502,7 +385,7 @@ ct_status ct_walk_advance(ct_walk* w, double t_frame) {
     ct_kin_forward(m, w->trainee_d);
     w->diag.kin_evals++;
     for (int side = 0; side < 2; side++) {
-      w->leg[side].active = lowest_point(w, w->trainee_d, side);
+      w->leg[side].active = ct_walk_lowest_point(w, w->trainee_d, side);
       w->leg[side].f = 0;
       w->leg[side].state = CT_LEG_DIRECT;
     }
@@ -514,7 +397,7 @@ ct_status ct_walk_advance(ct_walk* w, double t_frame) {
   while (w->t < t_frame) {
     double h = w->dt;
     int shortened = 0;
-    step_out out;
+    ct_walk_step_out out;
     int violated;
     if (w->t + h >= t_frame - 1e-9) h = t_frame - w->t;
     for (;;) {

@@ -16,11 +16,56 @@ int ct_walk_limit_rows(const ct_walk* w, const ct_walk_leg* leg, const mjData* d
 // 1 if a leg joint of state d is beyond its range by more than limit_tol.
 int ct_walk_limits_violated(const ct_walk* w, const mjData* d);
 
-// The plant rows of a leg's driving point k in a step of h s: rows[0] (its floor row) becomes
-// the equality height = TI (approached at most plan pull_speed x h this step), rows[1],
-// rows[2] hold its x and y at xy (written: the held position, or where the point is now when
-// its hold starts); f[0..2] = 1. Returns the rows added (2).
-int ct_walk_plant_rows(const ct_walk* w, const ct_walk_leg* leg, int k, double h, ct_con* rows,
-                       double* f, double xy[2]);
+// The hold rows of a leg's candidate k in a step of h s: rows[0] (its floor row, filled by the
+// caller) becomes the equality height = TI (a floating point approached at most plan
+// pull_speed x h this step, a point in the ground put on it), rows[1], rows[2] hold its x and
+// y at xy (written: held_xy when the hold (held_on, held_pt) is this point's, else where the
+// point is now, shifted by the drift of the foot's plant anchor); f[0..2] = 1. Returns the
+// rows (3).
+// With ref < 0 (the driving point) *dzv is written: the height's change this step. With
+// ref >= 0 (the other end of a flat sole: ref the held driving point, ref_xy its anchor,
+// *dzv its change) the height's target is the point's own height plus *dzv (the foot keeps
+// its pitch) and x, y are ref_xy plus the offset of the two points when this hold started
+// (in *flat, with the coach's foot yaw then), turned by the coach's foot yaw since
+// (flat->yaw, the caller's): a new hold (another point, or another ref) takes the offset of
+// now. Returns the rows (3).
+int ct_walk_hold_rows(const ct_walk* w, const ct_walk_leg* leg, int k, double h, int held_on,
+                      int held_pt, const double held_xy[2], int ref, const double ref_xy[2],
+                      ct_walk_flat* flat, double* dzv, ct_con* rows, double* f, double xy[2]);
+
+// The follow rows of a leg's driving point k (ct_contact_xy CT_CONTACT_XY_FOLLOW): its world x
+// and y as equalities with f[0..1] = 0, so that the solution moves it horizontally as the
+// secondary task does (J_xy dtheta = J_xy dz). Returns the rows written (2).
+int ct_walk_follow_rows(const ct_walk_leg* leg, int k, ct_con* rows, double* f);
+
+// What one attempt gives per leg, kept by the acceptance (ct_walk.c).
+typedef struct ct_walk_step_out_ {
+  int active[2];         // the driving candidate
+  ctu_transition tr[2];  // the floor row's transition (f: the f used)
+  int nlim[2];           // joint-limit rows
+  double pw[2];          // plant weight
+  double pxy[2][2];      // the held point's x, y
+  double fw[2];          // flat weight
+  int fpt[2];            // the other end of the sole held (with fw > 0)
+  double fxy[2][2];      // its x, y
+  ct_walk_flat flat[2];  // how it is held
+} ct_walk_step_out;
+
+// Height of a candidate point k of a leg in state d (after forward kinematics); on a terrain,
+// its height above the ground counted from floor_z.
+double ct_walk_point_z(const ct_walk* w, const mjData* d, int side, int k);
+
+// The lowest of the candidate points of a leg in state d.
+int ct_walk_lowest_point(const ct_walk* w, const mjData* d, int side);
+
+// The floor constraint on candidate point of a leg, with this zone thickness.
+void ct_walk_floor_row(const ct_walk* w, const ct_walk_leg* leg, int point, double thickness,
+                       ct_con* row);
+
+// Steps 2-4 for one leg in a step of h s: its rows solved on its chain into w->qvel (holding
+// dz and the other leg's solution on entry), blended with the planted solution while the foot
+// is planted; out gets what the acceptance keeps.
+ct_status ct_walk_leg_step(ct_walk* w, int side, double h, const mjData* goal,
+                           ct_walk_step_out* out);
 
 #endif

@@ -54,6 +54,15 @@ ct_status ct_walk_leg_init(ct_walk* w, int side, char* err, int err_sz) {
       }
     }
   }
+  {
+    // the rear half of the sole: foot-body points behind the middle of heel and foot_base
+    int heel = w->map.site[side][CT_POINT_HEEL], ball = w->map.site[side][CT_POINT_FOOT_BASE];
+    double mid = 0.5 * (m->site_pos[3 * heel] + m->site_pos[3 * ball]);
+    for (int k = 0; k < leg->npts; k++)
+      leg->pt_rear[k] = !leg->pt_toes[k] && leg->pt[k].pos[0] < mid;
+  }
+  leg->flat_on = 0;
+  leg->flat_w = 0;
   for (int k = 0; k < leg->npts; k++) {
     leg->tpt[k].terrain = w->def.terrain;
     leg->tpt[k].pt = leg->pt[k];
@@ -144,25 +153,54 @@ int ct_walk_limits_violated(const ct_walk* w, const mjData* d) {
   return 0;
 }
 
-// the plant rows of a leg's driving point k (ct_walk_int.h)
-int ct_walk_plant_rows(const ct_walk* w, const ct_walk_leg* leg, int k, double h, ct_con* rows,
-                       double* f, double xy[2]) {
+// the hold rows of a leg's candidate k (ct_walk_int.h)
+int ct_walk_hold_rows(const ct_walk* w, const ct_walk_leg* leg, int k, double h, int held_on,
+                      int held_pt, const double held_xy[2], int ref, const double ref_xy[2],
+                      ct_walk_flat* flat, double* dzv, ct_con* rows, double* f, double xy[2]) {
   double zt, step = w->plan->def.pull_speed * h;
-  // the height's target: the floor, approached at most pull_speed x h in this step
+  // the height's target: the floor, a floating point pulled down at most pull_speed x h in
+  // this step; a point in the ground is put on it at once, as the floor row of the unplanted
+  // solution does
   rows[0].measure.fn(rows[0].measure.ctx, w->m, w->trainee_d, &zt, NULL, w->jscratch);
   rows[0].kind = CT_CON_EQ;
   rows[0].eq = ctu_default_eq_def();
-  rows[0].eq.target = zt + fmax(-step, fmin(step, rows[0].ineq.ti - zt));
+  if (ref < 0) {
+    rows[0].eq.target = zt > rows[0].ineq.ti ? fmax(rows[0].ineq.ti, zt - step) : rows[0].ineq.ti;
+    *dzv = rows[0].eq.target - zt;
+  } else {
+    // the other end of the sole moves vertically as the driving point does: the foot keeps its
+    // pitch (a sole that is not the lowest part of the foot, toes bent down, stays as it is)
+    rows[0].eq.target = zt + *dzv;
+  }
   rows[0].eq.tol = w->def.tol;
   f[0] = 1.0;
-  if (leg->plant_on && leg->plant_pt == k) {
-    xy[0] = leg->plant_xy[0];
-    xy[1] = leg->plant_xy[1];
+  if (ref >= 0) {
+    // the other end of the sole, around the driving point's anchor: at its offset from the
+    // driving point when this hold started, turned by the coach's foot yaw since then (the
+    // foot pivots when the coach's does, and is held otherwise); a new hold takes the offset
+    // of now (the two anchors fit the foot as it is: no jump)
+    double c = cos(flat->yaw - flat->yaw0), sn = sin(flat->yaw - flat->yaw0);
+    if (!(held_on && held_pt == k && flat->ref == ref)) {
+      double p[3], q[3];
+      ct_body_point_pos(w->trainee_d, &leg->pt[k], p);
+      ct_body_point_pos(w->trainee_d, &leg->pt[ref], q);
+      flat->off[0] = p[0] - q[0];
+      flat->off[1] = p[1] - q[1];
+      flat->yaw0 = flat->yaw;
+      c = 1;
+      sn = 0;
+    }
+    flat->ref = ref;
+    xy[0] = ref_xy[0] + c * flat->off[0] - sn * flat->off[1];
+    xy[1] = ref_xy[1] + sn * flat->off[0] + c * flat->off[1];
+  } else if (held_on && held_pt == k) {
+    xy[0] = held_xy[0];
+    xy[1] = held_xy[1];
   } else {
-    // a new hold: where the point is now; when another point held the foot,
-    // shifted by that point's drift from its anchor, so that the anchor of the
-    // foot carries over (no jump: the drift is the last step's residual) and a
-    // change of point never lets the foot slide
+    // a new hold: where the point is now; when the foot's plant already held a point, shifted
+    // by that point's drift from its anchor, so that the anchor of the foot carries over (no
+    // jump: the drift is the last step's residual) and a change of point never lets the foot
+    // slide
     double p[3], q[3];
     ct_body_point_pos(w->trainee_d, &leg->pt[k], p);
     xy[0] = p[0];
@@ -182,6 +220,19 @@ int ct_walk_plant_rows(const ct_walk* w, const ct_walk_leg* leg, int k, double h
     row->eq.tol = w->def.tol;
     row->measure = ct_measure_body_point(&leg->pt_h[k][a]);
     f[1 + a] = 1.0;
+  }
+  return 3;
+}
+
+// the follow rows of a leg's driving point k (ct_walk_int.h)
+int ct_walk_follow_rows(const ct_walk_leg* leg, int k, ct_con* rows, double* f) {
+  for (int a = 0; a < 2; a++) {
+    ct_con* row = &rows[a];
+    row->kind = CT_CON_EQ;
+    row->ineq = ctu_default_ineq_def();
+    row->eq = ctu_default_eq_def();
+    row->measure = ct_measure_body_point(&leg->pt_h[k][a]);
+    f[a] = 0.0;
   }
   return 2;
 }

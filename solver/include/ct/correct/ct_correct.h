@@ -16,7 +16,8 @@
 #include "ct/kin/ct_constraint.h"
 #include "ct/math/ct_solve.h"
 
-#define CT_CORRECT_MAX_ROWS 10   // a leg: floor, 2 plant rows, 7 joint limits
+#define CT_CORRECT_MAX_ROWS 16   // a leg: floor, 2 plant rows, 3 rows of the sole's other end,
+                                 // 7 joint limits
 
 // ---------------------------------------------------------------- definition
 typedef struct ct_correct_def_ {
@@ -82,5 +83,16 @@ ct_status ct_correct_chain(ct_correct_ws* ws, const ct_correct_def* def, const m
                            const mjData* coach, const mjData* trainee, const ct_chain* chain,
                            const ct_con* rows, int nrows, const double* f_override,
                            mjtNum* qvel, ct_correct_diag* diag);
+
+// The same with two priority levels (ctu_solve_priority): the last nsec of the nrows rows are
+// the secondary level, solved in the null space of the others (0 <= nsec <= nrows; nsec = 0
+// is ct_correct_chain). The walking case study puts the driving point's horizontal follow
+// rows there (ct_walk.h, CT_CONTACT_XY_FOLLOW): the floor row first, then as little
+// horizontal motion as the chain allows. diag->pinv is the primary level's.
+ct_status ct_correct_chain_priority(ct_correct_ws* ws, const ct_correct_def* def,
+                                    const mjModel* m, const mjData* coach, const mjData* trainee,
+                                    const ct_chain* chain, const ct_con* rows, int nrows, int nsec,
+                                    const double* f_override, mjtNum* qvel,
+                                    ct_correct_diag* diag);
 
 #endif

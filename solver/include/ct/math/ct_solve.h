@@ -21,6 +21,10 @@ typedef struct ctu_solve_ws_ {
   double* r;          // (m_max) scratch: F (dx - J dz)
   double* y;          // (n_max) scratch: J+ r
   double* A;          // (2 m_max^2) scratch: J J^T and its Cholesky factor
+  double* P;          // (n_max^2) scratch of ctu_solve_priority: the primary's null space
+  double* JP;         // (m_max n_max) scratch: the secondary rows projected on it
+  double* r2;         // (m_max) scratch: the secondary task
+  double* t;          // (n_max) scratch: its correction
 } ctu_solve_ws;
 
 // Allocate a workspace for up to m_max rows and n_max joints.
@@ -38,6 +42,18 @@ void ctu_solve_ws_free(ctu_solve_ws* ws);
 ct_status ctu_solve(ctu_solve_ws* ws, const ctu_pinv_def* def, double* dtheta,
                    const double* J, const double* dx, const double* f, const double* dz,
                    int m, int n, ctu_pinv_diag* diag);
+
+// Two priority levels (beyond the paper; task priority as in Nakamura, Hanafusa and Yoshikawa
+// 1987): rows 0..m-1 of J, dx, f are the primary level, rows m..m+m2-1 the secondary one.
+//   dtheta1 = dz + J1+ F1 (dx1 - J1 dz)                      (the general solution, level 1)
+//   r2      = F2 (dx2 - J2 dz) + J2 (dz - dtheta1)           (what level 2 asks beyond it)
+//   dtheta  = dtheta1 + (J2 P1)+ r2,   P1 = I - J1+ J1        (ctu_nullspace, same damping)
+// Level 2 is met as far as level 1 leaves the freedom to, and never disturbs it. F = 0 on
+// every row gives dtheta = dz (r2 = 0). m2 = 0 is ctu_solve. Needs m + m2 <= m_max. On an
+// error of level 2 dtheta is dtheta1 and its status is returned.
+ct_status ctu_solve_priority(ctu_solve_ws* ws, const ctu_pinv_def* def, double* dtheta,
+                             const double* J, const double* dx, const double* f,
+                             const double* dz, int m, int m2, int n, ctu_pinv_diag* diag);
 
 // Scalar solution (one row j of n entries), closed form, no workspace. diag may be NULL.
 // Same conventions as ct_solve.

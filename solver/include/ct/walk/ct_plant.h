@@ -5,9 +5,11 @@
 // four points (Fig. 6) and v(t) the horizontal speed of that point (a central difference of
 // the same point).
 //
-// The stance rule (with hysteresis): zmin, zmax, vmin, vmax are the extremes of z and v over
-// [t - window, t + window] (zmin is the coach's own ground near t: a clip that floats or sinks
-// has it away from the floor; zmax - zmin its step height there). The foot is planted from a
+// The stance rule (with hysteresis): zmax, vmin, vmax are the extremes of z and v over
+// [t - window, t + window], zmin the level_pct percentile of z there (the foot's own stance
+// level near t: a clip that floats or sinks has it away from the floor, and a brief dip below
+// the stance, at heel strike, does not set it; level_pct = 0 is the minimum); zmax - zmin is
+// the step height there. The foot is planted from a
 // sample with
 //   z - zmin <= height_on + frac_on (zmax - zmin)  and  v - vmin <= speed_on + vfrac_on (vmax - vmin)
 // until a sample with
@@ -25,9 +27,10 @@
 //
 // The root offset (root = CT_ROOT_FOLLOW): per planted foot i, the vertical move of the pelvis
 // that would put the coach's lowest point of that foot on the ground g under it,
-//   o_i(t) = (g(x_i, y_i) - floor_z) - max(0, z_i(t) - floor_z),
-// the ground's own height change plus the coach's float, never its penetration (the legs fold
-// for that). o(t) = min over the planted feet (weight > 0) of o_i: every planted foot can then
+//   o_i(t) = g(x_i, y_i) - z_i(t)                                  (root_ground contact)
+//   o_i(t) = (g(x_i, y_i) - floor_z) - max(0, z_i(t) - floor_z)     (root_ground float)
+// the coach's lowest point of that foot put on its ground (contact), or only the ground's own
+// height change plus the coach's float, never its penetration (float: the legs fold for it). o(t) = min over the planted feet (weight > 0) of o_i: every planted foot can then
 // reach its ground by folding. Between plants, o is linear between the neighbouring planted
 // samples (held at the ends); then the bound o >= min(0, max over both feet of (g - z)) (the
 // pelvis is never lowered by more than the clearance of the lower foot, the swing foot
@@ -50,6 +53,18 @@ typedef enum ct_root_mode_ {
 // Names as in the config ("fixed", "follow"), NULL-terminated.
 extern const char* const ct_root_mode_names[];
 
+// What the root offset puts on the ground under a planted foot.
+typedef enum ct_root_ground_ {
+  CT_ROOT_GROUND_FLOAT = 0,   // the coach's float only: a floating foot is lowered onto the
+                              // ground, a sinking one left to the legs (the first release)
+  CT_ROOT_GROUND_CONTACT = 1  // the coach's lowest point, floating or sinking: a sinking
+                              // stance foot is raised onto the ground, so that its lift-off is
+                              // the coach's rather than a toe dragged along the floor
+} ct_root_ground;
+
+// Names as in the config ("float", "contact"), NULL-terminated.
+extern const char* const ct_root_ground_names[];
+
 // The ground height under (x, y), m; NULL in ct_plant_def: the flat floor at floor_z.
 typedef double (*ct_ground_fn)(const void* ctx, double x, double y);
 
@@ -67,12 +82,20 @@ typedef struct ct_plant_def_ {
   double window;        // s, half-width of the window of the extremes; default 0.75
   double min_stance;    // s, shortest plant kept; default 0.1
   double min_swing;     // s, shorter interruptions are merged; default 0.05
+  double level_pct;     // percentile of z over the window taken as the foot's stance level
+                        // (the zmin of the rule); 0: the window's minimum (the first release's
+                        // rule); default 25 (a brief dip does not set the level)
+  int whole_foot;       // 1: a flat planted foot is held at both ends of its sole; default 1
+  double flat_on;       // deg, a planted foot is flat from a sample whose sole (heel to
+                        // foot_base) pitches at most this much; default 5
+  double flat_off;      // deg, and no longer flat above this; default 10
   double ramp;          // s, entry and exit ramps of the weight; default 0.1
   double pull_speed;    // m/s, the largest speed at which the planted solution brings the held
                         // point's height onto the floor (a floating foot is pulled down at
                         // most this fast, as dz's gap is saturated); default 0.25
   double dt;            // s, sampling of the coach; default 0.005
   ct_root_mode root;    // default CT_ROOT_FIXED
+  ct_root_ground root_ground;   // default CT_ROOT_GROUND_CONTACT
   double root_smooth;   // s, width of the moving average of the root offset; default 0.3
   double root_max;      // m, largest root offset either way; default 0.15
   double floor_z;       // m, the floor (the correction's TI on flat ground; the walk run sets
@@ -99,6 +122,10 @@ typedef struct ct_plant_plan_ {
   double* offset;                 // (nsamples) m, the root offset o (0 with root fixed)
   double offset_min, offset_max;  // m, its range
   double planted_fraction[2];     // fraction of [0, duration] with w > 0 per foot
+  int nflat[2];                   // flat intervals per foot (within the plants)
+  double flat_a[2][CT_PLANT_MAX]; // s, a flat interval's start
+  double flat_b[2][CT_PLANT_MAX]; // s, its end
+  double flat_fraction[2];        // fraction of [0, duration] flat per foot
 } ct_plant_plan;
 
 // Build the plan of coach over [0, duration] (s, > 0) on model m (the walker's names): one
@@ -112,6 +139,11 @@ void ct_plant_plan_free(ct_plant_plan* plan);
 
 // Plant weight of foot side (0 right, 1 left) at time t, in [0, 1].
 double ct_plant_weight(const ct_plant_plan* plan, int side, double t);
+
+// Flat weight of foot side at time t, in [0, 1]: the plant weight's ramps on the foot's flat
+// intervals (the coach's sole within flat_on..flat_off deg of level while planted), 0
+// elsewhere; the correction then also holds the other end of the sole (docs/contact.md).
+double ct_plant_flat_weight(const ct_plant_plan* plan, int side, double t);
 
 // Root offset at time t (linear between samples, held beyond the ends), m.
 double ct_plant_offset(const ct_plant_plan* plan, double t);

@@ -72,6 +72,17 @@ typedef enum ct_walk_points_ {
 
 #define CT_WALK_MAX_POINTS 20
 
+// How the driving point moves horizontally under the floor correction (docs/contact.md,
+// "Why the correction adds skate"). Beyond the paper: its floor row constrains the height only.
+typedef enum ct_contact_xy_ {
+  CT_CONTACT_XY_FREE = 0,     // the paper's floor row alone: the minimum-norm correction of the
+                              // height moves the point horizontally as the chain's Jacobian
+                              // couples them (J_xy J_z+ e)
+  CT_CONTACT_XY_FOLLOW = 1    // two rows beside it with f = 0, J_xy dtheta = J_xy dz: the point
+                              // moves horizontally exactly as the secondary task moves it, the
+                              // correction is vertical (f = 0 everywhere gives dz: continuous)
+} ct_contact_xy;
+
 // What the strict switch (a zero-thickness zone: mode none, and the DIRECT state of the
 // dissymmetric automaton) does with a trainee on the floor (docs/transition.md, "Readings").
 typedef enum ct_strict_switch_ {
@@ -115,6 +126,28 @@ typedef struct ct_walk_trace_ {
                     // (body CT_BODY_TRAINEE = 0, CT_BODY_COACH = 1; side 0 right, 1 left)
 } ct_walk_trace;
 
+// Which candidate drives a leg's correction in a step, a reading of the paper's "most
+// demanding vertex" (section 5: "An ideal solution would be to detect the most demanding
+// vertex on a polyhedral approximation of the TRAINEE foot").
+typedef enum ct_walk_driving_ {
+  CT_DRIVING_LOWEST = 0,    // the lowest at the step's start (the paper's four points, Fig. 6)
+  CT_DRIVING_PREDICTED = 1  // the lowest at the step's end under the secondary task's motion,
+                            // x + J dz: on a foot that rolls, the corner that is going down
+} ct_walk_driving;
+
+// Which candidates of a leg have floor rows in a step (beyond the paper, which has one).
+typedef enum ct_walk_contacts_ {
+  CT_CONTACTS_ONE = 0,      // the driving point alone (the paper)
+  CT_CONTACTS_ALL = 1       // the driving point, and every other candidate in contact (at or
+                            // below TI + CT_WALK_CONTACT_BAND, the lowest CT_WALK_MAX_CONTACTS
+                            // - 1 of them) as rows of the vectorial solution with the same
+                            // zone: a flat foot is held on its corners together instead of
+                            // one at a time (one corner pushed up, the next pushed down)
+} ct_walk_contacts;
+
+#define CT_WALK_CONTACT_BAND 1e-3   // m
+#define CT_WALK_MAX_CONTACTS 6
+
 // ---------------------------------------------------------------- definition
 typedef struct ct_walk_def_ {
   ct_walk_mode mode;            // default CT_WALK_DISSYMMETRIC
@@ -126,6 +159,10 @@ typedef struct ct_walk_def_ {
                                 // with TI = 0 (docs/terrain.md)
   double tol;                   // constraint tolerance, m; default 1e-4
   ct_walk_points points;        // candidate points per foot; default CT_POINTS_PAPER
+  ct_walk_driving driving;      // which candidate drives; default CT_DRIVING_LOWEST
+  ct_walk_contacts contacts;    // which candidates have floor rows; default CT_CONTACTS_ONE
+  ct_contact_xy contact_xy;     // the driving point's horizontal rows; default
+                                // CT_CONTACT_XY_FREE (the paper's floor row alone)
   ct_strict_switch strict;      // what a zero-thickness zone (the strict switch) means;
                                 // default CT_STRICT_COACH
   ct_goal_time goal_time;       // which coach sets the goal; default CT_GOAL_STEP_START
@@ -167,9 +204,18 @@ typedef struct ct_walk_diag_ {
                               // points on the floor), including those accepted at dt_min
   long plant_steps[2];        // [leg] accepted steps with the plant rows (weight > 0)
   long plant_holds[2];        // [leg] plants started, and changes of the held point
+  long flat_steps[2];         // [leg] accepted steps that also held the other end of the sole
 } ct_walk_diag;
 
 // ---------------------------------------------------------------- per-leg state
+// The hold of the other end of a flat sole (docs/contact.md, "The whole foot").
+typedef struct ct_walk_flat_ {
+  int ref;                    // the driving point it is held around
+  double off[2];              // m, its horizontal offset from that point when the hold started
+  double yaw0;                // rad, the coach's foot yaw then (heel to foot_base)
+  double yaw;                 // rad, the coach's foot yaw at the step's end
+} ct_walk_flat;
+
 typedef struct ct_walk_leg_ {
   ct_chain chain_ankle;       // hip (3) + knee + ankle (2)
   ct_chain chain_toe;         // chain_ankle + toe
@@ -192,6 +238,13 @@ typedef struct ct_walk_leg_ {
   int plant_pt;               // the candidate it held
   double plant_xy[2];         // m, where: the point's position when its hold started
   double plant_w;             // plant weight of the last accepted step
+  int pt_rear[CT_WALK_MAX_POINTS];   // 1 if the candidate is on the rear half of the sole
+                              // (the foot body, behind the middle of heel and foot_base)
+  int flat_on;                // 1 while the last accepted step held the other end of the sole
+  int flat_pt;                // that candidate (the heel or foot_base site)
+  double flat_xy[2];          // m, where it is held
+  ct_walk_flat flat;          // how it is held
+  double flat_w;              // flat weight of the last accepted step
 } ct_walk_leg;
 
 // ---------------------------------------------------------------- the run state
@@ -207,6 +260,7 @@ typedef struct ct_walk_ {
   mjtNum *q_coach, *q_next, *gap, *inc, *dz, *qvel;   // (nq or nv)
   mjtNum *jrow, *jscratch;    // (nv, 3 nv) the driving point's Jacobian row (mode separating)
   mjtNum* qplant;             // (nv) the planted solution of a leg (ct_walk_attach_plan)
+  mjtNum* qflat;              // (nv) the planted solution with the whole sole held
   ct_correct_ws cws;
   ct_loop_ws lws;
   double t;                   // time of the accepted state, s

@@ -1,0 +1,233 @@
+// ct_walkleg.c: one leg of one attempted step of the walking case study (ct_walk.h): the
+// candidate points' heights, the driving point, the floor row, and steps 2-4 of a leg (its
+// rows, the general solution on its chain, the planted solution and its blend;
+// docs/walking.md, docs/contact.md).
+#include <math.h>
+#include <string.h>
+
+#include "ct_walk_int.h"
+
+// height of a candidate point of a leg in state d (after forward kinematics); on a terrain,
+// its height above the ground counted from floor_z, z - h(x, y) + floor_z, so that every
+// comparison with floor_z holds on either ground
+double ct_walk_point_z(const ct_walk* w, const mjData* d, int side, int k) {
+  double p[3];
+  if (w->def.terrain) return ct_terrain_point_gap(&w->leg[side].tpt[k], d) + w->def.floor_z;
+  ct_body_point_pos(d, &w->leg[side].pt[k], p);
+  return p[2];
+}
+
+// the lowest of the candidate points of a leg
+int ct_walk_lowest_point(const ct_walk* w, const mjData* d, int side) {
+  int best = 0;
+  for (int k = 1; k < w->leg[side].npts; k++)
+    if (ct_walk_point_z(w, d, side, k) < ct_walk_point_z(w, d, side, best)) best = k;
+  return best;
+}
+
+// the candidate that drives a leg in this step (ct_walk_driving): the lowest now, or the
+// lowest at the step's end under the motion qvel holds (dz on this leg's dofs)
+static int driving_point(ct_walk* w, int side) {
+  ct_walk_leg* leg = &w->leg[side];
+  ct_con row;
+  int best = 0;
+  double zbest = INFINITY;
+  if (w->def.driving == CT_DRIVING_LOWEST) return ct_walk_lowest_point(w, w->trainee_d, side);
+  for (int k = 0; k < leg->npts; k++) {
+    double x, z;
+    ct_walk_floor_row(w, leg, k, 0.0, &row);
+    row.measure.fn(row.measure.ctx, w->m, w->trainee_d, &x, w->jrow, w->jscratch);
+    z = x;
+    for (int v = 0; v < w->m->nv; v++) z += w->jrow[v] * w->qvel[v];
+    if (z < zbest) {
+      zbest = z;
+      best = k;
+    }
+  }
+  return best;
+}
+
+// zone thickness a leg uses in its current state and the run's mode
+static double leg_thickness(const ct_walk* w, const ct_walk_leg* leg) {
+  switch (w->def.mode) {
+    case CT_WALK_NONE:
+      return 0.0;
+    case CT_WALK_SYMMETRIC:
+      return w->def.thickness;
+    case CT_WALK_DISSYMMETRIC:
+      return leg->state == CT_LEG_INVERSE ? w->def.thickness : 0.0;
+    default:
+      return 0.0;
+  }
+}
+
+// the floor constraint on one point of a leg
+void ct_walk_floor_row(const ct_walk* w, const ct_walk_leg* leg, int point, double thickness,
+                      ct_con* row) {
+  row->kind = CT_CON_INEQ;
+  row->ineq = ctu_default_ineq_def();
+  row->ineq.ti = w->def.floor_z;
+  row->ineq.thickness = thickness;
+  row->ineq.side = 1;
+  row->ineq.tol = w->def.tol;
+  row->ineq.coach_hold = w->def.strict == CT_STRICT_COACH;
+  row->eq = ctu_default_eq_def();
+  row->measure = ct_measure_body_point(&leg->pt[point]);
+  if (w->def.terrain) {
+    // the height above the terrain, z - h(x, y) >= 0: TI is the terrain under the point
+    row->ineq.ti = 0;
+    row->measure = ct_measure_terrain_height(&leg->tpt[point]);
+  }
+}
+
+
+// one chain solve of a leg into v (nv: holds dz on entry), counting its
+// numerical warnings
+static ct_status leg_solve(ct_walk* w, const mjData* goal, const ct_chain* chain,
+                           const ct_con* rows, int nrows, int nsec, const double* f_over,
+                           mjtNum* v, ct_correct_diag* cd) {
+  ct_status s = ct_correct_chain_priority(&w->cws, &w->def.correct, w->m, goal, w->trainee_d,
+                                          chain, rows, nrows, nsec, f_over, v, cd);
+  if (s == CT_ERR_NUMERIC) {
+    w->diag.numeric_errors++;
+    return CT_OK;
+  }
+  if (s == CT_OK && (cd->pinv.damped > 0 || cd->pinv.rank < 1)) w->diag.singular_steps++;
+  return s;
+}
+
+// the planted solution of a leg into w->qplant (holding dz on entry, as w->qflat): B1, the
+// driving point k held (its floor row as the equality height = TI, its x and y at the
+// anchor, all at f = 1) with the limit rows; on a flat foot (flat weight fw > 0) also B2, B1
+// with the other end of the sole held the same way (foot_base for a point of the rear half,
+// else the heel), and qplant = (1 - fw) B1 + fw B2 on the chain (docs/contact.md)
+static ct_status planted_solution(ct_walk* w, int side, double h, const mjData* goal,
+                                  const ct_chain* chain, const ct_con* rows, int nrows,
+                                  int k, ct_walk_step_out* out) {
+  ct_walk_leg* leg = &w->leg[side];
+  ct_con prow[CT_CORRECT_MAX_ROWS];
+  double pf[CT_CORRECT_MAX_ROWS], fw, dzv = 0;
+  ct_correct_diag cd;
+  ct_status s;
+  int np, nb, o;
+  for (int i = 0; i < CT_CORRECT_MAX_ROWS; i++) pf[i] = -1;
+  prow[0] = rows[0];
+  nb = ct_walk_hold_rows(w, leg, k, h, leg->plant_on, leg->plant_pt, leg->plant_xy, -1, NULL,
+                         NULL, &dzv, prow, pf, out->pxy[side]);
+  np = nb;
+  for (int i = 1; i < nrows; i++) prow[np++] = rows[i];
+  mju_copy(w->qflat, w->qplant, w->m->nv);
+  if ((s = leg_solve(w, goal, chain, prow, np, 0, pf, w->qplant, &cd)) != CT_OK) return s;
+  fw = w->plan->def.whole_foot ? ct_plant_flat_weight(w->plan, side, w->t + h) : 0.0;
+  out->fw[side] = fw;
+  if (!(fw > 0)) return CT_OK;
+  o = leg->pt_rear[k] ? CT_POINT_FOOT_BASE : CT_POINT_HEEL;
+  out->fpt[side] = o;
+  // B2: the three rows of the other end after B1's, then the limit rows
+  np = nb;
+  ct_walk_floor_row(w, leg, o, 0.0, &prow[np]);
+  out->flat[side] = leg->flat;
+  {
+    const mjtNum* hp = w->coach_next_d->site_xpos + 3 * w->map.site[side][CT_POINT_HEEL];
+    const mjtNum* bp = w->coach_next_d->site_xpos + 3 * w->map.site[side][CT_POINT_FOOT_BASE];
+    out->flat[side].yaw = atan2(bp[1] - hp[1], bp[0] - hp[0]);
+  }
+  np += ct_walk_hold_rows(w, leg, o, h, leg->flat_on, leg->flat_pt, leg->flat_xy, k,
+                          out->pxy[side], &out->flat[side], &dzv, prow + np, pf + np,
+                          out->fxy[side]);
+  for (int i = 1; i < nrows; i++) {
+    pf[np] = -1;
+    prow[np++] = rows[i];
+  }
+  if ((s = leg_solve(w, goal, chain, prow, np, 0, pf, w->qflat, &cd)) != CT_OK) return s;
+  for (int i = 0; i < chain->ndof; i++) {
+    int d = chain->dof[i];
+    w->qplant[d] = (1 - fw) * w->qplant[d] + fw * w->qflat[d];
+  }
+  return CT_OK;
+}
+
+// steps 2-4 for one leg: its rows (the floor row of the lowest point, the
+// separating test, the joint limits) solved on its chain into w->qvel; a
+// planted foot (weight pw > 0) blends that solution with the planted one (the
+// plant rows added, at full weight) as (1 - pw) A + pw B, so that a plant
+// starts and ends without a jump (docs/contact.md)
+ct_status ct_walk_leg_step(ct_walk* w, int side, double h, const mjData* goal, ct_walk_step_out* out) {
+  const mjModel* m = w->m;
+  ct_walk_leg* leg = &w->leg[side];
+  ct_con rows[CT_CORRECT_MAX_ROWS];
+  double f_over[CT_CORRECT_MAX_ROWS];
+  int k = driving_point(w, side), nrows = 1, need_toe = 0, over = 0, nxy = 0, ncon;
+  const ct_chain* chain;
+  ct_correct_diag cd;
+  ct_status s;
+  double pw = w->plan ? ct_plant_weight(w->plan, side, w->t + h) : 0.0;
+  ct_walk_floor_row(w, leg, k, leg_thickness(w, leg), &rows[0]);
+  for (int i = 0; i < CT_CORRECT_MAX_ROWS; i++) f_over[i] = -1;
+
+  // mode separating: the constraint holds (f = 1, goal the floor) when the
+  // secondary task's own motion of the point over the step, J dz, would end on
+  // or below the floor, and lets go (f = 0) when that motion ends above it
+  if (w->def.mode == CT_WALK_SEPARATING) {
+    double xt, jdz = 0;
+    rows[0].measure.fn(rows[0].measure.ctx, m, w->trainee_d, &xt, w->jrow, w->jscratch);
+    for (int v = 0; v < m->nv; v++) jdz += w->jrow[v] * w->qvel[v];
+    f_over[0] = xt + jdz < rows[0].ineq.ti + w->def.tol ? 1.0 : 0.0;
+  }
+  // the other candidates in contact (contacts all), the lowest first
+  if (w->def.contacts == CT_CONTACTS_ALL) {
+    int used[CT_WALK_MAX_POINTS] = {0};
+    used[k] = 1;
+    while (nrows < CT_WALK_MAX_CONTACTS) {
+      int best = -1;
+      double zb = w->def.floor_z + CT_WALK_CONTACT_BAND;
+      for (int j = 0; j < leg->npts; j++) {
+        double z;
+        if (used[j]) continue;
+        z = ct_walk_point_z(w, w->trainee_d, side, j);
+        if (z <= zb) {
+          zb = z;
+          best = j;
+        }
+      }
+      if (best < 0) break;
+      used[best] = 1;
+      ct_walk_floor_row(w, leg, best, leg_thickness(w, leg), &rows[nrows++]);
+      if (leg->pt_toes[best]) need_toe = 1;
+    }
+  }
+  ncon = nrows;
+  // the joint limits join the floor row (the vectorial solution of section 4);
+  // a toe row puts the toe dof in the chain (its column is zero in the heel's
+  // floor row)
+  if (w->def.joint_limits) {
+    int toe_lim = 0;
+    nrows += ct_walk_limit_rows(w, leg, w->trainee_d, rows + nrows,
+                                CT_CORRECT_MAX_ROWS - 5 - ncon, &toe_lim);
+    need_toe |= toe_lim;
+  }
+  out->nlim[side] = nrows - ncon;
+  // the follow rows last: the secondary level of the solution (the floor and the limits first)
+  if (w->def.contact_xy == CT_CONTACT_XY_FOLLOW)
+    nxy = ct_walk_follow_rows(leg, k, rows + nrows, f_over + nrows);
+  over = w->def.mode == CT_WALK_SEPARATING || nxy > 0;
+  out->active[side] = k;
+  out->pw[side] = pw;
+  chain = leg->pt_toes[k] || need_toe ? &leg->chain_toe : &leg->chain_ankle;
+  if (pw > 0) mju_copy(w->qplant, w->qvel, m->nv);
+  if ((s = leg_solve(w, goal, chain, rows, nrows + nxy, nxy, over ? f_over : NULL, w->qvel,
+                     &cd)) != CT_OK)
+    return s;
+  out->tr[side] = cd.tr[0];
+  if (over) out->tr[side].f = cd.f[0];  // the automaton reads the f actually used
+  out->fw[side] = 0;
+  if (!(pw > 0)) return CT_OK;
+  if ((s = planted_solution(w, side, h, goal, chain, rows, nrows, k, out)) != CT_OK) return s;
+  for (int i = 0; i < chain->ndof; i++) {
+    int d = chain->dof[i];
+    w->qvel[d] = (1 - pw) * w->qvel[d] + pw * w->qplant[d];
+  }
+  out->tr[side].f = fmax(out->tr[side].f, pw);
+  return CT_OK;
+}
+
