@@ -29,6 +29,7 @@ static const char* const points_names[] = {"paper", "corners", NULL};   // ct_wa
 static const char* const contact_xy_names[] = {"free", "follow", NULL};  // ct_contact_xy
 static const char* const driving_names[] = {"lowest", "predicted", NULL};  // ct_walk_driving
 static const char* const contacts_names[] = {"one", "all", NULL};  // ct_walk_contacts
+static const char* const geometry_names[] = {"off", "collision", NULL};  // ct_walk_geometry
 static const char* const goal_time_names[] = {"step_end", "step_start", NULL};  // ct_goal_time
 static const char* const leave_names[] = {"f_zero", "f_below_one", NULL};  // ct_leave_inverse
 
@@ -245,7 +246,7 @@ static void read_correction(ct_cfg* c, ct_cfg_obj* root, ct_walk_def* w, ct_plan
   ct_cfg_obj corr, loop;
   int mode = (int)w->mode, st = (int)w->strict, pts = (int)w->points;
   int gt = (int)w->goal_time, li = (int)w->leave_inverse, cxy = (int)w->contact_xy;
-  int drv = (int)w->driving, cts = (int)w->contacts;
+  int drv = (int)w->driving, cts = (int)w->contacts, geo = (int)w->geometry;
   double zone_deg = w->limit_zone * 180 / CT_PI;
   ct_cfg_object(c, root, "correction", &corr);
   ct_cfg_choice(c, &corr, "mode", ct_walk_mode_names, &mode);
@@ -263,6 +264,8 @@ static void read_correction(ct_cfg* c, ct_cfg_obj* root, ct_walk_def* w, ct_plan
   w->driving = (ct_walk_driving)drv;
   ct_cfg_choice(c, &corr, "contacts", contacts_names, &cts);
   w->contacts = (ct_walk_contacts)cts;
+  ct_cfg_choice(c, &corr, "geometry", geometry_names, &geo);
+  w->geometry = (ct_walk_geometry)geo;
   ct_cfg_choice(c, &corr, "goal_time", goal_time_names, &gt);
   w->goal_time = (ct_goal_time)gt;
   ct_cfg_choice(c, &corr, "leave_inverse", leave_names, &li);
@@ -453,6 +456,7 @@ static void correction_json(cJSON* cfg, const ct_walk_def* w, const ct_plant_def
   cJSON_AddStringToObject(corr, "contact_xy", contact_xy_names[w->contact_xy]);
   cJSON_AddStringToObject(corr, "driving", driving_names[w->driving]);
   cJSON_AddStringToObject(corr, "contacts", contacts_names[w->contacts]);
+  cJSON_AddStringToObject(corr, "geometry", geometry_names[w->geometry]);
   cJSON_AddStringToObject(corr, "goal_time", goal_time_names[w->goal_time]);
   cJSON_AddStringToObject(corr, "leave_inverse", leave_names[w->leave_inverse]);
   cJSON_AddBoolToObject(corr, "joint_limits", w->joint_limits);

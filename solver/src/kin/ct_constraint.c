@@ -47,6 +47,27 @@ ct_measure ct_measure_body_point(const ct_body_point* bp) {
   return me;
 }
 
+static void body_dir_fn(const void* ctx, const mjModel* m, const mjData* d, double* value,
+                        mjtNum* jac_full, mjtNum* scratch) {
+  const ct_body_dir* bd = (const ct_body_dir*)ctx;
+  double p[3];
+  ct_body_point_pos(d, &bd->pt, p);
+  *value = bd->n[0] * p[0] + bd->n[1] * p[1] + bd->n[2] * p[2] + bd->off;
+  if (jac_full) {
+    mj_jac(m, d, scratch, NULL, p, bd->pt.body);
+    for (int k = 0; k < m->nv; k++)
+      jac_full[k] = bd->n[0] * scratch[k] + bd->n[1] * scratch[m->nv + k] +
+                    bd->n[2] * scratch[2 * m->nv + k];
+  }
+}
+
+ct_measure ct_measure_body_dir(const ct_body_dir* bd) {
+  ct_measure me;
+  me.fn = body_dir_fn;
+  me.ctx = bd;
+  return me;
+}
+
 // coordinate of a hinge or slide joint; its Jacobian row is the unit vector of its dof
 static void joint_fn(const void* ctx, const mjModel* m, const mjData* d, double* value,
                      mjtNum* jac_full, mjtNum* scratch) {

@@ -29,6 +29,7 @@ ct_walk_def ct_default_walk_def(void) {
   d.contact_xy = CT_CONTACT_XY_FREE;
   d.driving = CT_DRIVING_LOWEST;
   d.contacts = CT_CONTACTS_ONE;
+  d.geometry = CT_GEOMETRY_OFF;
   d.dt_max = 0.01;
   d.dt_min = 1e-4;
   d.shorten = 0.5;
@@ -75,7 +76,8 @@ static ct_status check_def(const ct_walk_def* d, char* err, int err_sz) {
       d->strict > CT_STRICT_COACH || (int)d->contact_xy < 0 ||
       d->contact_xy > CT_CONTACT_XY_FOLLOW || (int)d->driving < 0 ||
       d->driving > CT_DRIVING_PREDICTED || (int)d->contacts < 0 ||
-      d->contacts > CT_CONTACTS_ALL) {
+      d->contacts > CT_CONTACTS_ALL || (int)d->geometry < 0 ||
+      d->geometry > CT_GEOMETRY_COLLISION) {
     snprintf(err, (size_t)err_sz, "walk: invalid goal_time %d, leave_inverse %d or strict %d",
              (int)d->goal_time, (int)d->leave_inverse, (int)d->strict);
     return CT_ERR_RANGE;
@@ -193,6 +195,8 @@ static ct_status attempt(ct_walk* w, double h, ct_walk_step_out* out, int* viola
   ctu_secondary_task(&w->def.secondary, w->dz, w->gap, w->inc, m->nv, h);
   mju_copy(w->qvel, w->dz, m->nv);
 
+  // the collision rows' contacts on the accepted state (geometry collision)
+  ct_walk_collision_points(w);
   // 2-4. per leg: the lowest point drives the correction of its chain, its goal
   // set by the coach of the reading (goal_time)
   goal_coach = w->def.goal_time == CT_GOAL_STEP_START ? w->coach_d : w->coach_next_d;
@@ -212,6 +216,10 @@ static ct_status attempt(ct_walk* w, double h, ct_walk_step_out* out, int* viola
     int k = ct_walk_lowest_point(w, w->cand_d, side);
     if (ct_walk_point_z(w, w->cand_d, side, k) < w->def.floor_z - w->def.tol) *violated = 1;
   }
+  // with the collision rows, a sole still through the ground by more than tol
+  if (!*violated && w->def.geometry == CT_GEOMETRY_COLLISION &&
+      ct_walk_sole_depth(w, w->cand_d) < -w->def.tol)
+    *violated = 1;
   // and, with the joint limits, a leg joint still beyond its range
   if (w->def.joint_limits && ct_walk_limits_violated(w, w->cand_d)) {
     if (!*violated) w->diag.limit_rejections++;
@@ -277,6 +285,7 @@ static void accept(ct_walk* w, double h, const ct_walk_step_out* out) {
     leg->active = active[side];
     leg->nlimit = nlim[side];
     w->diag.limit_rows += nlim[side];
+    w->diag.geometry_rows += out->ngeo[side];
     leg->tr = tr[side];
     leg->f = tr[side].f;
     leg->plant_w = out->pw[side];

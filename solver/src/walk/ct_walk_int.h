@@ -24,11 +24,13 @@ int ct_walk_limits_violated(const ct_walk* w, const mjData* d);
 // rows (3).
 // With ref < 0 (the driving point) *dzv is written: the height's change this step. With
 // ref >= 0 (the other end of a flat sole: ref the held driving point, ref_xy its anchor,
-// *dzv its change) the height's target is the point's own height plus *dzv (the foot keeps
-// its pitch) and x, y are ref_xy plus the offset of the two points when this hold started
+// *dzv its change) the height's target is ref's target plus the point's height above ref
+// when this hold started, changed by as much as the coach's (flat->dzc, the caller's, against
+// flat->dzc0), and x, y are ref_xy plus the offset of the two points when this hold started
 // (in *flat, with the coach's foot yaw then), turned by the coach's foot yaw since
-// (flat->yaw, the caller's): a new hold (another point, or another ref) takes the offset of
-// now. Returns the rows (3).
+// (flat->yaw, the caller's): the foot turns and pitches as the coach's does around the held
+// point. A new hold (another point, or another ref) takes the offsets of now. Returns the
+// rows (3).
 int ct_walk_hold_rows(const ct_walk* w, const ct_walk_leg* leg, int k, double h, int held_on,
                       int held_pt, const double held_xy[2], int ref, const double ref_xy[2],
                       ct_walk_flat* flat, double* dzv, ct_con* rows, double* f, double xy[2]);
@@ -49,6 +51,7 @@ typedef struct ct_walk_step_out_ {
   int fpt[2];            // the other end of the sole held (with fw > 0)
   double fxy[2][2];      // its x, y
   ct_walk_flat flat[2];  // how it is held
+  int ngeo[2];           // collision rows
 } ct_walk_step_out;
 
 // Height of a candidate point k of a leg in state d (after forward kinematics); on a terrain,
@@ -61,6 +64,15 @@ int ct_walk_lowest_point(const ct_walk* w, const mjData* d, int side);
 // The floor constraint on candidate point of a leg, with this zone thickness.
 void ct_walk_floor_row(const ct_walk* w, const ct_walk_leg* leg, int point, double thickness,
                        ct_con* row);
+
+// The collision rows' contacts of both legs on the trainee's accepted state (geometry
+// collision): mj_collision, then per leg and sole geom the deepest contact with the floor or
+// the terrain closer than tol, into leg->geo (leg->ngeo set; 0 without the option).
+void ct_walk_collision_points(ct_walk* w);
+
+// The deepest contact of either sole with the floor or the terrain in state d (mj_collision,
+// m; +inf when none): the verification of the collision rows.
+double ct_walk_sole_depth(const ct_walk* w, mjData* d);
 
 // Steps 2-4 for one leg in a step of h s: its rows solved on its chain into w->qvel (holding
 // dz and the other leg's solution on entry), blended with the planted solution while the foot

@@ -109,7 +109,7 @@ static ct_status planted_solution(ct_walk* w, int side, double h, const mjData* 
   double pf[CT_CORRECT_MAX_ROWS], fw, dzv = 0;
   ct_correct_diag cd;
   ct_status s;
-  int np, nb, o;
+  int np, nb, o, nsec;
   for (int i = 0; i < CT_CORRECT_MAX_ROWS; i++) pf[i] = -1;
   prow[0] = rows[0];
   nb = ct_walk_hold_rows(w, leg, k, h, leg->plant_on, leg->plant_pt, leg->plant_xy, -1, NULL,
@@ -123,23 +123,22 @@ static ct_status planted_solution(ct_walk* w, int side, double h, const mjData* 
   if (!(fw > 0)) return CT_OK;
   o = leg->pt_rear[k] ? CT_POINT_FOOT_BASE : CT_POINT_HEEL;
   out->fpt[side] = o;
-  // B2: the three rows of the other end after B1's, then the limit rows
-  np = nb;
+  // B2: B1's rows, then the three rows of the other end as the secondary level (the driving
+  // point's hold and the limits first: the sole's other end as far as they leave it free)
   ct_walk_floor_row(w, leg, o, 0.0, &prow[np]);
   out->flat[side] = leg->flat;
   {
     const mjtNum* hp = w->coach_next_d->site_xpos + 3 * w->map.site[side][CT_POINT_HEEL];
     const mjtNum* bp = w->coach_next_d->site_xpos + 3 * w->map.site[side][CT_POINT_FOOT_BASE];
     out->flat[side].yaw = atan2(bp[1] - hp[1], bp[0] - hp[0]);
+    out->flat[side].dzc = ct_walk_point_z(w, w->coach_next_d, side, o) -
+                          ct_walk_point_z(w, w->coach_next_d, side, k);
   }
-  np += ct_walk_hold_rows(w, leg, o, h, leg->flat_on, leg->flat_pt, leg->flat_xy, k,
-                          out->pxy[side], &out->flat[side], &dzv, prow + np, pf + np,
-                          out->fxy[side]);
-  for (int i = 1; i < nrows; i++) {
-    pf[np] = -1;
-    prow[np++] = rows[i];
-  }
-  if ((s = leg_solve(w, goal, chain, prow, np, 0, pf, w->qflat, &cd)) != CT_OK) return s;
+  nsec = ct_walk_hold_rows(w, leg, o, h, leg->flat_on, leg->flat_pt, leg->flat_xy, k,
+                           out->pxy[side], &out->flat[side], &dzv, prow + np, pf + np,
+                           out->fxy[side]);
+  if ((s = leg_solve(w, goal, chain, prow, np + nsec, nsec, pf, w->qflat, &cd)) != CT_OK)
+    return s;
   for (int i = 0; i < chain->ndof; i++) {
     int d = chain->dof[i];
     w->qplant[d] = (1 - fw) * w->qplant[d] + fw * w->qflat[d];
@@ -196,6 +195,20 @@ ct_status ct_walk_leg_step(ct_walk* w, int side, double h, const mjData* goal, c
       if (leg->pt_toes[best]) need_toe = 1;
     }
   }
+  // the collision rows (geometry collision): each kept on the ground's tangent plane
+  for (int g = 0; g < leg->ngeo; g++) {
+    ct_con* row = &rows[nrows++];
+    row->kind = CT_CON_INEQ;
+    row->ineq = ctu_default_ineq_def();
+    row->ineq.ti = 0;
+    row->ineq.thickness = 0;
+    row->ineq.side = 1;
+    row->ineq.tol = w->def.tol;
+    row->eq = ctu_default_eq_def();
+    row->measure = ct_measure_body_dir(&leg->geo[g]);
+    if (leg->geo[g].pt.body == w->map.toes_body[side]) need_toe = 1;
+  }
+  out->ngeo[side] = leg->ngeo;
   ncon = nrows;
   // the joint limits join the floor row (the vectorial solution of section 4);
   // a toe row puts the toe dof in the chain (its column is zero in the heel's

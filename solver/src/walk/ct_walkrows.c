@@ -164,13 +164,26 @@ int ct_walk_hold_rows(const ct_walk* w, const ct_walk_leg* leg, int k, double h,
   rows[0].measure.fn(rows[0].measure.ctx, w->m, w->trainee_d, &zt, NULL, w->jscratch);
   rows[0].kind = CT_CON_EQ;
   rows[0].eq = ctu_default_eq_def();
-  if (ref < 0) {
+  if (ref < 0 && leg->ngeo > 0) {
+    // the sole touches the ground through a collision row (a step's edge under it): the foot
+    // rests there, and the held point only stays above the ground (no pull)
+    rows[0].kind = CT_CON_INEQ;
+    rows[0].ineq.thickness = 0;
+    *dzv = 0;
+  } else if (ref < 0) {
     rows[0].eq.target = zt > rows[0].ineq.ti ? fmax(rows[0].ineq.ti, zt - step) : rows[0].ineq.ti;
     *dzv = rows[0].eq.target - zt;
   } else {
-    // the other end of the sole moves vertically as the driving point does: the foot keeps its
-    // pitch (a sole that is not the lowest part of the foot, toes bent down, stays as it is)
-    rows[0].eq.target = zt + *dzv;
+    // the other end of the sole: at its height above the driving point's target when this
+    // hold started, changed as the coach's (the foot pitches when the coach's does; a sole
+    // that is not the lowest part of the foot, toes bent down, stays as it is)
+    int side = (int)(leg - w->leg);
+    double zr = ct_walk_point_z(w, w->trainee_d, side, ref) - w->def.floor_z + rows[0].ineq.ti;
+    if (!(held_on && held_pt == k && flat->ref == ref)) {
+      flat->dz0 = zt - zr;
+      flat->dzc0 = flat->dzc;
+    }
+    rows[0].eq.target = zr + *dzv + flat->dz0 + (flat->dzc - flat->dzc0);
   }
   rows[0].eq.tol = w->def.tol;
   f[0] = 1.0;
@@ -235,4 +248,78 @@ int ct_walk_follow_rows(const ct_walk_leg* leg, int k, ct_con* rows, double* f) 
     f[a] = 0.0;
   }
   return 2;
+}
+
+// 1 if contact c is between a sole geom and the ground (the floor or the terrain)
+static int sole_ground(const ct_walk* w, const mjContact* c) {
+  int ground = c->geom1 == w->map.floor_geom || c->geom2 == w->map.floor_geom ||
+               (w->map.terrain_geom >= 0 &&
+                (c->geom1 == w->map.terrain_geom || c->geom2 == w->map.terrain_geom));
+  for (int side = 0; ground && side < 2; side++)
+    if (c->geom1 == w->map.foot_geom[side] || c->geom2 == w->map.foot_geom[side] ||
+        c->geom1 == w->map.toes_geom[side] || c->geom2 == w->map.toes_geom[side])
+      return 1;
+  return 0;
+}
+
+double ct_walk_sole_depth(const ct_walk* w, mjData* d) {
+  double deepest = INFINITY;
+  mj_collision(w->m, d);
+  for (int i = 0; i < d->ncon; i++)
+    if (sole_ground(w, &d->contact[i])) deepest = fmin(deepest, d->contact[i].dist);
+  return deepest;
+}
+
+// the collision rows' contacts (ct_walk_int.h)
+void ct_walk_collision_points(ct_walk* w) {
+  const mjModel* m = w->m;
+  mjData* d = w->trainee_d;
+  double best[2][2] = {{INFINITY, INFINITY}, {INFINITY, INFINITY}};
+  int at[2][2] = {{-1, -1}, {-1, -1}};
+  w->leg[0].ngeo = w->leg[1].ngeo = 0;
+  if (w->def.geometry != CT_GEOMETRY_COLLISION) return;
+  mj_collision(m, d);
+  for (int i = 0; i < d->ncon; i++) {
+    const mjContact* c = &d->contact[i];
+    if (!sole_ground(w, c) || !(c->dist < w->def.tol)) continue;
+    for (int side = 0; side < 2; side++)
+      for (int g = 0; g < 2; g++) {
+        int geom = g == 0 ? w->map.foot_geom[side] : w->map.toes_geom[side];
+        if ((c->geom1 == geom || c->geom2 == geom) && c->dist < best[side][g]) {
+          best[side][g] = c->dist;
+          at[side][g] = i;
+        }
+      }
+  }
+  for (int side = 0; side < 2; side++) {
+    ct_walk_leg* leg = &w->leg[side];
+    for (int g = 0; g < 2; g++) {
+      const mjContact* c;
+      ct_body_dir* bd;
+      int geom, body;
+      double n[3], pf[3], pg[3], rel[3];
+      const mjtNum *xb, *R;
+      if (at[side][g] < 0) continue;
+      c = &d->contact[at[side][g]];
+      geom = g == 0 ? w->map.foot_geom[side] : w->map.toes_geom[side];
+      // the normal out of the ground into the sole (the frame's first row points from geom1
+      // to geom2), the sole's deepest point and the ground's point under it
+      for (int a = 0; a < 3; a++) n[a] = c->geom1 == geom ? -c->frame[a] : c->frame[a];
+      for (int a = 0; a < 3; a++) {
+        pf[a] = c->pos[a] + 0.5 * c->dist * n[a];
+        pg[a] = c->pos[a] - 0.5 * c->dist * n[a];
+      }
+      body = m->geom_bodyid[geom];
+      xb = d->xpos + 3 * body;
+      R = d->xmat + 9 * body;
+      for (int a = 0; a < 3; a++) rel[a] = pf[a] - xb[a];
+      bd = &leg->geo[leg->ngeo++];
+      bd->pt.body = body;
+      bd->pt.axis = 2;
+      for (int a = 0; a < 3; a++)
+        bd->pt.pos[a] = R[a] * rel[0] + R[3 + a] * rel[1] + R[6 + a] * rel[2];
+      for (int a = 0; a < 3; a++) bd->n[a] = n[a];
+      bd->off = -(n[0] * pg[0] + n[1] * pg[1] + n[2] * pg[2]);
+    }
+  }
 }

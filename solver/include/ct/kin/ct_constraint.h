@@ -43,6 +43,19 @@ void ct_body_point_pos(const mjData* d, const ct_body_point* bp, double pos[3]);
 // Measure of a world coordinate of a body point (Jacobian through mj_jac at the point).
 ct_measure ct_measure_body_point(const ct_body_point* bp);
 
+// Parameters of the measure of a body point along a world direction: n . p(q) + off (m). The
+// walking case study's collision rows (ct_walk.h, CT_GEOMETRY_COLLISION): p the deepest point of
+// a sole in a MuJoCo contact, n the ground's normal there, off so that the value is the
+// signed distance to the ground's tangent plane.
+typedef struct ct_body_dir_ {
+  ct_body_point pt;   // the point (pt.axis unused)
+  double n[3];        // unit direction, world
+  double off;         // m
+} ct_body_dir;
+
+// Measure of n . p + off, Jacobian n^T J_p (mj_jac at the point).
+ct_measure ct_measure_body_dir(const ct_body_dir* bd);
+
 // Parameters of the built-in joint measure: the coordinate of a hinge or slide joint.
 typedef struct ct_joint_coord_ {
   int joint;   // joint id (hinge or slide; another type gives a NaN value)

@@ -145,6 +145,18 @@ typedef enum ct_walk_contacts_ {
                             // one at a time (one corner pushed up, the next pushed down)
 } ct_walk_contacts;
 
+// Rows from MuJoCo's own collision of the soles with the ground (beyond the paper, which
+// restricts "the most demanding vertex on a polyhedral approximation of the TRAINEE foot" to
+// four points as too costly).
+typedef enum ct_walk_geometry_ {
+  CT_GEOMETRY_OFF = 0,        // the candidate points only
+  CT_GEOMETRY_COLLISION = 1   // per leg and attempt, the deepest penetrating contact of each
+                              // sole geom (foot box, toe box) with the floor or the terrain,
+                              // as mj_collision finds it on the trainee, is a row: the sole's
+                              // point there kept on the ground's tangent plane along its normal
+                              // (a step's edge under the sole, its riser against the toes)
+} ct_walk_geometry;
+
 #define CT_WALK_CONTACT_BAND 1e-3   // m
 #define CT_WALK_MAX_CONTACTS 6
 
@@ -161,6 +173,7 @@ typedef struct ct_walk_def_ {
   ct_walk_points points;        // candidate points per foot; default CT_POINTS_PAPER
   ct_walk_driving driving;      // which candidate drives; default CT_DRIVING_LOWEST
   ct_walk_contacts contacts;    // which candidates have floor rows; default CT_CONTACTS_ONE
+  ct_walk_geometry geometry;    // collision rows; default CT_GEOMETRY_OFF
   ct_contact_xy contact_xy;     // the driving point's horizontal rows; default
                                 // CT_CONTACT_XY_FREE (the paper's floor row alone)
   ct_strict_switch strict;      // what a zero-thickness zone (the strict switch) means;
@@ -205,6 +218,7 @@ typedef struct ct_walk_diag_ {
   long plant_steps[2];        // [leg] accepted steps with the plant rows (weight > 0)
   long plant_holds[2];        // [leg] plants started, and changes of the held point
   long flat_steps[2];         // [leg] accepted steps that also held the other end of the sole
+  long geometry_rows;         // collision rows of the accepted steps (both legs)
 } ct_walk_diag;
 
 // ---------------------------------------------------------------- per-leg state
@@ -214,6 +228,9 @@ typedef struct ct_walk_flat_ {
   double off[2];              // m, its horizontal offset from that point when the hold started
   double yaw0;                // rad, the coach's foot yaw then (heel to foot_base)
   double yaw;                 // rad, the coach's foot yaw at the step's end
+  double dz0;                 // m, its height above the driving point when the hold started
+  double dzc0;                // m, the coach's same height difference then
+  double dzc;                 // m, the coach's at the step's end
 } ct_walk_flat;
 
 typedef struct ct_walk_leg_ {
@@ -245,6 +262,8 @@ typedef struct ct_walk_leg_ {
   double flat_xy[2];          // m, where it is held
   ct_walk_flat flat;          // how it is held
   double flat_w;              // flat weight of the last accepted step
+  ct_body_dir geo[2];         // the collision rows of the attempt (geometry collision)
+  int ngeo;                   // how many of them the last accepted step had
 } ct_walk_leg;
 
 // ---------------------------------------------------------------- the run state
