@@ -3,6 +3,7 @@
 #ifndef CT_TEST_WALK_H
 #define CT_TEST_WALK_H
 
+#include <math.h>
 #include <stdio.h>
 
 #include <cjson/cJSON.h>
@@ -28,6 +29,30 @@ static inline int ct_test_walk_read(const char* text, ct_walkexp_def* def, char*
   ok = ct_walkexp_read(&c, &root, def) && ct_cfg_finish(&c, &root);
   cJSON_Delete(j);
   return ok;
+}
+
+// Run the walk config text; its metrics (caller deletes) and, when dg is not NULL, its
+// diagnostics (caller deletes); NULL with the message on stderr on failure.
+static inline cJSON* ct_test_walk_run(const char* text, cJSON** dg) {
+  ct_walkexp_def def;
+  cJSON *mt = NULL, *d = NULL;
+  char err[1024];
+  if (!ct_test_walk_read(text, &def, err, (int)sizeof(err)) ||
+      ct_walkexp_run(&def, NULL, 1, NULL, NULL, &mt, &d, err, (int)sizeof(err)) != CT_OK) {
+    fprintf(stderr, "run: %s\n", err);
+    return NULL;
+  }
+  if (dg)
+    *dg = d;
+  else
+    cJSON_Delete(d);
+  return mt;
+}
+
+// A number of a metrics object (NaN when absent).
+static inline double ct_test_walk_metric(const cJSON* mt, const char* key) {
+  const cJSON* v = mt ? cJSON_GetObjectItem(mt, key) : NULL;
+  return v && cJSON_IsNumber(v) ? v->valuedouble : NAN;
 }
 
 #endif

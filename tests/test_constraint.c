@@ -44,6 +44,52 @@ static void test_measure(const mjModel* m) {
   mj_deleteData(d);
 }
 
+// the body-direction measure (ct_measure_body_dir): n . p + off, its Jacobian against central
+// differences of the value over every dof
+static void test_body_dir(const mjModel* m) {
+  mjData* d = mj_makeData(m);
+  ct_body_dir bd;
+  ct_measure me;
+  mjtNum jrow[16], scratch[3 * 16], dq[16];
+  double value, p[3], vp, vm, worst = 0;
+  const double h = 1e-6;
+  d->qpos[7] = 0.3;
+  d->qpos[8] = -0.6;
+  d->qpos[9] = 0.2;
+  ct_kin_forward(m, d);
+  bd.pt.body = m->site_bodyid[mj_name2id(m, mjOBJ_SITE, "toe")];
+  bd.pt.pos[0] = 0.05;
+  bd.pt.pos[1] = -0.02;
+  bd.pt.pos[2] = 0.01;
+  bd.pt.axis = 2;
+  bd.n[0] = 0.6;
+  bd.n[1] = 0.0;
+  bd.n[2] = 0.8;
+  bd.off = 0.25;
+  me = ct_measure_body_dir(&bd);
+  me.fn(me.ctx, m, d, &value, jrow, scratch);
+  ct_body_point_pos(d, &bd.pt, p);
+  CT_CHECK_NEAR(value, 0.6 * p[0] + 0.8 * p[2] + 0.25, 1e-15);
+  for (int k = 0; k < m->nv; k++) {
+    mjData* e = mj_makeData(m);
+    memset(dq, 0, sizeof(dq));
+    dq[k] = h;
+    mju_copy(e->qpos, d->qpos, m->nq);
+    mj_integratePos(m, e->qpos, dq, 1.0);
+    ct_kin_forward(m, e);
+    me.fn(me.ctx, m, e, &vp, NULL, scratch);
+    dq[k] = -h;
+    mju_copy(e->qpos, d->qpos, m->nq);
+    mj_integratePos(m, e->qpos, dq, 1.0);
+    ct_kin_forward(m, e);
+    me.fn(me.ctx, m, e, &vm, NULL, scratch);
+    worst = fmax(worst, fabs((vp - vm) / (2 * h) - jrow[k]));
+    mj_deleteData(e);
+  }
+  CT_CHECK(worst < 1e-6);
+  mj_deleteData(d);
+}
+
 // same transition as the direct calls, whatever the kind
 static void test_dispatch(void) {
   ct_con con;
@@ -114,6 +160,7 @@ int main(void) {
     return ct_test_finish("test_constraint");
   }
   test_measure(m);
+  test_body_dir(m);
   test_dispatch();
   test_violated();
   mj_deleteModel(m);

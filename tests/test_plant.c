@@ -29,6 +29,7 @@ typedef struct {
   ct_walker_map map;
   double z0;     // m, the root height that puts the soles on z = 0
   double lift;   // m, extra height (a floating coach)
+  double slide;  // m/s, the whole body's forward drift (a coach whose planted feet slide)
 } hop_coach;
 
 static ct_status hop_sample(const ct_coach* c, double t, mjtNum* qpos) {
@@ -36,7 +37,7 @@ static ct_status hop_sample(const ct_coach* c, double t, mjtNum* qpos) {
   const mjModel* m = c->model;
   double u = t <= T0 ? 0 : t >= T1 ? 1 : (t - T0) / (T1 - T0);
   mju_copy(qpos, m->qpos0, m->nq);
-  qpos[h->map.root_qadr + 0] = HOP_X * (u - sin(2 * PI * u) / (2 * PI));
+  qpos[h->map.root_qadr + 0] = HOP_X * (u - sin(2 * PI * u) / (2 * PI)) + h->slide * t;
   qpos[h->map.root_qadr + 2] = h->z0 + h->lift + HOP * pow(sin(PI * u), 2);
   return CT_OK;
 }
@@ -161,7 +162,17 @@ static void test_config(void) {
       {"{\"correction\": {\"plant\": {\"speed_on\": 2, \"speed_off\": 1}}}",
        "$.correction.plant.speed_off"},
       {"{\"correction\": {\"plant\": {\"ramp\": 2}}}", "$.correction.plant.ramp"},
-      {"{\"correction\": {\"plant\": {\"root_max\": -1}}}", "$.correction.plant.root_max"}};
+      {"{\"correction\": {\"plant\": {\"root_max\": -1}}}", "$.correction.plant.root_max"},
+      {"{\"correction\": {\"plant\": {\"level_pct\": 101}}}", "$.correction.plant.level_pct"},
+      {"{\"correction\": {\"plant\": {\"flat_on\": 20, \"flat_off\": 10}}}",
+       "$.correction.plant.flat_off"},
+      {"{\"correction\": {\"plant\": {\"root_ground\": \"up\"}}}",
+       "$.correction.plant.root_ground"},
+      {"{\"correction\": {\"plant\": {\"whole_foot\": 1}}}", "$.correction.plant.whole_foot"},
+      {"{\"correction\": {\"contact_xy\": \"x\"}}", "$.correction.contact_xy"},
+      {"{\"correction\": {\"driving\": \"x\"}}", "$.correction.driving"},
+      {"{\"correction\": {\"contacts\": \"x\"}}", "$.correction.contacts"},
+      {"{\"correction\": {\"geometry\": \"x\"}}", "$.correction.geometry"}};
   char err[1024];
   ct_walkexp_def def;
   for (int i = 0; i < (int)(sizeof(bad) / sizeof(bad[0])); i++) {
@@ -174,6 +185,71 @@ static void test_config(void) {
                         "{\"ramp\": 0.2}}}",
                         &def, err, (int)sizeof(err)));
   CT_CHECK(def.plant.enabled == 1 && def.plant.root == CT_ROOT_FOLLOW && def.plant.ramp == 0.2);
+  CT_CHECK(ct_test_walk_read(
+      "{\"correction\": {\"contact_xy\": \"follow\", \"driving\": \"predicted\", "
+      "\"contacts\": \"all\", \"geometry\": \"collision\", \"plant\": {\"whole_foot\": "
+      "true, \"level_pct\": 25, \"flat_on\": 3, \"flat_off\": 6, \"root_ground\": "
+      "\"float\"}}}",
+      &def, err, (int)sizeof(err)));
+  CT_CHECK(def.walk.contact_xy == CT_CONTACT_XY_FOLLOW && def.walk.driving == CT_DRIVING_PREDICTED &&
+           def.walk.contacts == CT_CONTACTS_ALL && def.walk.geometry == CT_GEOMETRY_COLLISION);
+  CT_CHECK(def.plant.whole_foot == 1 && def.plant.level_pct == 25 && def.plant.flat_on == 3 &&
+           def.plant.flat_off == 6 && def.plant.root_ground == CT_ROOT_GROUND_FLOAT);
+}
+
+// the root offset of a coach whose feet sink 2 cm: root_ground contact raises the pelvis by
+// the depth while a foot is planted, root_ground float leaves it to the legs; the reach bound
+// holds a coach that slides its planted feet forward (its hip leaves the held anchor behind);
+// the flat intervals of a coach standing on flat soles are its plants
+static void test_ground(const mjModel* m) {
+  hop_coach h;
+  ct_plant_def def = ct_default_plant_def();
+  ct_plant_plan p;
+  char err[512] = "";
+  hop_init(&h, m, -0.02);
+  def.root = CT_ROOT_FOLLOW;
+  CT_CHECK(def.root_ground == CT_ROOT_GROUND_CONTACT);
+  CT_CHECK(ct_plant_plan_build(&p, &def, &h.coach, m, 2.5, err, (int)sizeof(err)) == CT_OK);
+  printf("sinking coach: offset at 0.5 s %.3f mm (contact)", 1e3 * ct_plant_offset(&p, 0.5));
+  CT_CHECK_NEAR(ct_plant_offset(&p, 0.5), 0.02, 1e-6);
+  // after the hop the feet are held where they touched down, a few mm behind where the coach
+  // comes to rest: the reach bound takes 0.3 mm off
+  CT_CHECK_NEAR(ct_plant_offset(&p, 2.3), 0.02, 1e-3);
+  CT_CHECK(ct_plant_offset(&p, 2.3) <= 0.02 + 1e-9);
+  // the flat intervals: both soles flat all along each plant
+  for (int f = 0; f < 2; f++) {
+    CT_CHECK(p.nflat[f] == p.n[f]);
+    for (int k = 0; k < p.nflat[f] && k < p.n[f]; k++)
+      CT_CHECK(p.flat_a[f][k] == p.on[f][k] && p.flat_b[f][k] == p.off[f][k]);
+    CT_CHECK_NEAR(p.flat_fraction[f], p.planted_fraction[f], 1e-12);
+  }
+  for (double t = 0; t <= 2.5; t += 0.01)
+    CT_CHECK(ct_plant_flat_weight(&p, 0, t) == ct_plant_weight(&p, 0, t));
+  ct_plant_plan_free(&p);
+  def.root_ground = CT_ROOT_GROUND_FLOAT;
+  CT_CHECK(ct_plant_plan_build(&p, &def, &h.coach, m, 2.5, err, (int)sizeof(err)) == CT_OK);
+  printf(", %.3f mm (float)\n", 1e3 * ct_plant_offset(&p, 0.5));
+  CT_CHECK(ct_plant_offset(&p, 0.5) == 0.0);
+  ct_plant_plan_free(&p);
+  // the same coach sliding forward at 0.2 m/s: the trainee holds each foot where its plant
+  // started, so the hip moves away from it and the reach bound lowers the raise
+  def = ct_default_plant_def();
+  def.root = CT_ROOT_FOLLOW;
+  h.slide = 0.2;
+  CT_CHECK(ct_plant_plan_build(&p, &def, &h.coach, m, 2.5, err, (int)sizeof(err)) == CT_OK);
+  printf("sliding coach: offset %.2f mm at 0.1 s, %.2f mm at 0.9 s\n",
+         1e3 * ct_plant_offset(&p, 0.1), 1e3 * ct_plant_offset(&p, 0.9));
+  CT_CHECK(p.n[0] == 2);
+  CT_CHECK(ct_plant_offset(&p, 0.9) < ct_plant_offset(&p, 0.1) - 0.005);
+  CT_CHECK(ct_plant_offset(&p, 0.1) <= 0.02 + 1e-9);
+  ct_plant_plan_free(&p);
+  h.slide = 0;
+  // a stance level at the 25th percentile finds the same plants on this coach
+  def = ct_default_plant_def();
+  def.level_pct = 25;
+  CT_CHECK(ct_plant_plan_build(&p, &def, &h.coach, m, 2.5, err, (int)sizeof(err)) == CT_OK);
+  CT_CHECK(p.n[0] == 2 && p.n[1] == 2);
+  ct_plant_plan_free(&p);
 }
 
 // ---------------------------------------------------------------- whole runs
@@ -248,6 +324,7 @@ int main(void) {
   if (m) {
     test_plan(m);
     test_root(m);
+    test_ground(m);
     mj_deleteModel(m);
   }
   test_config();

@@ -337,6 +337,49 @@ static void test_leg(ctu_solve_ws* ws, int svd) {
   }
 }
 
+// two priority levels (ctu_solve_priority): m2 = 0 is ctu_solve; F = 0 everywhere is dz; the
+// primary level is met exactly and undisturbed; a secondary level the primary leaves room for
+// is met too; one it conflicts with is met in the least-squares sense inside the primary's
+// null space (the primary still exact), and its correction lies in that null space
+static void test_priority(ctu_solve_ws* ws, int svd) {
+  ctu_pinv_def d = def_of(svd, 0.0);
+  double J[MAXM * MAXN], dx[MAXM], f[MAXM], dz[MAXN], a[MAXN], b[MAXN], Jd[MAXM];
+  for (int trial = 0; trial < 20; trial++) {
+    int m1 = 1 + trial % 3, m2 = 1 + (trial / 3) % 3, n = MAXN;
+    fill_rnd(J, (m1 + m2) * n);
+    fill_rnd(dx, m1 + m2);
+    fill_rnd(dz, n);
+    for (int i = 0; i < m1 + m2; i++) f[i] = 1.0;
+    // m2 = 0
+    CT_CHECK(ctu_solve_priority(ws, &d, a, J, dx, f, dz, m1, 0, n, NULL) == CT_OK);
+    CT_CHECK(ctu_solve(ws, &d, b, J, dx, f, dz, m1, n, NULL) == CT_OK);
+    CT_CHECK(max_diff(a, b, n) == 0.0);
+    // both levels feasible together (m1 + m2 <= n rows, random: full row rank): both met
+    CT_CHECK(ctu_solve_priority(ws, &d, a, J, dx, f, dz, m1, m2, n, NULL) == CT_OK);
+    matmul(Jd, J, a, m1 + m2, n, 1);
+    CT_CHECK(max_diff(Jd, dx, m1 + m2) < 1e-9);
+    // F = 0: dz
+    for (int i = 0; i < m1 + m2; i++) f[i] = 0.0;
+    CT_CHECK(ctu_solve_priority(ws, &d, a, J, dx, f, dz, m1, m2, n, NULL) == CT_OK);
+    CT_CHECK(max_diff(a, dz, n) < 1e-12);
+  }
+  {
+    // a secondary row that contradicts the primary one (the same row, another goal): the
+    // primary is met, the secondary changes nothing
+    double J2[2 * MAXN], dx2[2] = {0.3, -0.7}, f2[2] = {1, 1};
+    fill_rnd(J2, MAXN);
+    memcpy(J2 + MAXN, J2, MAXN * sizeof(double));
+    fill_rnd(dz, MAXN);
+    CT_CHECK(ctu_solve_priority(ws, &d, a, J2, dx2, f2, dz, 1, 1, MAXN, NULL) == CT_OK);
+    CT_CHECK(ctu_solve(ws, &d, b, J2, dx2, f2, dz, 1, MAXN, NULL) == CT_OK);
+    CT_CHECK(max_diff(a, b, MAXN) < 1e-12);
+    matmul(Jd, J2, a, 1, MAXN, 1);
+    CT_CHECK_NEAR(Jd[0], dx2[0], 1e-12);
+  }
+  CT_CHECK(ctu_solve_priority(ws, &d, a, J, dx, f, dz, MAXM, 1, MAXN, NULL) == CT_ERR_SIZE);
+  CT_CHECK(max_diff(a, dz, MAXN) == 0.0);   // the fallback: dz
+}
+
 int main(void) {
   ctu_solve_ws ws;
   int b;
@@ -349,6 +392,7 @@ int main(void) {
     test_general_identity(&ws, backends[b]);
     test_scalar_form(&ws, backends[b]);
     test_leg(&ws, backends[b]);
+    test_priority(&ws, backends[b]);
   }
   test_errors(&ws);
   test_certified(&ws);

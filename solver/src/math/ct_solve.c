@@ -236,6 +236,16 @@ ct_status ctu_solve_priority(ctu_solve_ws* ws, const ctu_pinv_def* def, double* 
     }
   }
   if (!all_finite(ws->r2, m2)) return CT_ERR_NUMERIC;
+  {
+    // what the projection leaves of a row the primary level already spans is rounding (1e-16
+    // of the row): cleared below 1e-12 of the secondary rows' norm, so that the rank
+    // tolerance, relative to the projected matrix itself, never inverts it
+    double s2 = 0.0, cut;
+    for (k = 0; k < m2 * n; k++) s2 += J2[k] * J2[k];
+    cut = 1e-12 * sqrt(s2);
+    for (k = 0; k < m2 * n; k++)
+      if (fabs(ws->JP[k]) <= cut) ws->JP[k] = 0.0;
+  }
   if ((st = ctu_pinv_apply(&ws->pinv, def, ws->t, ws->JP, ws->r2, m2, n, NULL)) != CT_OK) return st;
   for (k = 0; k < n; k++) dtheta[k] += ws->t[k];
   return CT_OK;

@@ -48,7 +48,8 @@ ct_status ctu_solve(ctu_solve_ws* ws, const ctu_pinv_def* def, double* dtheta,
 //   dtheta1 = dz + J1+ F1 (dx1 - J1 dz)                      (the general solution, level 1)
 //   r2      = F2 (dx2 - J2 dz) + J2 (dz - dtheta1)           (what level 2 asks beyond it)
 //   dtheta  = dtheta1 + (J2 P1)+ r2,   P1 = I - J1+ J1        (ctu_nullspace, same damping)
-// Level 2 is met as far as level 1 leaves the freedom to, and never disturbs it. F = 0 on
+// Level 2 is met as far as level 1 leaves the freedom to, and never disturbs it. Entries of
+// J2 P1 below 1e-12 of |J2| (Frobenius) are rounding of rows level 1 already spans: cleared. F = 0 on
 // every row gives dtheta = dz (r2 = 0). m2 = 0 is ctu_solve. Needs m + m2 <= m_max. On an
 // error of level 2 dtheta is dtheta1 and its status is returned.
 ct_status ctu_solve_priority(ctu_solve_ws* ws, const ctu_pinv_def* def, double* dtheta,
