@@ -13,7 +13,8 @@
 # from `ct schema` (until the ct under test has that subcommand, from the fixture below, passed
 # with --schema); its metric keys are those of run.json, in order; a ct without the subcommand
 # is refused with a message naming it and what to build; a schema without a metric the figures
-# use is refused; the figures' event rule is the schema's.
+# use is refused; the figures' event rule is the schema's. A sweep over two clips gets clips.png, a
+# sweep over none says why it has none.
 set -uo pipefail
 CT="$1/ct"
 T=$(mktemp -d)
@@ -133,7 +134,10 @@ grep -qF "Not made: the sweep does not vary correction.goal_time." "$T/tiny/repo
 grep -qF "Not made: needs dissymmetric runs without and with correction.planting" \
   "$T/tiny/report.md" || fail "tiny report: no reason for the missing contact.png"
 [ ! -e "$T/tiny/figures/contact.png" ] || fail "tiny: contact.png drawn without planting runs"
-[ "$(grep -c "Not made" "$T/tiny/report.md")" -eq 3 ] \
+# the clip-suite figure needs a sweep over coach.bvh
+grep -qF "Not made: needs a sweep over coach.bvh" "$T/tiny/report.md" \
+  || fail "tiny report: no reason for the missing clips.png"
+[ "$(grep -c "Not made" "$T/tiny/report.md")" -eq 4 ] \
   || fail "report: $(grep "Not made" "$T/tiny/report.md")"
 n=$(check_report "$T/tiny") || fail "tiny report links"
 [ "${n:-0}" -ge 12 ] || fail "report.md has ${n:-0} links, expected at least 12"
@@ -363,6 +367,22 @@ figures "$T/empty" --ct "$CT" --quiet > /dev/null 2> "$T/empty.err" \
   && fail "a directory without metrics.json accepted"
 grep -qF "metrics.json" "$T/empty.err" || fail "no-sweep message: $(cat "$T/empty.err")"
 [ ! -e "$T/empty/report.md" ] || fail "a report was written without a sweep"
+
+# the clip-suite figure on two clips (1 s each): coach and corrected, without and with planting
+MOCAP="$(pwd)/../shared/data/mocap"
+printf '%s\n' '{"name": "clips2", "base": {"experiment": "walk", "duration": 1.0,' \
+  ' "walker": {"leg_scale": 1.05}, "coach": {"source": "bvh"}, "correction": {"points":' \
+  ' "corners", "contact_xy": "follow", "root": "follow"}}, "sweep": {"coach.bvh": [' \
+  " \"$MOCAP/cmu_02_01_walk_mb.bvh\", \"$MOCAP/cmu_07_04_slow_walk_ccrig.bvh\"]," \
+  ' "correction.mode": ["coach", "dissymmetric"], "correction.planting": [false, true]}}' \
+  > "$T/clips.json"
+"$CT" sweep "$T/clips.json" -o "$T/clips" -j 2 -q || fail "clips sweep"
+figures "$T/clips" --only clips --quiet || fail "figures --only clips"
+p="$T/clips/figures/clips.png"
+[ -s "$p" ] && [ "$(head -c 8 "$p" | od -An -tx1 | tr -d ' \n')" = "89504e470d0a1a0a" ] \
+  || fail "clips.png missing or not a PNG"
+grep -qF "](figures/clips.png)" "$T/clips/report.md" || fail "report.md does not embed clips.png"
+grep -qF "2 clips." "$T/clips/report.md" || fail "clips.png's caption does not count the clips"
 
 if [ $fails -ne 0 ]; then
   echo "cli_figures: $fails failure(s)" >&2

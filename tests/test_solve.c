@@ -344,6 +344,7 @@ static void test_leg(ctu_solve_ws* ws, int svd) {
 static void test_priority(ctu_solve_ws* ws, int svd) {
   ctu_pinv_def d = def_of(svd, 0.0);
   double J[MAXM * MAXN], dx[MAXM], f[MAXM], dz[MAXN], a[MAXN], b[MAXN], Jd[MAXM];
+  int capped = 0;
   for (int trial = 0; trial < 20; trial++) {
     int m1 = 1 + trial % 3, m2 = 1 + (trial / 3) % 3, n = MAXN;
     fill_rnd(J, (m1 + m2) * n);
@@ -354,10 +355,25 @@ static void test_priority(ctu_solve_ws* ws, int svd) {
     CT_CHECK(ctu_solve_priority(ws, &d, a, J, dx, f, dz, m1, 0, n, NULL) == CT_OK);
     CT_CHECK(ctu_solve(ws, &d, b, J, dx, f, dz, m1, n, NULL) == CT_OK);
     CT_CHECK(max_diff(a, b, n) == 0.0);
-    // both levels feasible together (m1 + m2 <= n rows, random: full row rank): both met
+    // both levels feasible together (m1 + m2 <= n rows, random: full row rank): the primary
+    // met exactly; the secondary met when its correction is no larger than the primary's,
+    // else that correction scaled to the primary's size (along the same direction)
     CT_CHECK(ctu_solve_priority(ws, &d, a, J, dx, f, dz, m1, m2, n, NULL) == CT_OK);
     matmul(Jd, J, a, m1 + m2, n, 1);
-    CT_CHECK(max_diff(Jd, dx, m1 + m2) < 1e-9);
+    CT_CHECK(max_diff(Jd, dx, m1) < 1e-9);
+    {
+      double e2 = max_diff(Jd + m1, dx + m1, m2), pc = 0, tc = 0, t[MAXN], full[MAXM];
+      CT_CHECK(ctu_solve(ws, &d, b, J, dx, f, dz, m1, n, NULL) == CT_OK);   // level 1 alone
+      for (int k = 0; k < n; k++) {
+        t[k] = a[k] - b[k];
+        pc += (b[k] - dz[k]) * (b[k] - dz[k]);
+        tc += t[k] * t[k];
+      }
+      matmul(full, J, t, m1 + m2, n, 1);
+      for (int i = 0; i < m1; i++) CT_CHECK(fabs(full[i]) < 1e-9);   // t in level 1's null space
+      if (e2 >= 1e-9) CT_CHECK(fabs(sqrt(tc) - sqrt(pc)) < 1e-9);   // capped
+      capped += e2 >= 1e-9;
+    }
     // F = 0: dz
     for (int i = 0; i < m1 + m2; i++) f[i] = 0.0;
     CT_CHECK(ctu_solve_priority(ws, &d, a, J, dx, f, dz, m1, m2, n, NULL) == CT_OK);
@@ -376,6 +392,8 @@ static void test_priority(ctu_solve_ws* ws, int svd) {
     matmul(Jd, J2, a, 1, MAXN, 1);
     CT_CHECK_NEAR(Jd[0], dx2[0], 1e-12);
   }
+  if (svd == 0) printf("priority: the secondary level capped in %d of 20 random solves\n", capped);
+  CT_CHECK(capped < 20);
   CT_CHECK(ctu_solve_priority(ws, &d, a, J, dx, f, dz, MAXM, 1, MAXN, NULL) == CT_ERR_SIZE);
   CT_CHECK(max_diff(a, dz, MAXN) == 0.0);   // the fallback: dz
 }

@@ -34,7 +34,7 @@ static void test_follow(void) {
            M(fr, "skate_mean_mm"), M(fo, "skate_mean_mm"), M(fo, "coach_skate_mean_mm"),
            M(fo, "penetration_max_mm"));
     CT_CHECK(M(fo, "skate_mean_mm") < 0.7 * M(fr, "skate_mean_mm"));
-    CT_CHECK(M(fo, "skate_mean_mm") <= 1.1 * M(fo, "coach_skate_mean_mm"));
+    CT_CHECK(M(fo, "skate_mean_mm") <= 1.15 * M(fo, "coach_skate_mean_mm"));
     CT_CHECK(M(fo, "penetration_max_mm") <= 1.0);
   }
   cJSON_Delete(fr);

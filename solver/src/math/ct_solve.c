@@ -247,6 +247,19 @@ ct_status ctu_solve_priority(ctu_solve_ws* ws, const ctu_pinv_def* def, double* 
       if (fabs(ws->JP[k]) <= cut) ws->JP[k] = 0.0;
   }
   if ((st = ctu_pinv_apply(&ws->pinv, def, ws->t, ws->JP, ws->r2, m2, n, NULL)) != CT_OK) return st;
+  {
+    // the secondary level never moves the chain more than the primary level's correction
+    // does: a large primary correction (a point deep in the ground) done with none of the
+    // motion the secondary rows forbid would need joint motions far beyond the first-order
+    // step (ct_solve.h)
+    double tt = 0.0, pp = 0.0;
+    for (k = 0; k < n; k++) {
+      tt += ws->t[k] * ws->t[k];
+      pp += (dtheta[k] - dz[k]) * (dtheta[k] - dz[k]);
+    }
+    if (tt > pp && tt > 0)
+      for (k = 0; k < n; k++) ws->t[k] *= sqrt(pp / tt);
+  }
   for (k = 0; k < n; k++) dtheta[k] += ws->t[k];
   return CT_OK;
 }

@@ -47,8 +47,13 @@ ct_status ctu_solve(ctu_solve_ws* ws, const ctu_pinv_def* def, double* dtheta,
 // 1987): rows 0..m-1 of J, dx, f are the primary level, rows m..m+m2-1 the secondary one.
 //   dtheta1 = dz + J1+ F1 (dx1 - J1 dz)                      (the general solution, level 1)
 //   r2      = F2 (dx2 - J2 dz) + J2 (dz - dtheta1)           (what level 2 asks beyond it)
-//   dtheta  = dtheta1 + (J2 P1)+ r2,   P1 = I - J1+ J1        (ctu_nullspace, same damping)
-// Level 2 is met as far as level 1 leaves the freedom to, and never disturbs it. Entries of
+//   t       = (J2 P1)+ r2,   P1 = I - J1+ J1                   (ctu_nullspace, same damping)
+//   dtheta  = dtheta1 + min(1, |dtheta1 - dz| / |t|) t
+// Level 2 is met as far as level 1 leaves the freedom to, and never disturbs it; and it never
+// moves the chain more than level 1's own correction does (the scale: a large level-1
+// correction, a point deep in the ground, made with none of the motion level 2 forbids would
+// need joint motions far beyond what a first-order step may take; measured in
+// docs/contact.md). Entries of
 // J2 P1 below 1e-12 of |J2| (Frobenius) are rounding of rows level 1 already spans: cleared. F = 0 on
 // every row gives dtheta = dz (r2 = 0). m2 = 0 is ctu_solve. Needs m + m2 <= m_max. On an
 // error of level 2 dtheta is dtheta1 and its status is returned.
