@@ -52,10 +52,12 @@ check "walk run: run.json" "grep -q '\"penetration_max_mm\"' '$tmp/ok/run.json'"
 check "walk run: 50 frames + header" "[ \$(wc -l < '$tmp/ok/trajectory.csv') -eq 51 ]"
 check "walk run: no temporary file" "[ -z \"\$(ls '$tmp/ok' | grep tmp)\" ]"
 
-# a walk sweep interrupted after its first run, then resumed
+# a walk sweep interrupted after its first run, then resumed (18 runs, so that the
+# interruption lands well before the last one: at 6 runs the sweep could finish before it)
 cat > "$tmp/sw.json" <<'J'
-{"name": "sw", "base": {"experiment": "walk", "duration": 3.0, "walker": {"leg_scale": 1.05}},
- "sweep": {"coach.speed": [1.0, 1.4], "correction.mode": ["none", "symmetric", "dissymmetric"]}}
+{"name": "sw", "base": {"experiment": "walk", "duration": 4.0, "walker": {"leg_scale": 1.05}},
+ "sweep": {"coach.speed": [0.8, 1.0, 1.2, 1.4, 1.6, 1.8],
+           "correction.mode": ["none", "symmetric", "dissymmetric"]}}
 J
 "$ct" sweep "$tmp/sw.json" -o "$tmp/full" -j 2 --quiet
 check "full sweep: exit 0" "[ $? -eq 0 ]"
