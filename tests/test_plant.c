@@ -254,23 +254,15 @@ static void test_ground(const mjModel* m) {
 
 // ---------------------------------------------------------------- whole runs
 static double metric(const cJSON* mt, const char* key) {
-  const cJSON* v = cJSON_GetObjectItem(mt, key);
-  CT_CHECK(v != NULL);
-  return v ? v->valuedouble : NAN;
+  double v = ct_test_walk_metric(mt, key);
+  CT_CHECK(!isnan(v));
+  return v;
 }
 
 // a run of a config text; its metrics (caller deletes), NULL on failure
 static cJSON* run(const char* text) {
-  ct_walkexp_def def;
-  cJSON *mt = NULL, *dg = NULL;
-  char err[1024];
-  if (!ct_test_walk_read(text, &def, err, (int)sizeof(err)) ||
-      ct_walkexp_run(&def, NULL, 1, NULL, NULL, &mt, &dg, err, (int)sizeof(err)) != CT_OK) {
-    fprintf(stderr, "run: %s\n", err);
-    CT_CHECK(0);
-    return NULL;
-  }
-  cJSON_Delete(dg);
+  cJSON* mt = ct_test_walk_run(text, NULL);
+  CT_CHECK(mt != NULL);
   return mt;
 }
 
