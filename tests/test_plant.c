@@ -169,6 +169,7 @@ static void test_config(void) {
       {"{\"correction\": {\"plant\": {\"root_ground\": \"up\"}}}",
        "$.correction.plant.root_ground"},
       {"{\"correction\": {\"plant\": {\"whole_foot\": 1}}}", "$.correction.plant.whole_foot"},
+      {"{\"correction\": {\"plant\": {\"clearance\": \"yes\"}}}", "$.correction.plant.clearance"},
       {"{\"correction\": {\"contact_xy\": \"x\"}}", "$.correction.contact_xy"},
       {"{\"correction\": {\"driving\": \"x\"}}", "$.correction.driving"},
       {"{\"correction\": {\"contacts\": \"x\"}}", "$.correction.contacts"},
@@ -195,6 +196,13 @@ static void test_config(void) {
            def.walk.contacts == CT_CONTACTS_ALL && def.walk.geometry == CT_GEOMETRY_COLLISION);
   CT_CHECK(def.plant.whole_foot == 1 && def.plant.level_pct == 25 && def.plant.flat_on == 3 &&
            def.plant.flat_off == 6 && def.plant.root_ground == CT_ROOT_GROUND_FLOAT);
+}
+
+// a 10 cm step from x = 0.5 m on (the hop lands beyond it)
+static double step_ground(const void* ctx, double x, double y) {
+  (void)ctx;
+  (void)y;
+  return x > 0.5 ? 0.1 : 0.0;
 }
 
 // the root offset of a coach whose feet sink 2 cm: root_ground contact raises the pelvis by
@@ -244,6 +252,22 @@ static void test_ground(const mjModel* m) {
   CT_CHECK(ct_plant_offset(&p, 0.1) <= 0.02 + 1e-9);
   ct_plant_plan_free(&p);
   h.slide = 0;
+  // the swing clearance: NAN while planted; on flat ground the floor; over a 10 cm step the
+  // hop lands on (the ground from x = 0.5 m), the step's height once risen
+  def = ct_default_plant_def();
+  def.clearance = 1;
+  CT_CHECK(ct_plant_plan_build(&p, &def, &h.coach, m, 2.5, err, (int)sizeof(err)) == CT_OK);
+  CT_CHECK(isnan(ct_plant_clearance(&p, 0, 0.5)));
+  CT_CHECK(ct_plant_clearance(&p, 0, 0.5 * (T0 + T1)) == 0.0);
+  ct_plant_plan_free(&p);
+  def.ground = step_ground;
+  CT_CHECK(ct_plant_plan_build(&p, &def, &h.coach, m, 2.5, err, (int)sizeof(err)) == CT_OK);
+  printf("swing clearance over the step: %.4f m at lift-off + 5 ms, %.4f m in mid-hop\n",
+         ct_plant_clearance(&p, 0, p.off[0][0] + 0.005), ct_plant_clearance(&p, 0, 0.5 * (T0 + T1)));
+  CT_CHECK(ct_plant_clearance(&p, 0, p.off[0][0] + 0.005) < 0.01);
+  CT_CHECK_NEAR(ct_plant_clearance(&p, 0, 0.5 * (T0 + T1)), 0.1, 1e-12);
+  CT_CHECK(isnan(ct_plant_clearance(&p, 0, 2.3)));
+  ct_plant_plan_free(&p);
   // a stance level at the 25th percentile finds the same plants on this coach
   def = ct_default_plant_def();
   def.level_pct = 25;

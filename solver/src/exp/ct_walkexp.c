@@ -221,6 +221,7 @@ static void read_plant(ct_cfg* c, ct_cfg_obj* corr, ct_plant_def* p) {
   ct_cfg_number(c, &o, "flat_on", &p->flat_on, 0, 90);
   ct_cfg_number(c, &o, "flat_off", &p->flat_off, 0, 90);
   ct_cfg_number(c, &o, "ramp", &p->ramp, 0, 1);
+  ct_cfg_bool(c, &o, "clearance", &p->clearance);
   ct_cfg_number(c, &o, "pull_speed", &p->pull_speed, 1e-3, 10);
   ct_cfg_choice(c, &o, "root_ground", ct_root_ground_names, &rg);
   p->root_ground = (ct_root_ground)rg;
@@ -437,6 +438,7 @@ static void plant_json(cJSON* corr, const ct_plant_def* p) {
   cJSON_AddNumberToObject(o, "flat_on", p->flat_on);
   cJSON_AddNumberToObject(o, "flat_off", p->flat_off);
   cJSON_AddNumberToObject(o, "ramp", p->ramp);
+  cJSON_AddBoolToObject(o, "clearance", p->clearance);
   cJSON_AddNumberToObject(o, "pull_speed", p->pull_speed);
   cJSON_AddStringToObject(o, "root_ground", ct_root_ground_names[p->root_ground]);
   cJSON_AddNumberToObject(o, "root_smooth", p->root_smooth);

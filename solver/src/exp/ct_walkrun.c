@@ -478,6 +478,7 @@ static cJSON* diag_json(const ct_walk_diag* dg, const ct_walk_trace* trace, doub
   cJSON_AddNumberToObject(o, "numeric_errors", (double)dg->numeric_errors);
   cJSON_AddNumberToObject(o, "limit_rows", (double)dg->limit_rows);
   cJSON_AddNumberToObject(o, "geometry_rows", (double)dg->geometry_rows);
+  cJSON_AddNumberToObject(o, "clearance_rows", (double)dg->clearance_rows);
   cJSON_AddNumberToObject(o, "limit_rejections", (double)dg->limit_rejections);
   for (int s = 0; s < 2; s++) {
     cJSON* leg = cJSON_CreateObject();

@@ -33,6 +33,7 @@ ct_plant_def ct_default_plant_def(void) {
   d.flat_on = 5.0;
   d.flat_off = 10.0;
   d.ramp = 0.1;
+  d.clearance = 0;
   d.pull_speed = 0.25;
   d.dt = 0.005;
   d.root = CT_ROOT_FIXED;
@@ -468,6 +469,53 @@ static void root_offset(ct_plant_plan* p, const samples* s) {
   }
 }
 
+// the swing clearance on the grid (ct_plant.h): backwards from each touchdown, the running
+// maximum of the ground under the coach's lowest point; then the rise from lift-off
+static void clearance(ct_plant_plan* p, const samples* s) {
+  const ct_plant_def* d = &p->def;
+  for (int f = 0; f < 2; f++) {
+    double* c = p->clear[f];
+    double run = -INFINITY;
+    int i;
+    for (i = s->n - 1; i >= 0; i--) {
+      double t = fmin(i * d->dt, p->duration), g = ground_at(d, s->x[f][i], s->y[f][i]);
+      if (ct_plant_weight(p, f, t) > 0) {
+        c[i] = NAN;
+        run = g;   // the ground of the plant a swing lands in
+        continue;
+      }
+      run = fmax(run, g);
+      c[i] = run;
+    }
+    // the rise: from the ground at lift-off to the clearance over `ramp`
+    for (i = 1; i < s->n; i++) {
+      if (isnan(c[i]) || !isnan(c[i - 1])) continue;
+      {
+        double g0 = ground_at(d, s->x[f][i - 1], s->y[f][i - 1]), t0 = i * d->dt;
+        for (int j = i; j < s->n && !isnan(c[j]); j++) {
+          double u = d->ramp > 0 ? fmin(1.0, (j * d->dt - t0) / d->ramp) : 1.0;
+          c[j] = g0 + (c[j] - g0) * ctu_transition_f(1.0, u);
+        }
+      }
+    }
+  }
+}
+
+double ct_plant_clearance(const ct_plant_plan* p, int side, double t) {
+  double u, a, b;
+  int i;
+  if (!p || side < 0 || side > 1 || !p->clear[side] || p->nsamples < 1) return NAN;
+  u = t / p->def.dt;
+  if (!(u > 0)) return p->clear[side][0];
+  i = (int)floor(u);
+  if (i >= p->nsamples - 1) return p->clear[side][p->nsamples - 1];
+  u -= i;
+  a = p->clear[side][i];
+  b = p->clear[side][i + 1];
+  if (isnan(a) || isnan(b)) return NAN;
+  return a + u * (b - a);
+}
+
 double ct_plant_offset(const ct_plant_plan* p, double t) {
   double u;
   int i;
@@ -511,7 +559,9 @@ ct_status ct_plant_plan_build(ct_plant_plan* p, const ct_plant_def* def, const c
   p->duration = duration;
   p->nsamples = (int)ceil(duration / def->dt - 1e-9) + 1;
   p->offset = (double*)calloc((size_t)p->nsamples, sizeof(double));
-  if (!p->offset ||
+  if (def->clearance)
+    for (int f = 0; f < 2; f++) p->clear[f] = (double*)calloc((size_t)p->nsamples, sizeof(double));
+  if (!p->offset || (def->clearance && (!p->clear[0] || !p->clear[1])) ||
       samples_alloc(&s, p->nsamples, (int)ceil(def->window / def->dt)) != CT_OK || !(d = mj_makeData(m))) {
     snprintf(err, (size_t)err_sz, "planting: out of memory for %d samples", p->nsamples);
     st = CT_ERR_NOMEM;
@@ -525,6 +575,7 @@ ct_status ct_plant_plan_build(ct_plant_plan* p, const ct_plant_def* def, const c
   stance_rule(p, &s);
   flat_rule(p, &s);
   planted_fraction(p);
+  if (def->clearance) clearance(p, &s);
   if (def->root == CT_ROOT_FOLLOW) {
     root_offset(p, &s);
   } else {
@@ -541,6 +592,10 @@ void ct_plant_plan_free(ct_plant_plan* p) {
   if (!p) return;
   free(p->offset);
   p->offset = NULL;
+  for (int f = 0; f < 2; f++) {
+    free(p->clear[f]);
+    p->clear[f] = NULL;
+  }
   p->nsamples = 0;
 }
 

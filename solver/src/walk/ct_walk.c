@@ -286,6 +286,7 @@ static void accept(ct_walk* w, double h, const ct_walk_step_out* out) {
     leg->nlimit = nlim[side];
     w->diag.limit_rows += nlim[side];
     w->diag.geometry_rows += out->ngeo[side];
+    w->diag.clearance_rows += out->nclear[side];
     leg->tr = tr[side];
     leg->f = tr[side].f;
     leg->plant_w = out->pw[side];

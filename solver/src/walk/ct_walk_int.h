@@ -52,6 +52,7 @@ typedef struct ct_walk_step_out_ {
   double fxy[2][2];      // its x, y
   ct_walk_flat flat[2];  // how it is held
   int ngeo[2];           // collision rows
+  int nclear[2];         // swing clearance rows
 } ct_walk_step_out;
 
 // Height of a candidate point k of a leg in state d (after forward kinematics); on a terrain,

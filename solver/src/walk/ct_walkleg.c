@@ -161,6 +161,7 @@ ct_status ct_walk_leg_step(ct_walk* w, int side, double h, const mjData* goal, c
   ct_correct_diag cd;
   ct_status s;
   double pw = w->plan ? ct_plant_weight(w->plan, side, w->t + h) : 0.0;
+  out->nclear[side] = 0;
   ct_walk_floor_row(w, leg, k, leg_thickness(w, leg), &rows[0]);
   for (int i = 0; i < CT_CORRECT_MAX_ROWS; i++) f_over[i] = -1;
 
@@ -193,6 +194,33 @@ ct_status ct_walk_leg_step(ct_walk* w, int side, double h, const mjData* goal, c
       used[best] = 1;
       ct_walk_floor_row(w, leg, best, leg_thickness(w, leg), &rows[nrows++]);
       if (leg->pt_toes[best]) need_toe = 1;
+    }
+  }
+  // the swing over the ground ahead (a plan on a terrain): the foot's lowest point, in world
+  // height, at or above the ground the coach's foot is going to cross before it lands
+  if (w->plan && w->def.terrain && nrows < CT_WALK_MAX_CONTACTS) {
+    double c = ct_plant_clearance(w->plan, side, w->t + h), p[3], zlo = INFINITY;
+    int kz = 0;
+    for (int j = 0; j < leg->npts; j++) {
+      ct_body_point_pos(w->trainee_d, &leg->pt[j], p);
+      if (p[2] < zlo) {
+        zlo = p[2];
+        kz = j;
+      }
+    }
+    ct_body_point_pos(w->trainee_d, &leg->pt[kz], p);
+    if (isfinite(c) && c > ct_terrain_height(w->def.terrain, p[0], p[1], NULL) + CT_WALK_CONTACT_BAND) {
+      ct_con* row = &rows[nrows++];
+      row->kind = CT_CON_INEQ;
+      row->ineq = ctu_default_ineq_def();
+      row->ineq.ti = c;
+      row->ineq.thickness = leg_thickness(w, leg);
+      row->ineq.side = 1;
+      row->ineq.tol = w->def.tol;
+      row->eq = ctu_default_eq_def();
+      row->measure = ct_measure_body_point(&leg->pt[kz]);
+      if (leg->pt_toes[kz]) need_toe = 1;
+      out->nclear[side] = 1;
     }
   }
   // the collision rows (geometry collision): each kept on the ground's tangent plane

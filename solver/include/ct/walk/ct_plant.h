@@ -89,7 +89,10 @@ typedef struct ct_plant_def_ {
   double flat_on;       // deg, a planted foot is flat from a sample whose sole (heel to
                         // foot_base) pitches at most this much; default 5
   double flat_off;      // deg, and no longer flat above this; default 10
-  double ramp;          // s, entry and exit ramps of the weight; default 0.1
+  double ramp;          // s, entry and exit ramps of the weight (and the clearance's rise);
+                        // default 0.1
+  int clearance;        // 1: a swing foot clears the ground under the coach's coming path
+                        // (ct_plant_clearance; on a terrain); default 0
   double pull_speed;    // m/s, the largest speed at which the planted solution brings the held
                         // point's height onto the floor (a floating foot is pulled down at
                         // most this fast, as dz's gap is saturated); default 0.25
@@ -120,6 +123,7 @@ typedef struct ct_plant_plan_ {
   double off[2][CT_PLANT_MAX];    // s, plant end (coach's lift-off)
   int nsamples;                   // samples of the grid, dt apart from 0
   double* offset;                 // (nsamples) m, the root offset o (0 with root fixed)
+  double* clear[2];               // (nsamples) m, per foot the swing clearance (NAN in stance)
   double offset_min, offset_max;  // m, its range
   double planted_fraction[2];     // fraction of [0, duration] with w > 0 per foot
   int nflat[2];                   // flat intervals per foot (within the plants)
@@ -144,6 +148,13 @@ double ct_plant_weight(const ct_plant_plan* plan, int side, double t);
 // intervals (the coach's sole within flat_on..flat_off deg of level while planted), 0
 // elsewhere; the correction then also holds the other end of the sole (docs/contact.md).
 double ct_plant_flat_weight(const ct_plant_plan* plan, int side, double t);
+
+// The swing clearance of foot side at time t, m (world height), NAN while the foot is planted
+// (w > 0) or without def.clearance: the highest ground under the coach's lowest point of the
+// foot from t to its next touchdown (the terrain its coming path crosses, the landing
+// included), risen from the ground at lift-off over `ramp` s with the transition cubic; on
+// flat ground the floor. docs/contact.md, "The swing over a step".
+double ct_plant_clearance(const ct_plant_plan* plan, int side, double t);
 
 // Root offset at time t (linear between samples, held beyond the ends), m.
 double ct_plant_offset(const ct_plant_plan* plan, double t);

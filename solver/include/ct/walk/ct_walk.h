@@ -219,6 +219,7 @@ typedef struct ct_walk_diag_ {
   long plant_holds[2];        // [leg] plants started, and changes of the held point
   long flat_steps[2];         // [leg] accepted steps that also held the other end of the sole
   long geometry_rows;         // collision rows of the accepted steps (both legs)
+  long clearance_rows;        // swing clearance rows of the accepted steps (both legs)
 } ct_walk_diag;
 
 // ---------------------------------------------------------------- per-leg state
