@@ -170,6 +170,8 @@ static void test_config(void) {
        "$.correction.plant.root_ground"},
       {"{\"correction\": {\"plant\": {\"whole_foot\": 1}}}", "$.correction.plant.whole_foot"},
       {"{\"correction\": {\"plant\": {\"clearance\": \"yes\"}}}", "$.correction.plant.clearance"},
+      {"{\"correction\": {\"plant\": {\"hold_contacts\": 0}}}",
+       "$.correction.plant.hold_contacts"},
       {"{\"correction\": {\"contact_xy\": \"x\"}}", "$.correction.contact_xy"},
       {"{\"correction\": {\"driving\": \"x\"}}", "$.correction.driving"},
       {"{\"correction\": {\"contacts\": \"x\"}}", "$.correction.contacts"},
@@ -190,12 +192,13 @@ static void test_config(void) {
       "{\"correction\": {\"contact_xy\": \"follow\", \"driving\": \"predicted\", "
       "\"contacts\": \"all\", \"geometry\": \"collision\", \"plant\": {\"whole_foot\": "
       "true, \"level_pct\": 25, \"flat_on\": 3, \"flat_off\": 6, \"root_ground\": "
-      "\"float\"}}}",
+      "\"float\", \"hold_contacts\": true, \"clearance\": true}}}",
       &def, err, (int)sizeof(err)));
   CT_CHECK(def.walk.contact_xy == CT_CONTACT_XY_FOLLOW && def.walk.driving == CT_DRIVING_PREDICTED &&
            def.walk.contacts == CT_CONTACTS_ALL && def.walk.geometry == CT_GEOMETRY_COLLISION);
   CT_CHECK(def.plant.whole_foot == 1 && def.plant.level_pct == 25 && def.plant.flat_on == 3 &&
-           def.plant.flat_off == 6 && def.plant.root_ground == CT_ROOT_GROUND_FLOAT);
+           def.plant.flat_off == 6 && def.plant.root_ground == CT_ROOT_GROUND_FLOAT &&
+           def.plant.hold_contacts == 1 && def.plant.clearance == 1);
 }
 
 // a 10 cm step from x = 0.5 m on (the hop lands beyond it)

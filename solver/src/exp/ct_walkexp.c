@@ -218,6 +218,7 @@ static void read_plant(ct_cfg* c, ct_cfg_obj* corr, ct_plant_def* p) {
   ct_cfg_number(c, &o, "min_swing", &p->min_swing, 0, 10);
   ct_cfg_number(c, &o, "level_pct", &p->level_pct, 0, 100);
   ct_cfg_bool(c, &o, "whole_foot", &p->whole_foot);
+  ct_cfg_bool(c, &o, "hold_contacts", &p->hold_contacts);
   ct_cfg_number(c, &o, "flat_on", &p->flat_on, 0, 90);
   ct_cfg_number(c, &o, "flat_off", &p->flat_off, 0, 90);
   ct_cfg_number(c, &o, "ramp", &p->ramp, 0, 1);
@@ -435,6 +436,7 @@ static void plant_json(cJSON* corr, const ct_plant_def* p) {
   cJSON_AddNumberToObject(o, "min_swing", p->min_swing);
   cJSON_AddNumberToObject(o, "level_pct", p->level_pct);
   cJSON_AddBoolToObject(o, "whole_foot", p->whole_foot);
+  cJSON_AddBoolToObject(o, "hold_contacts", p->hold_contacts);
   cJSON_AddNumberToObject(o, "flat_on", p->flat_on);
   cJSON_AddNumberToObject(o, "flat_off", p->flat_off);
   cJSON_AddNumberToObject(o, "ramp", p->ramp);

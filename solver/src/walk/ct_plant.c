@@ -31,6 +31,7 @@ ct_plant_def ct_default_plant_def(void) {
   d.min_swing = 0.05;
   d.level_pct = 0.0;
   d.whole_foot = 0;
+  d.hold_contacts = 0;
   d.flat_on = 5.0;
   d.flat_off = 10.0;
   d.ramp = 0.1;

@@ -96,6 +96,35 @@ static ct_status leg_solve(ct_walk* w, const mjData* goal, const ct_chain* chain
   return s;
 }
 
+// the other candidates of a planted foot in contact (plant.hold_contacts): those at or below
+// the floor + CT_WALK_CONTACT_BAND whose coach's are too, the lowest first, at most 4, each a
+// floor row at f = 1 (goal the floor), as many as room allows: the foot's corners stay on the
+// ground together while its coach's do, and one is let go when its coach's rises
+static int contact_holds(ct_walk* w, int side, int k, int room, ct_con* rows, double* f) {
+  const ct_walk_leg* leg = &w->leg[side];
+  int used[CT_WALK_MAX_POINTS] = {0}, n = 0;
+  const double band = w->def.floor_z + CT_WALK_CONTACT_BAND;
+  used[k] = 1;
+  while (n < 4 && n < room) {
+    int best = -1;
+    double zb = band;
+    for (int j = 0; j < leg->npts; j++) {
+      double z;
+      if (used[j] || ct_walk_point_z(w, w->coach_next_d, side, j) > band) continue;
+      z = ct_walk_point_z(w, w->trainee_d, side, j);
+      if (z <= zb) {
+        zb = z;
+        best = j;
+      }
+    }
+    if (best < 0) break;
+    used[best] = 1;
+    ct_walk_floor_row(w, leg, best, 0.0, &rows[n]);
+    f[n++] = 1.0;
+  }
+  return n;
+}
+
 // the planted solution of a leg into w->qplant (holding dz on entry, as w->qflat): B1, the
 // driving point k held (its floor row as the equality height = TI, its x and y at the
 // anchor, all at f = 1) with the limit rows; on a flat foot (flat weight fw > 0) also B2, B1
@@ -115,6 +144,10 @@ static ct_status planted_solution(ct_walk* w, int side, double h, const mjData* 
   nb = ct_walk_hold_rows(w, leg, k, h, leg->plant_on, leg->plant_pt, leg->plant_xy, -1, NULL,
                          NULL, &dzv, prow, pf, out->pxy[side]);
   np = nb;
+  // (the room left: B2 adds three rows after B1's)
+  if (w->plan->def.hold_contacts)
+    np += contact_holds(w, side, k, CT_CORRECT_MAX_ROWS - 3 - nb - (nrows - 1), prow + np,
+                        pf + np);
   for (int i = 1; i < nrows; i++) prow[np++] = rows[i];
   mju_copy(w->qflat, w->qplant, w->m->nv);
   if ((s = leg_solve(w, goal, chain, prow, np, 0, pf, w->qplant, &cd)) != CT_OK) return s;

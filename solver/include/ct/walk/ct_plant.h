@@ -86,6 +86,8 @@ typedef struct ct_plant_def_ {
                         // (the zmin of the rule); 0: the window's minimum (the first release's
                         // rule); default 25 (a brief dip does not set the level)
   int whole_foot;       // 1: a flat planted foot is held at both ends of its sole; default 0
+  int hold_contacts;    // 1: a planted foot's other candidates in contact, with their coach's,
+                        // are kept on the ground too (docs/contact.md); default 0
   double flat_on;       // deg, a planted foot is flat from a sample whose sole (heel to
                         // foot_base) pitches at most this much; default 5
   double flat_off;      // deg, and no longer flat above this; default 10
