@@ -96,21 +96,22 @@ static ct_status leg_solve(ct_walk* w, const mjData* goal, const ct_chain* chain
   return s;
 }
 
-// the other candidates of a planted foot in contact (plant.hold_contacts): those at or below
-// the floor + CT_WALK_CONTACT_BAND whose coach's are too, the lowest first, at most 4, each a
-// floor row at f = 1 (goal the floor), as many as room allows: the foot's corners stay on the
-// ground together while its coach's do, and one is let go when its coach's rises
-static int contact_holds(ct_walk* w, int side, int k, int room, ct_con* rows, double* f) {
+// the candidates of a leg other than k in contact, at or below the floor +
+// CT_WALK_CONTACT_BAND (and, with coach_too, whose coach's are too), the lowest first, at
+// most max of them into idx; returns how many
+static int contact_candidates(const ct_walk* w, int side, int k, int coach_too, int max,
+                              int* idx) {
   const ct_walk_leg* leg = &w->leg[side];
   int used[CT_WALK_MAX_POINTS] = {0}, n = 0;
   const double band = w->def.floor_z + CT_WALK_CONTACT_BAND;
   used[k] = 1;
-  while (n < 4 && n < room) {
+  while (n < max) {
     int best = -1;
     double zb = band;
     for (int j = 0; j < leg->npts; j++) {
       double z;
-      if (used[j] || ct_walk_point_z(w, w->coach_next_d, side, j) > band) continue;
+      if (used[j] || (coach_too && ct_walk_point_z(w, w->coach_next_d, side, j) > band))
+        continue;
       z = ct_walk_point_z(w, w->trainee_d, side, j);
       if (z <= zb) {
         zb = z;
@@ -119,8 +120,20 @@ static int contact_holds(ct_walk* w, int side, int k, int room, ct_con* rows, do
     }
     if (best < 0) break;
     used[best] = 1;
-    ct_walk_floor_row(w, leg, best, 0.0, &rows[n]);
-    f[n++] = 1.0;
+    idx[n++] = best;
+  }
+  return n;
+}
+
+// the other candidates of a planted foot in contact (plant.hold_contacts): those whose coach's
+// are in contact too, at most 4 and as many as room allows, each a floor row at f = 1 (goal
+// the floor): the foot's corners stay on the ground together while its coach's do, and one is
+// let go when its coach's rises
+static int contact_holds(ct_walk* w, int side, int k, int room, ct_con* rows, double* f) {
+  int idx[4], n = contact_candidates(w, side, k, 1, room < 4 ? room : 4, idx);
+  for (int i = 0; i < n; i++) {
+    ct_walk_floor_row(w, &w->leg[side], idx[i], 0.0, &rows[i]);
+    f[i] = 1.0;
   }
   return n;
 }
@@ -209,24 +222,11 @@ ct_status ct_walk_leg_step(ct_walk* w, int side, double h, const mjData* goal, c
   }
   // the other candidates in contact (contacts all), the lowest first
   if (w->def.contacts == CT_CONTACTS_ALL) {
-    int used[CT_WALK_MAX_POINTS] = {0};
-    used[k] = 1;
-    while (nrows < CT_WALK_MAX_CONTACTS) {
-      int best = -1;
-      double zb = w->def.floor_z + CT_WALK_CONTACT_BAND;
-      for (int j = 0; j < leg->npts; j++) {
-        double z;
-        if (used[j]) continue;
-        z = ct_walk_point_z(w, w->trainee_d, side, j);
-        if (z <= zb) {
-          zb = z;
-          best = j;
-        }
-      }
-      if (best < 0) break;
-      used[best] = 1;
-      ct_walk_floor_row(w, leg, best, leg_thickness(w, leg), &rows[nrows++]);
-      if (leg->pt_toes[best]) need_toe = 1;
+    int idx[CT_WALK_MAX_CONTACTS];
+    int n = contact_candidates(w, side, k, 0, CT_WALK_MAX_CONTACTS - nrows, idx);
+    for (int i = 0; i < n; i++) {
+      ct_walk_floor_row(w, leg, idx[i], leg_thickness(w, leg), &rows[nrows++]);
+      if (leg->pt_toes[idx[i]]) need_toe = 1;
     }
   }
   // the swing over the ground ahead (a plan on a terrain): the foot's lowest point, in world
