@@ -2,7 +2,8 @@
 // constraint holds on the four points, the automaton switches in the documented order around
 // the coach's gait events, frames fall exactly on k / fps, and runs are deterministic; the
 // readings of the paper (goal_time, strict_switch, leave_inverse) and the separating mode each
-// give a property the other reading does not (2 s runs).
+// give a property the other reading does not, and the verification of the goal removes the hop
+// of a held foot (2 s runs).
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -471,6 +472,38 @@ static void test_separating(void) {
   CT_CHECK(shortenings == 0);
 }
 
+// verify (step 5): at the paper's step (one 40 ms step a frame at 25 fps) the first-order step
+// lifts a held foot tens of mm above its goal and the paper's verification (violation) accepts
+// it; verifying the goal too shortens those steps until the held point ends within tol (plus
+// what dt_min leaves) of its goal; at the default 10 ms step the hop is about 2 mm
+static void test_verify(void) {
+  ct_walkexp_def def = ct_default_walkexp_def();
+  const ct_walk_verify v[2] = {CT_VERIFY_VIOLATION, CT_VERIFY_GOAL};
+  double hop[2], shorter[2];
+  def.duration = 2.0;
+  def.fps = 25;
+  def.walker.leg_scale = 1.05;
+  def.boulic.speed = 1.4;
+  def.walk.dt_max = 0.04;
+  for (int i = 0; i < 2; i++) {
+    cJSON *m = NULL, *d = NULL;
+    char err[1024];
+    def.walk.verify = v[i];
+    if (ct_walkexp_run(&def, NULL, 1, NULL, NULL, &m, &d, err, sizeof(err)) != CT_OK)
+      fprintf(stderr, "walk experiment failed: %s\n", err);
+    hop[i] = key(m, "hold_hop_max_mm");
+    shorter[i] = key(m, "step_shortenings");
+    CT_CHECK(key(m, "points_penetration_max_mm") <= 0.5);
+    cJSON_Delete(m);
+    cJSON_Delete(d);
+  }
+  printf("verify (dissymmetric, 25 fps, 40 ms steps, 2 s): hop %.2f mm with violation, %.3f mm "
+         "with goal; shortened steps %g and %g\n", hop[0], hop[1], shorter[0], shorter[1]);
+  CT_CHECK(hop[0] > 10);
+  CT_CHECK(hop[1] < 1);
+  CT_CHECK(shorter[1] > shorter[0]);
+}
+
 int main(void) {
   test_constraint_holds();
   test_corner_points();
@@ -482,5 +515,6 @@ int main(void) {
   test_strict_switch();
   test_leave_inverse();
   test_separating();
+  test_verify();
   return ct_test_finish("test_walk");
 }

@@ -30,6 +30,7 @@ static const char* const contact_xy_names[] = {"free", "follow", NULL};  // ct_c
 static const char* const driving_names[] = {"lowest", "predicted", NULL};  // ct_walk_driving
 static const char* const contacts_names[] = {"one", "all", NULL};  // ct_walk_contacts
 static const char* const geometry_names[] = {"off", "collision", NULL};  // ct_walk_geometry
+static const char* const verify_names[] = {"violation", "goal", NULL};  // ct_walk_verify
 static const char* const goal_time_names[] = {"step_end", "step_start", NULL};  // ct_goal_time
 static const char* const leave_names[] = {"f_zero", "f_below_one", NULL};  // ct_leave_inverse
 
@@ -249,6 +250,7 @@ static void read_correction(ct_cfg* c, ct_cfg_obj* root, ct_walk_def* w, ct_plan
   int mode = (int)w->mode, st = (int)w->strict, pts = (int)w->points;
   int gt = (int)w->goal_time, li = (int)w->leave_inverse, cxy = (int)w->contact_xy;
   int drv = (int)w->driving, cts = (int)w->contacts, geo = (int)w->geometry;
+  int ver = (int)w->verify;
   double zone_deg = w->limit_zone * 180 / CT_PI;
   ct_cfg_object(c, root, "correction", &corr);
   ct_cfg_choice(c, &corr, "mode", ct_walk_mode_names, &mode);
@@ -268,6 +270,8 @@ static void read_correction(ct_cfg* c, ct_cfg_obj* root, ct_walk_def* w, ct_plan
   w->contacts = (ct_walk_contacts)cts;
   ct_cfg_choice(c, &corr, "geometry", geometry_names, &geo);
   w->geometry = (ct_walk_geometry)geo;
+  ct_cfg_choice(c, &corr, "verify", verify_names, &ver);
+  w->verify = (ct_walk_verify)ver;
   ct_cfg_choice(c, &corr, "goal_time", goal_time_names, &gt);
   w->goal_time = (ct_goal_time)gt;
   ct_cfg_choice(c, &corr, "leave_inverse", leave_names, &li);
@@ -461,6 +465,7 @@ static void correction_json(cJSON* cfg, const ct_walk_def* w, const ct_plant_def
   cJSON_AddStringToObject(corr, "driving", driving_names[w->driving]);
   cJSON_AddStringToObject(corr, "contacts", contacts_names[w->contacts]);
   cJSON_AddStringToObject(corr, "geometry", geometry_names[w->geometry]);
+  cJSON_AddStringToObject(corr, "verify", verify_names[w->verify]);
   cJSON_AddStringToObject(corr, "goal_time", goal_time_names[w->goal_time]);
   cJSON_AddStringToObject(corr, "leave_inverse", leave_names[w->leave_inverse]);
   cJSON_AddBoolToObject(corr, "joint_limits", w->joint_limits);

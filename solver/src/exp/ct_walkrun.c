@@ -480,6 +480,7 @@ static cJSON* diag_json(const ct_walk_diag* dg, const ct_walk_trace* trace, doub
   cJSON_AddNumberToObject(o, "geometry_rows", (double)dg->geometry_rows);
   cJSON_AddNumberToObject(o, "clearance_rows", (double)dg->clearance_rows);
   cJSON_AddNumberToObject(o, "limit_rejections", (double)dg->limit_rejections);
+  cJSON_AddNumberToObject(o, "hop_rejections", (double)dg->hop_rejections);
   for (int s = 0; s < 2; s++) {
     cJSON* leg = cJSON_CreateObject();
     cJSON_AddStringToObject(leg, "leg", s == 0 ? "right" : "left");

@@ -30,6 +30,7 @@ ct_walk_def ct_default_walk_def(void) {
   d.driving = CT_DRIVING_LOWEST;
   d.contacts = CT_CONTACTS_ONE;
   d.geometry = CT_GEOMETRY_OFF;
+  d.verify = CT_VERIFY_VIOLATION;
   d.dt_max = 0.01;
   d.dt_min = 1e-4;
   d.shorten = 0.5;
@@ -77,7 +78,8 @@ static ct_status check_def(const ct_walk_def* d, char* err, int err_sz) {
       d->contact_xy > CT_CONTACT_XY_FOLLOW || (int)d->driving < 0 ||
       d->driving > CT_DRIVING_PREDICTED || (int)d->contacts < 0 ||
       d->contacts > CT_CONTACTS_ALL || (int)d->geometry < 0 ||
-      d->geometry > CT_GEOMETRY_COLLISION) {
+      d->geometry > CT_GEOMETRY_COLLISION || (int)d->verify < 0 ||
+      d->verify > CT_VERIFY_GOAL) {
     snprintf(err, (size_t)err_sz, "walk: invalid goal_time %d, leave_inverse %d or strict %d",
              (int)d->goal_time, (int)d->leave_inverse, (int)d->strict);
     return CT_ERR_RANGE;
@@ -178,6 +180,16 @@ ct_status ct_walk_init(ct_walk* w, const ct_walk_def* def, const mjModel* m, con
   return CT_OK;
 }
 
+// the height above its goal of a leg's driving point in state d after a step whose floor row
+// held it (f = 1; the measure's units: the height above the terrain on one), 0 otherwise
+static double hold_hop(const ct_walk* w, const mjData* d, int side, const ct_walk_step_out* out) {
+  double x;
+  if (!(out->tr[side].f >= 1.0)) return 0.0;
+  x = ct_walk_point_z(w, d, side, out->active[side]);
+  if (w->def.terrain) x -= w->def.floor_z;   // the row's measure: the height above the terrain
+  return x - out->tr[side].goal;
+}
+
 // one attempt of a step of length h from the accepted state; fills cand_d and
 // out
 static ct_status attempt(ct_walk* w, double h, ct_walk_step_out* out, int* violated) {
@@ -215,6 +227,12 @@ static ct_status attempt(ct_walk* w, double h, ct_walk_step_out* out, int* viola
   for (int side = 0; side < 2; side++) {
     int k = ct_walk_lowest_point(w, w->cand_d, side);
     if (ct_walk_point_z(w, w->cand_d, side, k) < w->def.floor_z - w->def.tol) *violated = 1;
+  }
+  // with verify goal, a held driving point above its goal by more than tol
+  if (w->def.verify == CT_VERIFY_GOAL && !*violated) {
+    for (int side = 0; side < 2; side++)
+      if (hold_hop(w, w->cand_d, side, out) > w->def.tol) *violated = 1;
+    if (*violated) w->diag.hop_rejections++;
   }
   // with the collision rows, a sole still through the ground by more than tol
   if (!*violated && w->def.geometry == CT_GEOMETRY_COLLISION &&
@@ -280,6 +298,8 @@ static void accept(ct_walk* w, double h, const ct_walk_step_out* out) {
   mju_copy(w->q_coach, w->q_next, w->m->nq);
   w->t += h;
   w->diag.steps++;
+  for (int side = 0; side < 2; side++)
+    w->diag.hold_hop_max = fmax(w->diag.hold_hop_max, hold_hop(w, w->trainee_d, side, out));
   for (int side = 0; side < 2; side++) {
     ct_walk_leg* leg = &w->leg[side];
     leg->active = active[side];

@@ -353,6 +353,7 @@ void ct_walk_cost_compute(const ct_walk_diag* dg, int frames, double us_per_fram
   double nf = frames > 0 ? frames : 1;
   out->step_shortenings = (double)dg->shortenings;
   out->unresolved_steps = (double)dg->unresolved;
+  out->hold_hop_max_mm = 1e3 * dg->hold_hop_max;
   out->steps_per_frame = (double)dg->steps / nf;
   out->kin_evals_per_frame = (double)dg->kin_evals / nf;
   out->loop_iterations_per_frame = (double)dg->loop_iterations / nf;

@@ -160,6 +160,16 @@ typedef enum ct_walk_geometry_ {
 #define CT_WALK_CONTACT_BAND 1e-3   // m
 #define CT_WALK_MAX_CONTACTS 6
 
+// What the verification of step 5 checks of a held point (a reading: the paper's step 5 checks
+// that the constraints are met, "the feet never go through the floor").
+typedef enum ct_walk_verify_ {
+  CT_VERIFY_VIOLATION = 0,  // only that no candidate is below the floor by more than tol (the
+                            // paper's inequality: a held point above its goal is accepted)
+  CT_VERIFY_GOAL = 1        // also that a driving point its floor row held (f = 1) ends within
+                            // tol above its goal: the first-order step's overshoot (a held foot
+                            // that hops off the floor) is shortened away too
+} ct_walk_verify;
+
 // ---------------------------------------------------------------- definition
 typedef struct ct_walk_def_ {
   ct_walk_mode mode;            // default CT_WALK_DISSYMMETRIC
@@ -174,6 +184,7 @@ typedef struct ct_walk_def_ {
   ct_walk_driving driving;      // which candidate drives; default CT_DRIVING_LOWEST
   ct_walk_contacts contacts;    // which candidates have floor rows; default CT_CONTACTS_ONE
   ct_walk_geometry geometry;    // collision rows; default CT_GEOMETRY_OFF
+  ct_walk_verify verify;        // step 5's check of a held point; default CT_VERIFY_VIOLATION
   ct_contact_xy contact_xy;     // the driving point's horizontal rows; default
                                 // CT_CONTACT_XY_FREE (the paper's floor row alone)
   ct_strict_switch strict;      // what a zero-thickness zone (the strict switch) means;
@@ -213,6 +224,11 @@ typedef struct ct_walk_diag_ {
   long singular_steps;        // steps whose chain Jacobian was damped or rank-deficient
   long numeric_errors;        // steps where the solver reported a non-finite value
   long limit_rows;            // joint-limit rows of the accepted steps (both legs)
+  double hold_hop_max;        // m, the largest height above its goal of a leg's driving point
+                              // at the end of an accepted step whose floor row held it (f = 1):
+                              // the first-order step's overshoot (0 when never held)
+  long hop_rejections;        // attempts rejected by a held point above its goal alone
+                              // (verify goal)
   long limit_rejections;      // attempts rejected by a leg joint beyond its range alone (the
                               // points on the floor), including those accepted at dt_min
   long plant_steps[2];        // [leg] accepted steps with the plant rows (weight > 0)

@@ -132,6 +132,8 @@ int ct_walk_limit_violations(const mjModel* m, const mjData* d);
     "shortened steps", "count")                                                              \
   X(COST, double, unresolved_steps, unresolved_steps,                                        \
     "steps accepted at dt_min while violating", "count")                                     \
+  X(COST, double, hold_hop_max_mm, hold_hop_max_mm,                                          \
+    "largest height of a held point above its goal", "mm")                                   \
   X(COST, double, steps_per_frame, steps_per_frame,                                          \
     "internal steps per frame", "per frame")                                                 \
   X(COST, double, kin_evals_per_frame, kin_evals_per_frame,                                  \
