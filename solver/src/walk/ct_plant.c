@@ -7,6 +7,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "ct/base/ct_clock.h"
 #include "ct/kin/ct_kin.h"
 #include "ct/math/ct_transition.h"
 #include "ct_plant_int.h"
@@ -173,7 +174,7 @@ static ct_status sample_coach(samples* s, const ct_plant_def* def, const ct_coac
       s->y[f][i] = p[f][lo][1];
       s->pitch[f][i] = atan2(p[f][1][2] - p[f][0][2], hypot(p[f][1][0] - p[f][0][0],
                                                             p[f][1][1] - p[f][0][1])) *
-                       180.0 / 3.14159265358979323846;
+                       180.0 / CT_PI;
       s->v[f][i] = tb > ta
                        ? hypot(pb[f][lo][0] - pa[f][lo][0], pb[f][lo][1] - pa[f][lo][1]) / (tb - ta)
                        : 0.0;

@@ -320,8 +320,7 @@ static void accept(ct_walk* w, double h, const ct_walk_step_out* out) {
     } else {
       leg->plant_on = 0;
     }
-    leg->flat_w = out->pw[side] > 0 ? out->fw[side] : 0.0;
-    if (leg->flat_w > 0) {
+    if (out->pw[side] > 0 && out->fw[side] > 0) {
       leg->flat_on = 1;
       leg->flat_pt = out->fpt[side];
       leg->flat_xy[0] = out->fxy[side][0];

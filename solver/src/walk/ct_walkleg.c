@@ -96,6 +96,18 @@ static ct_status leg_solve(ct_walk* w, const mjData* goal, const ct_chain* chain
   return s;
 }
 
+// an inequality row x >= ti (side +1) with this zone and tolerance on measure me
+static void ineq_row(ct_con* row, double ti, double thickness, double tol, ct_measure me) {
+  row->kind = CT_CON_INEQ;
+  row->ineq = ctu_default_ineq_def();
+  row->ineq.ti = ti;
+  row->ineq.thickness = thickness;
+  row->ineq.side = 1;
+  row->ineq.tol = tol;
+  row->eq = ctu_default_eq_def();
+  row->measure = me;
+}
+
 // the candidates of a leg other than k in contact, at or below the floor +
 // CT_WALK_CONTACT_BAND (and, with coach_too, whose coach's are too), the lowest first, at
 // most max of them into idx; returns how many
@@ -232,41 +244,26 @@ ct_status ct_walk_leg_step(ct_walk* w, int side, double h, const mjData* goal, c
   // the swing over the ground ahead (a plan on a terrain): the foot's lowest point, in world
   // height, at or above the ground the coach's foot is going to cross before it lands
   if (w->plan && w->def.terrain && nrows < CT_WALK_MAX_CONTACTS) {
-    double c = ct_plant_clearance(w->plan, side, w->t + h), p[3], zlo = INFINITY;
+    double c = ct_plant_clearance(w->plan, side, w->t + h), p[3], best[3] = {0, 0, INFINITY};
     int kz = 0;
-    for (int j = 0; j < leg->npts; j++) {
+    for (int j = 0; isfinite(c) && j < leg->npts; j++) {
       ct_body_point_pos(w->trainee_d, &leg->pt[j], p);
-      if (p[2] < zlo) {
-        zlo = p[2];
+      if (p[2] < best[2]) {
+        mju_copy3(best, p);
         kz = j;
       }
     }
-    ct_body_point_pos(w->trainee_d, &leg->pt[kz], p);
-    if (isfinite(c) && c > ct_terrain_height(w->def.terrain, p[0], p[1], NULL) + CT_WALK_CONTACT_BAND) {
-      ct_con* row = &rows[nrows++];
-      row->kind = CT_CON_INEQ;
-      row->ineq = ctu_default_ineq_def();
-      row->ineq.ti = c;
-      row->ineq.thickness = leg_thickness(w, leg);
-      row->ineq.side = 1;
-      row->ineq.tol = w->def.tol;
-      row->eq = ctu_default_eq_def();
-      row->measure = ct_measure_body_point(&leg->pt[kz]);
+    if (isfinite(c) &&
+        c > ct_terrain_height(w->def.terrain, best[0], best[1], NULL) + CT_WALK_CONTACT_BAND) {
+      ineq_row(&rows[nrows++], c, leg_thickness(w, leg), w->def.tol,
+               ct_measure_body_point(&leg->pt[kz]));
       if (leg->pt_toes[kz]) need_toe = 1;
       out->nclear[side] = 1;
     }
   }
   // the collision rows (geometry collision): each kept on the ground's tangent plane
   for (int g = 0; g < leg->ngeo; g++) {
-    ct_con* row = &rows[nrows++];
-    row->kind = CT_CON_INEQ;
-    row->ineq = ctu_default_ineq_def();
-    row->ineq.ti = 0;
-    row->ineq.thickness = 0;
-    row->ineq.side = 1;
-    row->ineq.tol = w->def.tol;
-    row->eq = ctu_default_eq_def();
-    row->measure = ct_measure_body_dir(&leg->geo[g]);
+    ineq_row(&rows[nrows++], 0.0, 0.0, w->def.tol, ct_measure_body_dir(&leg->geo[g]));
     if (leg->geo[g].pt.body == w->map.toes_body[side]) need_toe = 1;
   }
   out->ngeo[side] = leg->ngeo;

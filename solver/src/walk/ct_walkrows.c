@@ -62,7 +62,6 @@ ct_status ct_walk_leg_init(ct_walk* w, int side, char* err, int err_sz) {
       leg->pt_rear[k] = !leg->pt_toes[k] && leg->pt[k].pos[0] < mid;
   }
   leg->flat_on = 0;
-  leg->flat_w = 0;
   for (int k = 0; k < leg->npts; k++) {
     leg->tpt[k].terrain = w->def.terrain;
     leg->tpt[k].pt = leg->pt[k];

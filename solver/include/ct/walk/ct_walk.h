@@ -278,7 +278,6 @@ typedef struct ct_walk_leg_ {
   int flat_pt;                // that candidate (the heel or foot_base site)
   double flat_xy[2];          // m, where it is held
   ct_walk_flat flat;          // how it is held
-  double flat_w;              // flat weight of the last accepted step
   ct_body_dir geo[2];         // the collision rows of the attempt (geometry collision)
   int ngeo;                   // how many of them the last accepted step had
 } ct_walk_leg;
