@@ -3,8 +3,8 @@
 One row per run at the reference values of the swept keys other than the mode and the readings
 of the paper (the reading keys of `ct schema`, every value of each shown): the zone the figures
 prefer when it is swept (2 cm), else the middle of each list; --all prints every run. Columns:
-the artifact measures (docs/metrics.md, "Artifact measures"), the floor, the fidelity and the
-cost. Reads RESULTS_DIR/metrics.json, and the schema from build/ct (or $CT_SCHEMA), as
+the artifact measures (docs/metrics.md, "Kinks" and "Artifact measures"), the floor, the
+fidelity and the cost (with the hop of a held foot). Reads RESULTS_DIR/metrics.json, and the schema from build/ct (or $CT_SCHEMA), as
 scripts/figures does.
 """
 import json
@@ -17,6 +17,8 @@ from ctfigures.cli import find_ct  # noqa: E402
 from ctfigures.sweep import PREFERRED_THICKNESS  # noqa: E402
 
 COLUMNS = [
+    ("liftoff_kink_ratio", "lift-off kink", "%.3g"),
+    ("touchdown_kink_ratio", "touchdown kink", "%.3g"),
     ("liftoff_snap_ratio", "snap ratio", "%.3g"),
     ("touchdown_slowdown_ratio", "slowdown ratio", "%.3g"),
     ("liftoff_delay_crossing_ms", "delay from crossing ms", "%.3g"),
@@ -25,6 +27,7 @@ COLUMNS = [
     ("coach_penetration_max_mm", "coach pen mm", "%.3g"),
     ("step_shortenings", "shortenings", "%d"),
     ("unresolved_steps", "unresolved", "%d"),
+    ("hold_hop_max_mm", "hop mm", "%.3g"),
     ("joint_rms_deg", "joint RMS deg", "%.3g"),
     ("us_per_frame", "us/frame", "%.3g"),
 ]

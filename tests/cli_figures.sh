@@ -137,7 +137,9 @@ grep -qF "Not made: needs dissymmetric runs without and with correction.planting
 # the clip-suite figure needs a sweep over coach.bvh
 grep -qF "Not made: needs a sweep over coach.bvh" "$T/tiny/report.md" \
   || fail "tiny report: no reason for the missing clips.png"
-[ "$(grep -c "Not made" "$T/tiny/report.md")" -eq 4 ] \
+grep -qF "Not made: needs a sweep over fps or correction.dt_max" "$T/tiny/report.md" \
+  || fail "tiny report: no reason for the missing step_size.png"
+[ "$(grep -c "Not made" "$T/tiny/report.md")" -eq 5 ] \
   || fail "report: $(grep "Not made" "$T/tiny/report.md")"
 n=$(check_report "$T/tiny") || fail "tiny report links"
 [ "${n:-0}" -ge 12 ] || fail "report.md has ${n:-0} links, expected at least 12"
@@ -383,6 +385,19 @@ p="$T/clips/figures/clips.png"
   || fail "clips.png missing or not a PNG"
 grep -qF "](figures/clips.png)" "$T/clips/report.md" || fail "report.md does not embed clips.png"
 grep -qF "2 clips." "$T/clips/report.md" || fail "clips.png's caption does not count the clips"
+
+# the step figure: three steps (one a frame), two modes, both verifications, 1 s each
+printf '%s\n' '{"name": "steps3", "base": {"experiment": "walk", "duration": 1.0,' \
+  ' "walker": {"leg_scale": 1.05}, "correction": {"dt_max": 0.04, "strict_switch": "coach"}},' \
+  ' "sweep": {"correction.verify": ["violation", "goal"], "fps": [25, 50, 100],' \
+  ' "correction.mode": ["none", "separating"]}}' > "$T/steps3.json"
+"$CT" sweep "$T/steps3.json" -o "$T/steps3" -j 2 -q || fail "step sweep"
+figures "$T/steps3" --only step_size --quiet || fail "figures --only step_size"
+p="$T/steps3/figures/step_size.png"
+[ -s "$p" ] && [ "$(head -c 8 "$p" | od -An -tx1 | tr -d ' \n')" = "89504e470d0a1a0a" ] \
+  || fail "step_size.png missing or not a PNG"
+grep -qF "](figures/step_size.png)" "$T/steps3/report.md" \
+  || fail "report.md does not embed step_size.png"
 
 if [ $fails -ne 0 ]; then
   echo "cli_figures: $fails failure(s)" >&2

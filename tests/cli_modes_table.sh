@@ -26,8 +26,10 @@ for r in json.load(open(sys.argv[1] + "/metrics.json"))["runs"]:
     p = r["params"]
     if p["correction.thickness"] == 0.02 and p["correction.mode"] == "dissymmetric" \
             and p["correction.goal_time"] == "step_end":
-        print("| dissymmetric | step_end | %.3g | %.3g |" % (
-            r["metrics"]["liftoff_snap_ratio"], r["metrics"]["touchdown_slowdown_ratio"]))
+        m = r["metrics"]
+        print("| dissymmetric | step_end | %.3g | %.3g | %.3g | %.3g |" % (
+            m["liftoff_kink_ratio"], m["touchdown_kink_ratio"], m["liftoff_snap_ratio"],
+            m["touchdown_slowdown_ratio"]))
 PY
 )
 echo "$out" | grep -qF "$want" || fail "values: want $want in $out"

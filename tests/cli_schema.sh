@@ -64,7 +64,8 @@ need(run["config"]["correction"]["mode"] in sch["modes"], "the run's mode is a m
 rd = sch["readings"]
 want_rd = {"correction.goal_time": (["step_start", "step_end"], "step_start"),
            "correction.strict_switch": (["coach", "limit"], "coach"),
-           "correction.leave_inverse": (["f_zero", "f_below_one"], "f_zero")}
+           "correction.leave_inverse": (["f_zero", "f_below_one"], "f_zero"),
+           "correction.verify": (["violation", "goal"], "violation")}
 need(list(rd) == list(want_rd), "readings keys %s" % list(rd))
 for k, (values, default) in want_rd.items():
     r = rd.get(k, {})

@@ -156,10 +156,10 @@ static void test_table(void) {
   static const char* const units[] = {"mm", "ms", "deg", "deg/s", "us", "ratio", "fraction",
                                       "count", "per frame", NULL};
   int ok_units = 1, unique = 1, labels = 1;
-  CT_CHECK(CT_WALK_NMETRICS == 40);
+  CT_CHECK(CT_WALK_NMETRICS == 46);
   CT_CHECK(!strcmp(ct_walk_metric_table[0].key, "penetration_max_mm"));
   CT_CHECK(!strcmp(ct_walk_metric_table[CT_WALK_NMETRICS - 1].key, "frame_cost_vs_kinematics"));
-  CT_CHECK(!strcmp(ct_walk_metric_table[21].key, "liftoff_crossing_events"));
+  CT_CHECK(!strcmp(ct_walk_metric_table[27].key, "liftoff_crossing_events"));
   for (int i = 0; i < CT_WALK_NMETRICS; i++) {
     const ct_walk_metric_info* m = &ct_walk_metric_table[i];
     int known = 0;

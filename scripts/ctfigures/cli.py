@@ -8,7 +8,7 @@ from . import (artifacts as artifacts_mod, clips as clips_mod, common, contact a
                maps as maps_mod,
                paper_transition,
                paper_walk, readings as readings_mod, report, schema as schema_mod,
-               sweep as sweep_mod)
+               stepsize as stepsize_mod, sweep as sweep_mod)
 from .artifacts import artifacts, readings_closeups
 from .clips import clips
 from .contact import contact
@@ -17,22 +17,23 @@ from .maps import MAPS, sweep_maps
 from .paper_transition import fig2, fig3, fig4
 from .paper_walk import fig1, fig5, fig6_drawn, fig6_render
 from .readings import readings_fig
+from .stepsize import step_size
 from .report import markdown, table, text_table, write_report
 from .sweep import Sweep, load_results
 
 FIGURES = ["artifacts", "clips", "contact", "fig1", "fig2", "fig3", "fig4", "fig5", "fig6", "maps", "readings",
-           "readings_closeups"]
+           "readings_closeups", "step_size"]
 FILES = {  # the files of each figure in RESULTS_DIR/figures/
     "artifacts": ["artifacts.png"], "clips": ["clips.png"], "contact": ["contact.png"], "fig1": ["fig1_correction_loop.png"],
     "fig2": ["fig2_transition_zone.png"], "fig3": ["fig3_transition_variables.png"],
     "fig4": ["fig4_transition_surface.png"], "fig5": ["fig5_automaton.png"],
     "fig6": ["fig6_foot_points.png", "fig6_foot_points_render.png"],
     "maps": [m[0] for m in MAPS], "readings": ["readings.png"],
-    "readings_closeups": ["readings_closeups.png"]}
+    "readings_closeups": ["readings_closeups.png"], "step_size": ["step_size.png"]}
 # the modules that name metrics, readings or modes: each lists them (METRICS, READINGS, MODES)
 # for the schema check
 MODULES = (common, sweep_mod, paper_walk, paper_transition, readings_mod, artifacts_mod,
-           maps_mod, report, contact_mod, clips_mod)
+           maps_mod, report, contact_mod, clips_mod, stepsize_mod)
 
 
 def find_ct(opt):
@@ -132,6 +133,7 @@ def main():
         readings_closeups, sw, figs)
     add("contact", "Contact beyond the paper: planted feet and the ground", contact, sw, figs)
     add("clips", "The clip suite: skate, float and penetration per clip", clips, sw, figs)
+    add("step_size", "The artifacts against the step", step_size, sw, figs)
     add("fig1", "Fig. 1: correction loop against Coach-Trainee", fig1, sw, figs)
     add("fig2", "Fig. 2: the transition zone", fig2, sw, figs)
     add("fig3", "Fig. 3: the transition variables", fig3, sw, figs)

@@ -37,11 +37,13 @@ static const char* const leave_names[] = {"f_zero", "f_below_one", NULL};  // ct
 static int goal_time_of(const ct_walk_def* w) { return (int)w->goal_time; }
 static int strict_of(const ct_walk_def* w) { return (int)w->strict; }
 static int leave_of(const ct_walk_def* w) { return (int)w->leave_inverse; }
+static int verify_of(const ct_walk_def* w) { return (int)w->verify; }
 
 const ct_walkexp_reading ct_walkexp_readings[] = {
     {"correction.goal_time", goal_time_names, goal_time_of},
     {"correction.strict_switch", strict_names, strict_of},
     {"correction.leave_inverse", leave_names, leave_of},
+    {"correction.verify", verify_names, verify_of},
     {NULL, NULL, NULL}};
 
 // ---------------------------------------------------------------- the definition

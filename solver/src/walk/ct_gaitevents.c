@@ -38,15 +38,19 @@ int ct_gait_frame_stances(const ct_gait_frames* s, double h, int* start, int* en
   return j;
 }
 
-int ct_gait_frame_liftoff(const ct_gait_frames* s, int a, int e, double h) {
+int ct_gait_frame_lowest(const ct_gait_frames* s, int a, int e, int last) {
   int kmin = a;
-  double zmin = s->z(s->ctx, a);
+  for (int k = a + 1; k < e; k++) {
+    double z = s->z(s->ctx, k), zm = s->z(s->ctx, kmin);
+    if (z < zm || (last && z == zm)) kmin = k;
+  }
+  return kmin;
+}
+
+int ct_gait_frame_liftoff(const ct_gait_frames* s, int a, int e, double h) {
+  int kmin = ct_gait_frame_lowest(s, a, e, 1);
+  double zmin = s->z(s->ctx, kmin);
   if (e >= s->n) return -1;
-  for (int k = a; k < e; k++)
-    if (s->z(s->ctx, k) <= zmin) {
-      zmin = s->z(s->ctx, k);
-      kmin = k;
-    }
   for (int k = kmin; k < s->n; k++)
     if (s->z(s->ctx, k) > zmin + h) return k;
   return -1;
@@ -79,6 +83,38 @@ int ct_gait_frame_lag_start(const ct_gait_frames* trainee, const ct_gait_frames*
          trainee->z(trainee->ctx, j - 1) - coach->z(coach->ctx, j - 1) > CT_GAIT_LAG_THRESHOLD_M)
     j--;
   return j;
+}
+
+// ---------------------------------------------------------------- velocity jumps (kinks)
+
+double ct_gait_frame_secant(const ct_gait_frames* s, int j) {
+  return (s->z(s->ctx, j + 1) - s->z(s->ctx, j)) / s->dt;
+}
+
+double ct_gait_frame_kink(const ct_gait_frames* s, int a, int b, int* at) {
+  double best = 0;
+  int kb = -1;
+  if (a < 1) a = 1;
+  if (b > s->n - 3) b = s->n - 3;
+  for (int k = a; k <= b; k++) {
+    double jump = ct_gait_frame_secant(s, k + 1) - ct_gait_frame_secant(s, k - 1);
+    if (kb < 0 || jump > best) {
+      best = jump;
+      kb = k;
+    }
+  }
+  if (at) *at = kb;
+  return kb < 0 ? 0 : best;
+}
+
+int ct_gait_frame_cross(const ct_gait_frames* s, int a, int e, double h, int dir) {
+  if (a < 1) a = 1;
+  if (e > s->n) e = s->n;
+  for (int j = a; j < e; j++) {
+    double z0 = s->z(s->ctx, j - 1), z1 = s->z(s->ctx, j);
+    if (dir > 0 ? (z0 <= h && z1 > h) : (z0 > h && z1 <= h)) return j;
+  }
+  return -1;
 }
 
 // ---------------------------------------------------------------- the trace rule

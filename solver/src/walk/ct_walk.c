@@ -31,7 +31,7 @@ ct_walk_def ct_default_walk_def(void) {
   d.contacts = CT_CONTACTS_ONE;
   d.geometry = CT_GEOMETRY_OFF;
   d.verify = CT_VERIFY_VIOLATION;
-  d.dt_max = 0.01;
+  d.dt_max = 0.005;
   d.dt_min = 1e-4;
   d.shorten = 0.5;
   d.lengthen = 1.5;
@@ -180,14 +180,18 @@ ct_status ct_walk_init(ct_walk* w, const ct_walk_def* def, const mjModel* m, con
   return CT_OK;
 }
 
-// the height above its goal of a leg's driving point in state d after a step whose floor row
-// held it (f = 1; the measure's units: the height above the terrain on one), 0 otherwise
-static double hold_hop(const ct_walk* w, const mjData* d, int side, const ct_walk_step_out* out) {
-  double x;
+// the height above its goal of a leg's driving point at the end of a step (state end) whose
+// floor row held it: f = 1 and the point within tol of its goal at the step's start (state
+// start), so that a point still coming down to its goal, or pulled up to a goal above it, is
+// not a hop (the measure's units: the height above the terrain on one); 0 otherwise
+static double hold_hop(const ct_walk* w, const mjData* start, const mjData* end, int side,
+                       const ct_walk_step_out* out) {
+  double off = w->def.terrain ? w->def.floor_z : 0.0;   // the row's measure above the terrain
+  double goal = out->tr[side].goal;
   if (!(out->tr[side].f >= 1.0)) return 0.0;
-  x = ct_walk_point_z(w, d, side, out->active[side]);
-  if (w->def.terrain) x -= w->def.floor_z;   // the row's measure: the height above the terrain
-  return x - out->tr[side].goal;
+  if (fabs(ct_walk_point_z(w, start, side, out->active[side]) - off - goal) > w->def.tol)
+    return 0.0;
+  return ct_walk_point_z(w, end, side, out->active[side]) - off - goal;
 }
 
 // one attempt of a step of length h from the accepted state; fills cand_d and
@@ -228,10 +232,12 @@ static ct_status attempt(ct_walk* w, double h, ct_walk_step_out* out, int* viola
     int k = ct_walk_lowest_point(w, w->cand_d, side);
     if (ct_walk_point_z(w, w->cand_d, side, k) < w->def.floor_z - w->def.tol) *violated = 1;
   }
-  // with verify goal, a held driving point above its goal by more than tol
+  // the hop of a held point; with verify goal, one above its goal by more than tol
+  for (int side = 0; side < 2; side++)
+    out->hop[side] = hold_hop(w, w->trainee_d, w->cand_d, side, out);
   if (w->def.verify == CT_VERIFY_GOAL && !*violated) {
     for (int side = 0; side < 2; side++)
-      if (hold_hop(w, w->cand_d, side, out) > w->def.tol) *violated = 1;
+      if (out->hop[side] > w->def.tol) *violated = 1;
     if (*violated) w->diag.hop_rejections++;
   }
   // with the collision rows, a sole still through the ground by more than tol
@@ -299,7 +305,7 @@ static void accept(ct_walk* w, double h, const ct_walk_step_out* out) {
   w->t += h;
   w->diag.steps++;
   for (int side = 0; side < 2; side++)
-    w->diag.hold_hop_max = fmax(w->diag.hold_hop_max, hold_hop(w, w->trainee_d, side, out));
+    w->diag.hold_hop_max = fmax(w->diag.hold_hop_max, out->hop[side]);
   for (int side = 0; side < 2; side++) {
     ct_walk_leg* leg = &w->leg[side];
     leg->active = active[side];

@@ -53,6 +53,8 @@ typedef struct ct_walk_step_out_ {
   ct_walk_flat flat[2];  // how it is held
   int ngeo[2];           // collision rows
   int nclear[2];         // swing clearance rows
+  double hop[2];         // m, the held driving point's height above its goal at the step's end
+                         // (0 when the floor row did not hold it from the step's start)
 } ct_walk_step_out;
 
 // Height of a candidate point k of a leg in state d (after forward kinematics); on a terrain,

@@ -232,11 +232,49 @@ static void skate(const ct_metrics_def* def, const ct_walk_frame* fr, int n, dou
   *skating_ratio = (double)skating / (n - 1);
 }
 
-// the sums behind the frame-based lift-off and touchdown means
+// the sums behind the frame-based lift-off and touchdown means; the kink ratios [body][0:
+// lift-off, 1: touchdown]
 typedef struct event_sums_ {
-  double delay, aratio, vratio, lag;
-  int nd, na, nv, nlag;
+  double delay, aratio, vratio, lag, kink[2][2];
+  int nd, na, nv, nlag, nkink[2][2];
 } event_sums;
+
+// the coach's lift-off speed of its stance [a, e): its upward speed over the interval in
+// which it crosses the contact height h after its last lowest frame (0 when it does not)
+static double liftoff_speed(const ct_gait_frames* c, int a, int e, double h) {
+  int j = ct_gait_frame_cross(c, ct_gait_frame_lowest(c, a, e, 1) + 1, c->n, h, 1);
+  return j > 0 ? ct_gait_frame_secant(c, j - 1) : 0;
+}
+
+// the coach's touchdown speed into its stance starting at frame a: its downward speed over
+// the interval in which it enters the contact height (0 when a is the first frame)
+static double touchdown_speed(const ct_gait_frames* c, int a) {
+  return a >= 1 ? -ct_gait_frame_secant(c, a - 1) : 0;
+}
+
+// the kink ratios of one stance [a, e) of body b, whose lift-off frame is lo (-1: none), against
+// the coach's speeds vlo and vtd of its matched events (<= 1e-3 m/s: not counted): the largest
+// velocity jump from the stance's last lowest frame to its lift-off, and from the frame before
+// its touchdown to its first lowest frame (docs/metrics.md); an event too near an end of the
+// series for the jump's stencil (two frames beyond the kink's interval) is not counted
+static void stance_kinks(const ct_gait_frames* s, int a, int e, int lo, double vlo, double vtd,
+                         int b, event_sums* sum) {
+  if (lo >= 0 && lo <= s->n - 3 && vlo > 1e-3) {
+    sum->kink[b][0] += ct_gait_frame_kink(s, ct_gait_frame_lowest(s, a, e, 1) - 1, lo, NULL) / vlo;
+    sum->nkink[b][0]++;
+  }
+  if (a >= 3 && vtd > 1e-3) {
+    sum->kink[b][1] += ct_gait_frame_kink(s, a - 2, ct_gait_frame_lowest(s, a, e, 0), NULL) / vtd;
+    sum->nkink[b][1]++;
+  }
+}
+
+// the index of the stance of list (n) whose event is frame k, or -1
+static int stance_of(const int* list, int n, int k) {
+  for (int i = 0; i < n; i++)
+    if (k >= 0 && list[i] == k) return i;
+  return -1;
+}
 
 // lift-off and touchdown events of one leg of both structures, matched (the frame rule)
 static void leg_events(const ct_metrics_def* def, const ct_walk_frame* fr, int n, double dt,
@@ -254,6 +292,18 @@ static void leg_events(const ct_metrics_def* def, const ct_walk_frame* fr, int n
     np[b] = ct_gait_frame_stances(&s[b], def->contact_height, st[b], en[b]);
     for (int i = 0; i < np[b]; i++)
       lo[b][i] = ct_gait_frame_liftoff(&s[b], st[b][i], en[b][i], def->contact_height);
+  }
+  // the kinks: the trainee's against its matched coach events, the coach's against its own
+  for (int i = 0; i < np[1]; i++)
+    stance_kinks(&s[1], st[1][i], en[1][i], lo[1][i],
+                 liftoff_speed(&s[1], st[1][i], en[1][i], def->contact_height),
+                 touchdown_speed(&s[1], st[1][i]), 1, e);
+  for (int i = 0; i < np[0]; i++) {
+    int cl = stance_of(lo[1], np[1], ct_gait_frame_nearest(lo[1], np[1], lo[0][i], maxd, 0));
+    int ct = stance_of(st[1], np[1], ct_gait_frame_nearest(st[1], np[1], st[0][i], maxd, 1));
+    stance_kinks(&s[0], st[0][i], en[0][i], cl >= 0 ? lo[0][i] : -1,
+                 cl >= 0 ? liftoff_speed(&s[1], st[1][cl], en[1][cl], def->contact_height) : 0,
+                 ct >= 0 ? touchdown_speed(&s[1], st[1][ct]) : 0, 0, e);
   }
   // lift-off: delay and the acceleration peak in the same window for both
   for (int i = 0; i < np[0]; i++) {
@@ -345,6 +395,12 @@ void ct_walk_metrics_compute(const ct_metrics_def* def, const ct_walk_frame* fr,
   out->liftoff_accel_ratio = e.na ? e.aratio / e.na : 0;
   out->touchdown_speed_ratio = e.nv ? e.vratio / e.nv : 0;
   out->touchdown_lag_mm = e.nlag ? 1e3 * e.lag / e.nlag : 0;
+  out->liftoff_kink_ratio = e.nkink[0][0] ? e.kink[0][0] / e.nkink[0][0] : 0;
+  out->touchdown_kink_ratio = e.nkink[0][1] ? e.kink[0][1] / e.nkink[0][1] : 0;
+  out->coach_liftoff_kink_ratio = e.nkink[1][0] ? e.kink[1][0] / e.nkink[1][0] : 0;
+  out->coach_touchdown_kink_ratio = e.nkink[1][1] ? e.kink[1][1] / e.nkink[1][1] : 0;
+  out->liftoff_kink_events = e.nkink[0][0];
+  out->touchdown_kink_events = e.nkink[0][1];
   fidelity(fr, n, dt, out);
 }
 

@@ -71,6 +71,30 @@ int ct_gait_frame_nearest(const int* list, int n, int k, int maxd, int first);
 // before does not lag. dt is the trainee's (both series share the frames).
 int ct_gait_frame_lag_start(const ct_gait_frames* trainee, const ct_gait_frames* coach, int kt);
 
+// The first (last = 0) or last (last = 1) frame of [a, e) at which z is lowest.
+int ct_gait_frame_lowest(const ct_gait_frames* s, int a, int e, int last);
+
+// ---------------------------------------------------------------- velocity jumps (kinks)
+// A kink is a jump of a foot's vertical velocity: the magnetic shoes' hold-then-follow at
+// lift-off, a hard stop at touchdown. Measured with no window: the change of the secant speed
+// across one frame interval, both neighbouring secants taken whole.
+
+// Secant speed of the interval [j, j + 1]: (z(j + 1) - z(j)) / dt, m/s (0 <= j < n - 1).
+double ct_gait_frame_secant(const ct_gait_frames* s, int j);
+
+// The largest upward velocity jump across one interval [k, k + 1], k in [a, b] clamped to
+// [1, n - 3]: max of secant(k + 1) - secant(k - 1), m/s (a foot leaving the floor at v, or
+// stopped on it from v, gains +v). A kink of z from speed v0 to v1 gives v1 - v0 exactly,
+// whatever the sampling and wherever the kink falls in its interval, when z is linear on
+// either side over one interval; a curve with continuous velocity gives at most
+// 2 dt max|z''|, which vanishes as the frames get finer. *at (may be NULL) gets the k; -1 and
+// 0 are returned for an empty range.
+double ct_gait_frame_kink(const ct_gait_frames* s, int a, int b, int* at);
+
+// The first frame j in [a, e), j >= 1, at which z crosses the level h upward (dir > 0:
+// z(j - 1) <= h < z(j)) or downward (dir < 0: z(j - 1) > h >= z(j)); -1 if none.
+int ct_gait_frame_cross(const ct_gait_frames* s, int a, int e, double h, int dir);
+
 // ---------------------------------------------------------------- the trace rule
 // A foot's heights on n states at increasing times t[i], z = z[stride i + col] (the step
 // trace's layout: stride 4, col body * 2 + side).

@@ -192,7 +192,8 @@ typedef struct ct_walk_def_ {
   ct_goal_time goal_time;       // which coach sets the goal; default CT_GOAL_STEP_START
   ct_leave_inverse leave_inverse;  // the automaton's test for leaving INVERSE; default
                                 // CT_LEAVE_F_ZERO
-  double dt_max;                // largest internal step, s; default 0.01
+  double dt_max;                // largest internal step, s; default 0.005 (the hop of a held
+                                // foot under 1 mm: docs/transition.md, correction.verify)
   double dt_min;                // smallest internal step, s; default 1e-4
   double shorten;               // factor applied to a rejected step, (0,1); default 0.5
   double lengthen;              // factor applied after an accepted step, >= 1; default 1.5
@@ -225,8 +226,9 @@ typedef struct ct_walk_diag_ {
   long numeric_errors;        // steps where the solver reported a non-finite value
   long limit_rows;            // joint-limit rows of the accepted steps (both legs)
   double hold_hop_max;        // m, the largest height above its goal of a leg's driving point
-                              // at the end of an accepted step whose floor row held it (f = 1):
-                              // the first-order step's overshoot (0 when never held)
+                              // at the end of an accepted step whose floor row held it (f = 1,
+                              // the point within tol of its goal at the step's start): the
+                              // first-order step's overshoot (0 when never held)
   long hop_rejections;        // attempts rejected by a held point above its goal alone
                               // (verify goal)
   long limit_rejections;      // attempts rejected by a leg joint beyond its range alone (the

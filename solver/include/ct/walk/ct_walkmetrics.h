@@ -104,6 +104,18 @@ int ct_walk_limit_violations(const mjModel* m, const mjData* d);
     "matched lift-offs on the frames", "count")                                              \
   X(FRAMES, int, touchdown_events, touchdown_events,                                         \
     "matched touchdowns on the frames", "count")                                             \
+  X(FRAMES, double, liftoff_kink_ratio, liftoff_kink_ratio,                                 \
+    "lift-off velocity jump over the coach's lift-off speed", "ratio")                       \
+  X(FRAMES, double, touchdown_kink_ratio, touchdown_kink_ratio,                              \
+    "touchdown velocity jump over the coach's touchdown speed", "ratio")                     \
+  X(FRAMES, double, coach_liftoff_kink_ratio, coach_liftoff_kink_ratio,                      \
+    "coach lift-off velocity jump over its lift-off speed", "ratio")                         \
+  X(FRAMES, double, coach_touchdown_kink_ratio, coach_touchdown_kink_ratio,                  \
+    "coach touchdown velocity jump over its touchdown speed", "ratio")                       \
+  X(FRAMES, int, liftoff_kink_events, liftoff_kink_events,                                   \
+    "lift-offs of the lift-off kink ratio", "count")                                         \
+  X(FRAMES, int, touchdown_kink_events, touchdown_kink_events,                               \
+    "touchdowns of the touchdown kink ratio", "count")                                       \
   X(TRACE, double, liftoff_delay_crossing_ms, liftoff_delay_crossing_ms,                     \
     "lift-off delay from the floor crossing", "ms")                                          \
   X(TRACE, double, liftoff_snap_ratio, liftoff_snap_ratio,                                   \
