@@ -256,9 +256,11 @@ want = "a zone smooths the toe-off: %s (strict / dissymmetric snap %s / %s = %s"
     "holds" if a >= 1.3 * b else "does not hold", g(a), g(b), g(a / b))
 assert want in cap, want
 c = ref["symmetric"]["touchdown_slowdown_ratio"]
-want = "a symmetric zone gives a mattress: %s (slowdown %s)" % (
-    "holds" if c <= 0.7 else "only a weak one, above 0.7" if c < 0.9 else "does not hold", g(c))
+want = "a symmetric zone gives a mattress: %s (slowdown %s, touchdown kink %s)" % (
+    "holds" if c <= 0.7 else "only a weak one, above 0.7" if c < 0.9 else "does not hold", g(c),
+    g(ref["symmetric"]["touchdown_kink_ratio"]))
 assert want in cap, want
+assert "fade as the step shrinks" in cap
 PY
 # a goal_time sweep with trajectories: the close-ups, and separating in the artifact figure
 cat > "$T/cu.json" <<'JSON'

@@ -64,35 +64,50 @@ def sorted_readings(sch, rds):
                                                  for k, v in zip(sch.reading_keys, rd)))
 
 
-def claims(strict, sym, diss):
+def claims(strict, sym, diss, step_ms=None):
     """which of the paper's claims on walking hold in these runs (metrics of the modes none,
     symmetric, dissymmetric of one reading), judged with the issue's thresholds: snap ratio
     above 1 for the magnetic shoes, the strict switch's at least SNAP_CURE times the
     dissymmetric one's for a zone that smooths the toe-off, slowdown at most MATTRESS for a
-    mattress (below NO_MATTRESS: a weak one) and at least NO_MATTRESS for none"""
+    mattress (below NO_MATTRESS: a weak one) and at least NO_MATTRESS for none; with the
+    window-free lift-off and touchdown kinks beside them, and the internal step (ms) the
+    verdict holds at when known: the verdicts change with the step (docs/walking.md)"""
     def val(mt, key):
         v = metric_value(mt or {}, key)
         return v if np.isfinite(v) else None
+
+    def kink(mt, key):
+        v = val(mt, key)
+        label = "lift-off" if key.startswith("liftoff") else "touchdown"
+        return ", %s kink %s" % (label, fnum(v)) if v is not None else ""
     out = []
     a = val(strict, "liftoff_snap_ratio")
     if a is not None:
-        out.append("magnetic shoes without a zone: %s (strict switch snap %s)"
-                   % ("holds" if a > 1 else "does not hold", fnum(a)))
+        out.append("magnetic shoes without a zone: %s (strict switch snap %s%s)"
+                   % ("holds" if a > 1 else "does not hold", fnum(a),
+                      kink(strict, "liftoff_kink_ratio")))
     b = val(diss, "liftoff_snap_ratio")
     if a is not None and b:
         out.append("a zone smooths the toe-off: %s (strict / dissymmetric snap %s / %s = %s, "
-                   "threshold %g)" % ("holds" if a >= SNAP_CURE * b else "does not hold",
-                                       fnum(a), fnum(b), fnum(a / b), SNAP_CURE))
+                   "threshold %g%s)" % ("holds" if a >= SNAP_CURE * b else "does not hold",
+                                         fnum(a), fnum(b), fnum(a / b), SNAP_CURE,
+                                         kink(diss, "liftoff_kink_ratio")))
     c = val(sym, "touchdown_slowdown_ratio")
     if c is not None:
-        out.append("a symmetric zone gives a mattress: %s (slowdown %s)"
+        out.append("a symmetric zone gives a mattress: %s (slowdown %s%s)"
                    % ("holds" if c <= MATTRESS else "only a weak one, above %g" % MATTRESS
-                      if c < NO_MATTRESS else "does not hold", fnum(c)))
+                      if c < NO_MATTRESS else "does not hold", fnum(c),
+                      kink(sym, "touchdown_kink_ratio")))
     d = val(diss, "touchdown_slowdown_ratio")
     if d is not None:
         out.append("the automaton has no mattress: %s (slowdown %s)"
                    % ("holds" if d >= NO_MATTRESS else "does not hold", fnum(d)))
-    return "; ".join(out)
+    if not out:
+        return ""
+    at = "at an internal step of %s ms: " % fnum(step_ms) if step_ms else ""
+    return (at + "; ".join(out) + "; at the paper's 40 ms step the zone's smooth toe-off and "
+            "mattress appear, and they fade as the step shrinks while the magnetic shoes stay "
+            "(step_size.png, docs/walking.md, \"The artifacts against the step\")")
 
 
 def readings_fig(sw, out):
