@@ -475,7 +475,7 @@ static void test_separating(void) {
 // verify (step 5): at the paper's step (one 40 ms step a frame at 25 fps) the first-order step
 // lifts a held foot tens of mm above its goal and the paper's verification (violation) accepts
 // it; verifying the goal too shortens those steps until the held point ends within tol (plus
-// what dt_min leaves) of its goal; at the default 10 ms step the hop is about 2 mm
+// what dt_min leaves) of its goal
 static void test_verify(void) {
   ct_walkexp_def def = ct_default_walkexp_def();
   const ct_walk_verify v[2] = {CT_VERIFY_VIOLATION, CT_VERIFY_GOAL};
@@ -504,7 +504,35 @@ static void test_verify(void) {
   CT_CHECK(shorter[1] > shorter[0]);
 }
 
+// the default step bound keeps the hop of a held foot under 1 mm at output rates of 24 to
+// 120 fps, with the paper's verification (issue 20: 0.46 mm at 1.4 m/s; 1.86 mm with the 10 ms
+// bound it had before)
+static void test_default_hop(void) {
+  const double rates[3] = {24, 60, 120};
+  double worst = 0;
+  for (int i = 0; i < 3; i++) {
+    ct_walkexp_def def = ct_default_walkexp_def();
+    cJSON *m = NULL, *d = NULL;
+    char err[1024];
+    def.duration = 2.0;
+    def.fps = rates[i];
+    def.walker.leg_scale = 1.05;
+    def.boulic.speed = 1.4;
+    def.walk.thickness = 0.02;
+    def.walk.mode = CT_WALK_DISSYMMETRIC;
+    if (ct_walkexp_run(&def, NULL, 1, NULL, NULL, &m, &d, err, sizeof(err)) != CT_OK)
+      fprintf(stderr, "walk experiment failed: %s\n", err);
+    worst = fmax(worst, key(m, "hold_hop_max_mm"));
+    cJSON_Delete(m);
+    cJSON_Delete(d);
+  }
+  printf("default step bound: the largest hop at 24, 60 and 120 fps is %.3f mm\n", worst);
+  CT_CHECK(worst > 0 && worst < 1.0);
+  CT_CHECK(ct_default_walk_def().verify == CT_VERIFY_VIOLATION);   // the paper's reading kept
+}
+
 int main(void) {
+  test_default_hop();
   test_constraint_holds();
   test_corner_points();
   test_frame_sync();

@@ -187,7 +187,7 @@ static void test_names(void) {
     CT_CHECK(!strncmp(r->key, "correction.", 11));
     CT_CHECK(cJSON_IsString(v) && !strcmp(v->valuestring, r->names[r->value(&wd)]));
   }
-  CT_CHECK(n == 3);
+  CT_CHECK(n == 4);
   CT_CHECK(!strcmp(ct_walkexp_readings[0].names[ct_walkexp_readings[0].value(&wd)],
                    "step_start"));
   cJSON_Delete(eff);
@@ -224,7 +224,9 @@ static void test_schema(void) {
     const cJSON* gt = cJSON_GetObjectItem(rd, "correction.goal_time");
     const cJSON* ss = cJSON_GetObjectItem(rd, "correction.strict_switch");
     const cJSON* li = cJSON_GetObjectItem(rd, "correction.leave_inverse");
-    CT_CHECK(cJSON_GetArraySize(rd) == 3);
+    const cJSON* ve = cJSON_GetObjectItem(rd, "correction.verify");
+    CT_CHECK(cJSON_GetArraySize(rd) == 4);
+    CT_CHECK(!strcmp(cJSON_GetObjectItem(ve, "default")->valuestring, "violation"));
     CT_CHECK(!strcmp(cJSON_GetObjectItem(gt, "default")->valuestring, "step_start"));
     CT_CHECK(!strcmp(cJSON_GetArrayItem(cJSON_GetObjectItem(gt, "values"), 0)->valuestring,
                      "step_start"));
