@@ -506,18 +506,20 @@ static void test_verify(void) {
 
 // the default step bound keeps the hop of a held foot under 1 mm at output rates of 24 to
 // 120 fps, with the paper's verification (issue 20: 0.46 mm at 1.4 m/s; 1.86 mm with the 10 ms
-// bound it had before)
+// bound it had before); at 0.9 m/s the heel of a flat foot, made the driving point with its
+// coach 11.8 mm up, is pulled to that goal: not a hop (it read 6.4 mm before the hop counted
+// only points held at their goal)
 static void test_default_hop(void) {
-  const double rates[3] = {24, 60, 120};
+  const double rates[4] = {24, 60, 120, 60}, speeds[4] = {1.4, 1.4, 1.4, 0.9};
   double worst = 0;
-  for (int i = 0; i < 3; i++) {
+  for (int i = 0; i < 4; i++) {
     ct_walkexp_def def = ct_default_walkexp_def();
     cJSON *m = NULL, *d = NULL;
     char err[1024];
     def.duration = 2.0;
     def.fps = rates[i];
     def.walker.leg_scale = 1.05;
-    def.boulic.speed = 1.4;
+    def.boulic.speed = speeds[i];
     def.walk.thickness = 0.02;
     def.walk.mode = CT_WALK_DISSYMMETRIC;
     if (ct_walkexp_run(&def, NULL, 1, NULL, NULL, &m, &d, err, sizeof(err)) != CT_OK)
@@ -526,7 +528,8 @@ static void test_default_hop(void) {
     cJSON_Delete(m);
     cJSON_Delete(d);
   }
-  printf("default step bound: the largest hop at 24, 60 and 120 fps is %.3f mm\n", worst);
+  printf("default step bound: the largest hop at 24, 60 and 120 fps (1.4 m/s) and 60 fps "
+         "(0.9 m/s) is %.3f mm\n", worst);
   CT_CHECK(worst > 0 && worst < 1.0);
   CT_CHECK(ct_default_walk_def().verify == CT_VERIFY_VIOLATION);   // the paper's reading kept
 }
