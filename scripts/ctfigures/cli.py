@@ -74,7 +74,10 @@ def parse_args():
     ap.add_argument("--only", metavar="NAME[,NAME...]",
                     help="make only these figures (%s); the report then holds only them"
                     % ", ".join(FIGURES))
-    ap.add_argument("--quiet", action="store_true", help="do not print the summary table")
+    ap.add_argument("--quiet", action="store_true",
+                    help="print only where the figures and the report are: no summary table, "
+                         "and the figures this sweep cannot give counted, not listed (the "
+                         "report says why)")
     args = ap.parse_args()
     args.names = FIGURES
     if args.only:
@@ -159,11 +162,17 @@ def main():
 
     rep_path = write_report(sw, md, items, maps, why, only, bool(args.only), render_note)
     made = [p for _, p, _ in items if p] + [p for p, _ in maps]
-    print("\nfigures: %d written into %s; report: %s" % (len(made), figs, rep_path))
-    for title, path, cap in items:
-        if not path:
+    missing = [(title, cap) for title, path, cap in items if not path]
+    if args.quiet:
+        # the figures that do not apply to this sweep: their reasons are in the report
+        print("figures: %d written into %s; report: %s%s" % (
+            len(made), figs, rep_path,
+            " (%d not made for this sweep: why in the report)" % len(missing) if missing else ""))
+    else:
+        print("\nfigures: %d written into %s; report: %s" % (len(made), figs, rep_path))
+        for title, cap in missing:
             print("figures: not made: %s: %s" % (title, cap), file=sys.stderr)
-    if why:
-        print("figures: no sweep maps: %s" % why, file=sys.stderr)
+        if why:
+            print("figures: no sweep maps: %s" % why, file=sys.stderr)
     if errors:
         sys.exit("figures: %d figure(s) failed: %s" % (len(errors), "; ".join(errors)))

@@ -6,7 +6,14 @@
 #include <string.h>
 
 #include "cli.h"
+#include "cli_opts.h"
 #include "ct/motion/ct_bvhskel.h"
+
+static const ct_cli_opt opts[] = {
+    {0, "json", NULL, "print the report as JSON (the run.json of a BVH run records it)"},
+    {0, "map", "ROLE=JOINT", "name a role's joint, as coach.bvh_map does (repeatable)"},
+};
+#define NOPTS (int)(sizeof(opts) / sizeof(opts[0]))
 
 static void usage(FILE* out) {
   fprintf(out,
@@ -19,20 +26,15 @@ static void usage(FILE* out) {
           "guessed, and the leading frames that are a reference pose (T or A pose), which\n"
           "coach.bvh_start \"auto\" skips. Algorithm: docs/coach-bvh.md.\n"
           "\n"
-          "options:\n"
-          "  --json            print the report as JSON (the run.json of a BVH run records it)\n"
-          "  --map ROLE=JOINT  name a role's joint, as coach.bvh_map does (repeatable)\n"
-          "  -h, --help        this help\n"
+          "options:\n");
+  ct_cli_print_options(out, opts, NOPTS);
+  fprintf(out,
           "\n"
           "exit status: 0 found, 1 the file does not parse or holds no humanoid (the message\n"
           "names the role and its candidates), 2 usage error\n");
 }
 
-static int usage_error(const char* msg) {
-  if (msg) fprintf(stderr, "ct bvh-info: %s\n", msg);
-  fprintf(stderr, "(ct bvh-info --help for the options)\n");
-  return 2;
-}
+static int usage_error(const char* msg) { return ct_cli_usage_error("bvh-info", msg); }
 
 // ROLE=JOINT into the definition's map; 0 on a bad role
 static int add_map(ct_bvhskel_def* def, const char* arg) {
@@ -68,37 +70,24 @@ static void print_text(const ct_bvhskel* sk, const ct_bvh* b) {
 }
 
 int ct_cli_bvhinfo(int argc, char** argv) {
-  const char* path = NULL;
-  int json = 0, rc = 0;
+  const char* path;
+  int json, rc = 0;
   char err[2048];
   ct_bvhskel_def def = ct_default_bvhskel_def();
   ct_bvh* b;
   ct_bvhskel sk;
-  for (int i = 1; i < argc; i++) {
-    const char* a = argv[i];
-    if (!strcmp(a, "-h") || !strcmp(a, "--help")) {
-      usage(stdout);
-      return 0;
-    } else if (!strcmp(a, "--json")) {
-      json = 1;
-    } else if (!strcmp(a, "--map") || !strncmp(a, "--map=", 6)) {
-      const char* v = a[5] == '=' ? a + 6 : (i + 1 < argc ? argv[++i] : NULL);
-      if (!v || !add_map(&def, v)) {
-        fprintf(stderr, "ct bvh-info: --map needs ROLE=JOINT with ROLE one of:");
-        for (int r = 0; r < CT_BVHROLE_N; r++) fprintf(stderr, " %s", ct_bvhrole_names[r]);
-        fprintf(stderr, "\n");
-        return usage_error(NULL);
-      }
-    } else if (a[0] == '-' && a[1]) {
-      fprintf(stderr, "ct bvh-info: unknown option '%s'\n", a);
+  ct_cli_args a;
+  int rc_args = ct_cli_parse("bvh-info", opts, NOPTS, 1, usage, argc, argv, &a);
+  if (rc_args >= 0) return rc_args;
+  path = a.npos ? a.pos[0] : NULL;
+  json = ct_cli_get(opts, NOPTS, &a, "json") != NULL;
+  for (int i = 0; i < a.ngiven; i++)   // every --map, in order
+    if (!strcmp(opts[a.given_opt[i]].lng, "map") && !add_map(&def, a.given_val[i])) {
+      fprintf(stderr, "ct bvh-info: --map needs ROLE=JOINT with ROLE one of:");
+      for (int r = 0; r < CT_BVHROLE_N; r++) fprintf(stderr, " %s", ct_bvhrole_names[r]);
+      fprintf(stderr, "\n");
       return usage_error(NULL);
-    } else if (path) {
-      fprintf(stderr, "ct bvh-info: more than one FILE ('%s', '%s')\n", path, a);
-      return usage_error(NULL);
-    } else {
-      path = a;
     }
-  }
   if (!path) return usage_error("no FILE given");
   if (!(b = (ct_bvh*)calloc(1, sizeof(*b)))) return 1;
   if (ct_bvh_load(b, path, err, (int)sizeof(err)) != CT_OK ||

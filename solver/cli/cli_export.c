@@ -3,7 +3,15 @@
 #include <string.h>
 
 #include "cli.h"
+#include "cli_opts.h"
 #include "ct/exp/ct_export.h"
+
+static const ct_cli_opt opts[] = {
+    {'o', "out", "FILE", "the BVH file (required)"},
+    {0, "structure", "NAME", "trainee (default: the corrected motion) or coach"},
+    {'q', "quiet", NULL, "no final message on stderr"},
+};
+#define NOPTS (int)(sizeof(opts) / sizeof(opts[0]))
 
 static void usage(FILE* out) {
   fprintf(out,
@@ -18,55 +26,30 @@ static void usage(FILE* out) {
           "The file is written under a temporary name and renamed once complete.\n"
           "Conventions and the round-trip errors measured: docs/export.md.\n"
           "\n"
-          "options:\n"
-          "  -o, --out FILE     the BVH file (required)\n"
-          "  --structure NAME   trainee (default: the corrected motion) or coach\n"
-          "  -q, --quiet        no final message on stderr\n"
-          "  -h, --help         this help\n"
+          "options:\n");
+  ct_cli_print_options(out, opts, NOPTS);
+  fprintf(out,
           "\n"
           "exit status: 0 success, 1 error (run.json or trajectory.csv missing or bad, unknown\n"
           "structure, I/O; the message names the file; nothing is written), 2 usage error\n");
 }
 
-static int usage_error(const char* msg) {
-  if (msg) fprintf(stderr, "ct export: %s\n", msg);
-  fprintf(stderr, "(ct export --help for the options)\n");
-  return 2;
-}
+static int usage_error(const char* msg) { return ct_cli_usage_error("export", msg); }
 
 int ct_cli_export(int argc, char** argv) {
-  const char *run = NULL, *out = NULL, *structure = "trainee";
-  int quiet = 0, st;
+  const char *run, *out, *structure;
+  int quiet, st;
   char err[8192];
   ct_export_info info;
+  ct_cli_args a;
   ct_status s;
-  for (int i = 1; i < argc; i++) {
-    const char* a = argv[i];
-    if (!strcmp(a, "-h") || !strcmp(a, "--help")) {
-      usage(stdout);
-      return 0;
-    } else if (!strcmp(a, "-o") || !strcmp(a, "--out")) {
-      if (i + 1 >= argc) return usage_error("-o needs a file");
-      out = argv[++i];
-    } else if (!strncmp(a, "--out=", 6)) {
-      out = a + 6;
-    } else if (!strcmp(a, "--structure")) {
-      if (i + 1 >= argc) return usage_error("--structure needs trainee or coach");
-      structure = argv[++i];
-    } else if (!strncmp(a, "--structure=", 12)) {
-      structure = a + 12;
-    } else if (!strcmp(a, "-q") || !strcmp(a, "--quiet")) {
-      quiet = 1;
-    } else if (a[0] == '-' && a[1]) {
-      fprintf(stderr, "ct export: unknown option '%s'\n", a);
-      return usage_error(NULL);
-    } else if (run) {
-      fprintf(stderr, "ct export: more than one RUN_DIR ('%s', '%s')\n", run, a);
-      return usage_error(NULL);
-    } else {
-      run = a;
-    }
-  }
+  int rc_args = ct_cli_parse("export", opts, NOPTS, 1, usage, argc, argv, &a);
+  if (rc_args >= 0) return rc_args;
+  run = a.npos ? a.pos[0] : NULL;
+  out = ct_cli_get(opts, NOPTS, &a, "out");
+  structure = ct_cli_get(opts, NOPTS, &a, "structure");
+  if (!structure) structure = "trainee";
+  quiet = ct_cli_get(opts, NOPTS, &a, "quiet") != NULL;
   if (!run) return usage_error("no RUN_DIR given");
   if (!out || !out[0]) return usage_error("no output file (-o FILE.bvh)");
   if ((st = ct_export_structure_find(structure)) < 0) {

@@ -16,6 +16,31 @@
 #include <sys/stat.h>
 
 #include "cli.h"
+#include "cli_opts.h"
+
+static const ct_cli_opt opts[] = {
+    {'o', "out", "DIR", "output directory (required, created when needed)"},
+    {0, "stills", NULL,
+     "OUTDIR/heel_strike.png and OUTDIR/toe_off.png: the first right\n"
+     "heel strike and toe-off after 0.5 s (the touchdown and lift-off\n"
+     "of the trainee's right foot by the metrics' gait-event rule, with\n"
+     "metrics.contact_height), close to the right foot"},
+    {0, "video", NULL,
+     "every frame of [A, B) to OUTDIR/video.mp4 (H.264) and\n"
+     "OUTDIR/video.gif (at most 25 fps, at most 640 pixels wide), the\n"
+     "camera tracking the pelvis; needs ffmpeg"},
+    {0, "foot", NULL,
+     "OUTDIR/foot_points.png: the trainee's right foot in a stance frame\n"
+     "with its four constrained points (paper Fig. 6)"},
+    {0, "frames", "A:B", "video frames A (included) to B (excluded); default all (A: or :B)"},
+    {0, "size", "WxH", "image size in pixels; default 1280x720"},
+    {0, "fps", "N",
+     "video playback rate, frames per second; default the run's fps\n"
+     "(real time); lower values give slow motion"},
+    {0, "keep-frames", NULL, "keep the video frames as OUTDIR/frames/%05d.png"},
+    {'q', "quiet", NULL, "no progress or notes on stderr"},
+};
+#define NOPTS (int)(sizeof(opts) / sizeof(opts[0]))
 
 static void usage(FILE* out) {
   fprintf(out,
@@ -28,26 +53,9 @@ static void usage(FILE* out) {
           "Without any of --stills, --video, --foot: --stills --video. Every file is written\n"
           "under a temporary name and renamed once complete; OUTDIR/render.json lists them.\n"
           "\n"
-          "outputs:\n"
-          "  --stills        OUTDIR/heel_strike.png and OUTDIR/toe_off.png: the first right\n"
-          "                  heel strike and toe-off after 0.5 s (the touchdown and lift-off\n"
-          "                  of the trainee's right foot by the metrics' gait-event rule, with\n"
-          "                  metrics.contact_height), close to the right foot\n"
-          "  --video         every frame of [A, B) to OUTDIR/video.mp4 (H.264) and\n"
-          "                  OUTDIR/video.gif (at most 25 fps, at most 640 pixels wide), the\n"
-          "                  camera tracking the pelvis; needs ffmpeg\n"
-          "  --foot          OUTDIR/foot_points.png: the trainee's right foot in a stance frame\n"
-          "                  with its four constrained points (paper Fig. 6)\n"
-          "\n"
-          "options:\n"
-          "  -o, --out DIR   output directory (required, created when needed)\n"
-          "  --frames A:B    video frames A (included) to B (excluded); default all (A: or :B)\n"
-          "  --size WxH      image size in pixels; default 1280x720\n"
-          "  --fps N         video playback rate, frames per second; default the run's fps\n"
-          "                  (real time); lower values give slow motion\n"
-          "  --keep-frames   keep the video frames as OUTDIR/frames/%%05d.png\n"
-          "  -q, --quiet     no progress or notes on stderr\n"
-          "  -h, --help      this help\n"
+          "options:\n");
+  ct_cli_print_options(out, opts, NOPTS);
+  fprintf(out,
           "\n"
           "Needs an X server (DISPLAY): headless, run `xvfb-run -a ct render ...`.\n"
           "exit status: 0 success, 1 error (run.json missing or not a walk run, no X server,\n"
@@ -57,11 +65,9 @@ static void usage(FILE* out) {
 #ifndef CT_HAVE_RENDER
 
 int ct_cli_render(int argc, char** argv) {
-  for (int i = 1; i < argc; i++)
-    if (!strcmp(argv[i], "-h") || !strcmp(argv[i], "--help")) {
-      usage(stdout);
-      return 0;
-    }
+  ct_cli_args a;
+  int rc_args = ct_cli_parse("render", opts, NOPTS, 1, usage, argc, argv, &a);
+  if (rc_args >= 0) return rc_args;
   fprintf(stderr,
           "ct render: this ct was built without rendering support (configured with\n"
           "-DCT_RENDER=OFF, or CMake did not find GLFW 3, OpenGL and libpng: install\n"
@@ -102,11 +108,7 @@ static void mujoco_warning(const char* msg) {
 }
 
 // ---------------------------------------------------------------- arguments
-static int usage_error(const char* msg) {
-  if (msg) fprintf(stderr, "ct render: %s\n", msg);
-  fprintf(stderr, "(ct render --help for the options)\n");
-  return 2;
-}
+static int usage_error(const char* msg) { return ct_cli_usage_error("render", msg); }
 
 // a whole decimal integer in [lo, hi]; returns 1 on success
 static int parse_int(const char* s, int lo, int hi, int* out) {
@@ -146,77 +148,38 @@ static int parse_size(const char* s, int* w, int* h) {
   return parse_int(buf, 16, 8192, w) && parse_int(x + 1, 16, 8192, h);
 }
 
-// option value: "--opt V", "--opt=V"; returns NULL (and *bad = 1 when the value is missing)
-static const char* opt_value(int argc, char** argv, int* i, const char* name, int* bad) {
-  size_t n = strlen(name);
-  const char* a = argv[*i];
-  if (!strcmp(a, name)) {
-    if (*i + 1 >= argc) {
-      *bad = 1;
-      return NULL;
-    }
-    return argv[++*i];
-  }
-  if (!strncmp(a, name, n) && a[n] == '=') return a + n + 1;
-  return NULL;
-}
-
 // returns -1 to go on, else the exit status
 static int parse_args(int argc, char** argv, render_opts* o) {
+  ct_cli_args a;
+  const char* v;
+  char msg[256];
   memset(o, 0, sizeof(*o));
   o->frame_a = o->frame_b = -1;
   o->width = 1280;
   o->height = 720;
-  for (int i = 1; i < argc; i++) {
-    const char* a = argv[i];
-    const char* v;
-    int bad = 0;
-    char msg[256];
-    if (!strcmp(a, "-h") || !strcmp(a, "--help")) {
-      usage(stdout);
-      return 0;
-    } else if (!strcmp(a, "--stills")) {
-      o->stills = 1;
-    } else if (!strcmp(a, "--video")) {
-      o->video = 1;
-    } else if (!strcmp(a, "--foot")) {
-      o->foot = 1;
-    } else if (!strcmp(a, "--keep-frames")) {
-      o->keep_frames = 1;
-    } else if (!strcmp(a, "-q") || !strcmp(a, "--quiet")) {
-      o->quiet = 1;
-    } else if (!strcmp(a, "-o") || !strcmp(a, "--out")) {
-      if (i + 1 >= argc) return usage_error("-o needs a directory");
-      o->outdir = argv[++i];
-    } else if (!strncmp(a, "--out=", 6)) {
-      o->outdir = a + 6;
-    } else if (!strncmp(a, "-o", 2) && a[2]) {
-      o->outdir = a + 2;
-    } else if ((v = opt_value(argc, argv, &i, "--frames", &bad)) || bad) {
-      if (bad || !parse_range(v, &o->frame_a, &o->frame_b)) {
-        snprintf(msg, sizeof(msg), "--frames needs A:B with 0 <= A < B (got '%s')", v ? v : "");
-        return usage_error(msg);
-      }
-    } else if ((v = opt_value(argc, argv, &i, "--size", &bad)) || bad) {
-      if (bad || !parse_size(v, &o->width, &o->height)) {
-        snprintf(msg, sizeof(msg), "--size needs WxH, each in [16, 8192] (got '%s')", v ? v : "");
-        return usage_error(msg);
-      }
-    } else if ((v = opt_value(argc, argv, &i, "--fps", &bad)) || bad) {
-      char* end = NULL;
-      if (!bad) o->fps = strtod(v, &end);
-      if (bad || !end || *end || !(o->fps > 0 && o->fps <= 1000)) {
-        snprintf(msg, sizeof(msg), "--fps needs a number in (0, 1000] (got '%s')", v ? v : "");
-        return usage_error(msg);
-      }
-    } else if (a[0] == '-' && a[1]) {
-      fprintf(stderr, "ct render: unknown option '%s'\n", a);
-      return usage_error(NULL);
-    } else if (o->run) {
-      fprintf(stderr, "ct render: more than one RUN_DIR ('%s', '%s')\n", o->run, a);
-      return usage_error(NULL);
-    } else {
-      o->run = a;
+  int rc_args = ct_cli_parse("render", opts, NOPTS, 1, usage, argc, argv, &a);
+  if (rc_args >= 0) return rc_args;
+  o->run = a.npos ? a.pos[0] : NULL;
+  o->outdir = ct_cli_get(opts, NOPTS, &a, "out");
+  o->stills = ct_cli_get(opts, NOPTS, &a, "stills") != NULL;
+  o->video = ct_cli_get(opts, NOPTS, &a, "video") != NULL;
+  o->foot = ct_cli_get(opts, NOPTS, &a, "foot") != NULL;
+  o->keep_frames = ct_cli_get(opts, NOPTS, &a, "keep-frames") != NULL;
+  o->quiet = ct_cli_get(opts, NOPTS, &a, "quiet") != NULL;
+  if ((v = ct_cli_get(opts, NOPTS, &a, "frames")) && !parse_range(v, &o->frame_a, &o->frame_b)) {
+    snprintf(msg, sizeof(msg), "--frames needs A:B with 0 <= A < B (got '%s')", v);
+    return usage_error(msg);
+  }
+  if ((v = ct_cli_get(opts, NOPTS, &a, "size")) && !parse_size(v, &o->width, &o->height)) {
+    snprintf(msg, sizeof(msg), "--size needs WxH, each in [16, 8192] (got '%s')", v);
+    return usage_error(msg);
+  }
+  if ((v = ct_cli_get(opts, NOPTS, &a, "fps"))) {
+    char* end = NULL;
+    o->fps = strtod(v, &end);
+    if (!end || *end || !(o->fps > 0 && o->fps <= 1000)) {
+      snprintf(msg, sizeof(msg), "--fps needs a number in (0, 1000] (got '%s')", v);
+      return usage_error(msg);
     }
   }
   if (!o->run) return usage_error("no RUN_DIR given");

@@ -7,6 +7,7 @@
 #include <string.h>
 
 #include "cli.h"
+#include "cli_opts.h"
 #include "ct/exp/ct_walkexp.h"
 
 static void usage(FILE* out) {
@@ -19,8 +20,8 @@ static void usage(FILE* out) {
           "            (contact_height_m, window_s, band_top_m, band_bottom_m)\n"
           "  metrics   every key of run.json's \"metrics\", in its order, with a label and a unit\n"
           "  modes     the values of correction.mode\n"
-          "  readings  correction.goal_time, strict_switch, leave_inverse: values (the default\n"
-          "            first) and default\n"
+          "  readings  correction.goal_time, strict_switch, leave_inverse, verify: values (the\n"
+          "            default first) and default\n"
           "\n"
           "exit status: 0 success, 1 runtime error, 2 usage error\n");
 }
@@ -28,15 +29,9 @@ static void usage(FILE* out) {
 int ct_cli_schema(int argc, char** argv) {
   cJSON* schema;
   char* text;
-  for (int i = 1; i < argc; i++) {
-    if (!strcmp(argv[i], "--help") || !strcmp(argv[i], "-h")) {
-      usage(stdout);
-      return 0;
-    }
-    fprintf(stderr, "ct schema: unknown argument '%s'\n", argv[i]);
-    usage(stderr);
-    return 2;
-  }
+  ct_cli_args a;
+  int rc_args = ct_cli_parse("schema", NULL, 0, 0, usage, argc, argv, &a);
+  if (rc_args >= 0) return rc_args;
   schema = ct_walkexp_schema();
   text = schema ? cJSON_Print(schema) : NULL;
   cJSON_Delete(schema);

@@ -8,7 +8,32 @@
 #include <unistd.h>
 
 #include "cli.h"
+#include "cli_opts.h"
 #include "ct/exp/ct_sweep.h"
+
+static const ct_cli_opt opts_table[] = {
+    {'o', "out", "DIR", "output directory (required)"},
+    {'j', "jobs", "N", "worker processes (default: the online cores)"},
+    {'q', "quiet", NULL, "no progress on stderr (failures and the summary are still printed)"},
+    {'n', "dry-run", NULL, "check the config and list the run ids (of the shard), run nothing"},
+    {0, "shard", "K/N",
+     "run only shard K of N (1 <= K <= N): the runs whose index i has\n"
+     "i % N == K - 1. Shards may share DIR, from several machines; the\n"
+     "results are written only once every run of the sweep is finished\n"
+     "in DIR, so the last shard to finish completes the sweep"},
+    {0, "resume", "MODE",
+     "rerun (default): finished runs of another version, config or\n"
+     "model are run again; strict: if there are any, run nothing and\n"
+     "exit 1 naming them"},
+    {0, "no-lock", NULL,
+     "do not lock DIR (a file system without flock; you then make sure\n"
+     "no two sweeps write DIR at once)"},
+    {0, "merge", NULL,
+     "run nothing: check that every run is finished in DIR, then write\n"
+     "DIR/metrics.json and DIR/summary.csv (else exit 1 naming the\n"
+     "missing runs)"},
+};
+#define NOPTS (int)(sizeof(opts_table) / sizeof(opts_table[0]))
 
 static void usage(FILE* out) {
   fprintf(out,
@@ -35,27 +60,13 @@ static void usage(FILE* out) {
           "DIR/.lock.all or DIR/.lock.shard-K held while running); shards of one sweep share\n"
           "DIR. A refusal names the holder (pid, host, command) and exits 1.\n"
           "\n"
-          "options:\n"
-          "  -o, --out DIR   output directory (required)\n"
-          "  -j, --jobs N    worker processes (default: online cores, %ld here)\n"
-          "  -q, --quiet     no progress on stderr (failures and the summary are still printed)\n"
-          "  -n, --dry-run   check the config and list the run ids (of the shard), run nothing\n"
-          "  --shard K/N     run only shard K of N (1 <= K <= N): the runs whose index i has\n"
-          "                  i %% N == K - 1. Shards may share DIR, from several machines; the\n"
-          "                  results are written only once every run of the sweep is finished\n"
-          "                  in DIR, so the last shard to finish completes the sweep\n"
-          "  --resume=MODE   rerun (default): finished runs of another version, config or\n"
-          "                  model are run again; strict: if there are any, run nothing and\n"
-          "                  exit 1 naming them\n"
-          "  --no-lock       do not lock DIR (a file system without flock; you then make sure\n"
-          "                  no two sweeps write DIR at once)\n"
-          "  --merge         run nothing: check that every run is finished in DIR, then write\n"
-          "                  DIR/metrics.json and DIR/summary.csv (else exit 1 naming the\n"
-          "                  missing runs)\n"
-          "  -h, --help      this help\n"
+          "options:\n");
+  ct_cli_print_options(out, opts_table, NOPTS);
+  fprintf(out,
           "\n"
-          "Progress goes to stderr: one updated line on a terminal, plain lines otherwise. The\n"
-          "summary line (runs done, skipped, failed, wall time) goes to stdout.\n"
+          "-j defaults to the %ld online cores of this machine. Progress goes to stderr: one\n"
+          "updated line on a terminal, plain lines otherwise. The summary line (runs done,\n"
+          "skipped, failed, wall time) goes to stdout.\n"
           "\n"
           "exit status: 0 every run succeeded, 1 a config error, a failed run or an I/O error,\n"
           "2 usage error; interrupted: the process ends by the signal it received (130, 143)\n",
@@ -133,33 +144,7 @@ static void on_progress(const ct_sweep_event* ev, void* user) {
 
 // ---------------------------------------------------------------- the command
 // print a usage error (msg may be NULL when already printed); returns 2
-static int usage_error(const char* msg) {
-  if (msg) fprintf(stderr, "ct sweep: %s\n", msg);
-  fprintf(stderr, "(ct sweep --help for the options)\n");
-  return 2;
-}
-
-// argv[*i] is the option short/long: "-o DIR", "-oDIR", "--out DIR", "--out=DIR". Returns 1
-// when it is (*value: the value, NULL when missing; *i moved past it), 0 when not.
-static int option_value(int argc, char** argv, int* i, const char* shrt, const char* lng,
-                        const char** value) {
-  const char* a = argv[*i];
-  size_t ns = strlen(shrt), nl = strlen(lng);
-  *value = NULL;
-  if (!strcmp(a, shrt) || !strcmp(a, lng)) {
-    if (*i + 1 < argc) *value = argv[++*i];
-    return 1;
-  }
-  if (!strncmp(a, shrt, ns) && a[ns]) {
-    *value = a + ns;
-    return 1;
-  }
-  if (!strncmp(a, lng, nl) && a[nl] == '=') {
-    *value = a + nl + 1;
-    return 1;
-  }
-  return 0;
-}
+static int usage_error(const char* msg) { return ct_cli_usage_error("sweep", msg); }
 
 // "K/N" with 1 <= K <= N <= CT_SWEEP_MAX_RUNS, digits only
 static int parse_shard(const char* s, int* k, int* n) {
@@ -196,50 +181,31 @@ typedef struct {
 
 // read argv into a and opts; returns -1 to go on, else the exit status (help, usage error)
 static int parse_args(int argc, char** argv, sweep_args* a, ct_sweep_exec_opts* opts) {
+  ct_cli_args ca;
+  const char* v;
   memset(a, 0, sizeof(*a));
-  for (int i = 1; i < argc; i++) {
-    const char* arg = argv[i];
-    const char* v = NULL;
-    if (!strcmp(arg, "-h") || !strcmp(arg, "--help")) {
-      usage(stdout);
-      return 0;
-    } else if (option_value(argc, argv, &i, "-o", "--out", &v)) {
-      if (!v) return usage_error("-o needs a directory");
-      a->outdir = v;
-    } else if (option_value(argc, argv, &i, "-j", "--jobs", &v)) {
-      if (!v || !parse_jobs(v, &opts->jobs))
-        return usage_error("-j needs a number of workers from 1 to 4096");
-    } else if (!strcmp(arg, "-q") || !strcmp(arg, "--quiet")) {
-      a->quiet = 1;
-    } else if (!strcmp(arg, "-n") || !strcmp(arg, "--dry-run")) {
-      a->dry = 1;
-    } else if (!strcmp(arg, "--merge")) {
-      a->merge = 1;
-    } else if (!strcmp(arg, "--no-lock")) {
-      opts->lock = 0;
-    } else if (!strncmp(arg, "--resume=", 9)) {
-      if (!strcmp(arg + 9, "strict"))
-        opts->resume = CT_SWEEP_RESUME_STRICT;
-      else if (!strcmp(arg + 9, "rerun"))
-        opts->resume = CT_SWEEP_RESUME_RERUN;
-      else
-        return usage_error("--resume takes rerun or strict");
-    } else if (!strcmp(arg, "--shard") || !strncmp(arg, "--shard=", 8)) {
-      v = arg[7] == '=' ? arg + 8 : (i + 1 < argc ? argv[++i] : NULL);
-      if (!v || !parse_shard(v, &opts->shard, &opts->nshards)) {
-        fprintf(stderr, "ct sweep: --shard needs K/N with 1 <= K <= N (got '%s')\n",
-                v ? v : "nothing");
-        return usage_error(NULL);
-      }
-    } else if (arg[0] == '-' && arg[1]) {
-      fprintf(stderr, "ct sweep: unknown option '%s'\n", arg);
-      return usage_error(NULL);
-    } else if (a->config_path) {
-      fprintf(stderr, "ct sweep: more than one config ('%s', '%s')\n", a->config_path, arg);
-      return usage_error(NULL);
-    } else {
-      a->config_path = arg;
-    }
+  int rc_args = ct_cli_parse("sweep", opts_table, NOPTS, 1, usage, argc, argv, &ca);
+  if (rc_args >= 0) return rc_args;
+  a->config_path = ca.npos ? ca.pos[0] : NULL;
+  a->outdir = ct_cli_get(opts_table, NOPTS, &ca, "out");
+  a->quiet = ct_cli_get(opts_table, NOPTS, &ca, "quiet") != NULL;
+  a->dry = ct_cli_get(opts_table, NOPTS, &ca, "dry-run") != NULL;
+  a->merge = ct_cli_get(opts_table, NOPTS, &ca, "merge") != NULL;
+  if (ct_cli_get(opts_table, NOPTS, &ca, "no-lock")) opts->lock = 0;
+  if ((v = ct_cli_get(opts_table, NOPTS, &ca, "jobs")) && !parse_jobs(v, &opts->jobs))
+    return usage_error("-j needs a number of workers from 1 to 4096");
+  if ((v = ct_cli_get(opts_table, NOPTS, &ca, "resume"))) {
+    if (!strcmp(v, "strict"))
+      opts->resume = CT_SWEEP_RESUME_STRICT;
+    else if (!strcmp(v, "rerun"))
+      opts->resume = CT_SWEEP_RESUME_RERUN;
+    else
+      return usage_error("--resume takes rerun or strict");
+  }
+  if ((v = ct_cli_get(opts_table, NOPTS, &ca, "shard")) &&
+      !parse_shard(v, &opts->shard, &opts->nshards)) {
+    fprintf(stderr, "ct sweep: --shard needs K/N with 1 <= K <= N (got '%s')\n", v);
+    return usage_error(NULL);
   }
   if (!a->config_path) return usage_error("no CONFIG given");
   if (!a->dry && (!a->outdir || !a->outdir[0]))

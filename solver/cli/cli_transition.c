@@ -8,6 +8,7 @@
 #include <string.h>
 
 #include "cli.h"
+#include "cli_opts.h"
 #include "ct/base/ct_io.h"
 #include "ct/math/ct_transition.h"
 
@@ -15,34 +16,42 @@
 #define CT_STR2_(x) #x
 #define CT_STR_(x) CT_STR2_(x)
 
+static const ct_cli_opt opts[] = {
+    {0, "grid", "N",
+     "write the surface f(d, Delta) of paper section 3.1 (errata of NOTES.md)\n"
+     "as CSV with the header 'd,delta,f': d on N points of [0,1] (outer loop),\n"
+     "Delta on N points of [-1,1] (inner loop), N*N rows, 2 <= N <= " CT_STR_(GRID_MAX)},
+    {'o', "out", "FILE",
+     "with --grid: write the CSV to FILE atomically (temporary file + rename)\n"
+     "instead of stdout"},
+    {0, "ti", "X", "inequality: the inverse-kinematics threshold TI (default 0)"},
+    {0, "thickness", "W", "zone thickness |TD - TI| >= 0, 0 = strict switch (default 0.02)"},
+    {0, "side", "S", "inequality: +1: x >= TI, TD = TI + W; -1: x <= TI, TD = TI - W\n"
+                     "(default +1)"},
+    {0, "tol", "E", "tolerance for 'on the limit' and 'violated' (default 1e-05)"},
+    {0, "xc", "A", "the coach's value (required)"},
+    {0, "xt", "B", "the trainee's value (required)"},
+    {0, "target", "T", "equality: the value to hold (selects the equality mode)"},
+    {0, "band", "B", "equality: the half-width of the band (default 0), 0 <= W <= B\n"
+                     "(W default 0)"},
+};
+#define NOPTS (int)(sizeof(opts) / sizeof(opts[0]))
+
 static void usage(FILE* out) {
   fprintf(out,
           "usage: ct transition --grid N [-o FILE]\n"
           "       ct transition [--ti X] [--thickness W] [--side +1|-1] [--tol E] --xc A --xt B\n"
           "       ct transition --target T [--band B] [--thickness W] [--tol E] --xc A --xt B\n"
           "\n"
-          "--grid N     write the surface f(d, Delta) of paper section 3.1 (errata of NOTES.md)\n"
-          "             as CSV with the header 'd,delta,f': d on N points of [0,1] (outer loop),\n"
-          "             Delta on N points of [-1,1] (inner loop), N*N rows, 2 <= N <= %d\n"
-          "-o FILE      write the CSV to FILE atomically (temporary file + rename) instead of\n"
-          "             stdout\n"
+          "The inequality constraint on x (units of x, e.g. metres for a height) prints the\n"
+          "definition and every variable (min, max, trans, signe, tg, d, D, delta, f, goal, dx,\n"
+          "violated) as name=value lines; the equality x = T within +-B (two inequality sides,\n"
+          "docs/transition.md) also prints the selected side (lower/upper) and the rule (1-4,\n"
+          "docs/transition.md) that chose it.\n"
           "\n"
-          "inequality constraint on x (units of x, e.g. metres for a height):\n"
-          "--ti X       inverse-kinematics threshold TI (default 0)\n"
-          "--thickness W  zone thickness |TD - TI| >= 0, 0 = strict switch (default 0.02)\n"
-          "--side S     +1: x >= TI, TD = TI + W; -1: x <= TI, TD = TI - W (default +1)\n"
-          "--tol E      tolerance for 'on the limit' and 'violated' (default 1e-05)\n"
-          "--xc A       coach value, --xt B  trainee value (both required)\n"
-          "prints the definition and every variable (min, max, trans, signe, tg, d, D, delta,\n"
-          "f, goal, dx, violated) as name=value lines.\n"
-          "\n"
-          "equality constraint x = T within +-B (two inequality sides, docs/transition.md):\n"
-          "--target T   value to hold (selects the equality mode)\n"
-          "--band B     half-width of the band (default 0), 0 <= W <= B (W default 0)\n"
-          "also prints the selected side (lower/upper) and the rule (1-4, docs/transition.md) that chose it.\n"
-          "\n"
-          "exit status: 0 success, 1 runtime error, 2 usage error\n",
-          GRID_MAX);
+          "options:\n");
+  ct_cli_print_options(out, opts, NOPTS);
+  fprintf(out, "\nexit status: 0 success, 1 runtime error, 2 usage error\n");
 }
 
 // ---------------------------------------------------------------- argument parsing
@@ -200,61 +209,54 @@ static int run_eq(const ctu_eq_def* def, double xc, double xt) {
 int ct_cli_transition(int argc, char** argv) {
   ctu_ineq_def ineq = ctu_default_ineq_def();
   ctu_eq_def eq = ctu_default_eq_def();
-  const char* out_path = NULL;
+  const char* out_path;
+  const char* val;
   int grid = 0, have_grid = 0, have_xc = 0, have_xt = 0, have_side = 0, have_ti = 0;
   int equality = 0, have_band = 0, have_point_opt = 0;
   double xc = 0.0, xt = 0.0, v = 0.0;
+  ct_cli_args a;
 
-  for (int i = 1; i < argc; i++) {
-    const char* a = argv[i];
-    const char* val = (i + 1 < argc) ? argv[i + 1] : NULL;
-    if (!strcmp(a, "--help") || !strcmp(a, "-h")) {
-      usage(stdout);
-      return 0;
-    }
-    if (!strcmp(a, "--grid")) {
-      if (!parse_grid(val, &grid))
-        return usage_error("--grid needs an integer N with 2 <= N <= " CT_STR_(GRID_MAX)
-                           ", got '%s'", val ? val : "");
-      have_grid = 1;
-      i++;
+  int rc_args = ct_cli_parse("transition", opts, NOPTS, 0, usage, argc, argv, &a);
+  if (rc_args >= 0) return rc_args;
+  if ((val = ct_cli_get(opts, NOPTS, &a, "grid"))) {
+    if (!parse_grid(val, &grid))
+      return usage_error("--grid needs an integer N with 2 <= N <= " CT_STR_(GRID_MAX)
+                         ", got '%s'", val);
+    have_grid = 1;
+  }
+  out_path = ct_cli_get(opts, NOPTS, &a, "out");
+  if (out_path && !*out_path) return usage_error("%s needs a file name", "-o");
+  if ((val = ct_cli_get(opts, NOPTS, &a, "side"))) {
+    if (strcmp(val, "+1") && strcmp(val, "1") && strcmp(val, "-1"))
+      return usage_error("--side must be +1 or -1, got '%s'", val);
+    ineq.side = (val[0] == '-') ? -1 : 1;
+    have_side = have_point_opt = 1;
+  }
+  // the remaining options all take one finite number
+  for (int k = 0; k < NOPTS; k++) {
+    const char* name = opts[k].lng;
+    if (!a.value[k] || !strcmp(name, "grid") || !strcmp(name, "out") || !strcmp(name, "side"))
       continue;
+    if (!parse_double(a.value[k], &v)) {
+      char flag[32];
+      snprintf(flag, sizeof(flag), "--%s", name);
+      return usage_error("%s needs a finite number", flag);
     }
-    if (!strcmp(a, "-o") || !strcmp(a, "--output")) {
-      if (!val || !*val) return usage_error("%s needs a file name", a);
-      out_path = val;
-      i++;
-      continue;
-    }
-    if (!strcmp(a, "--side")) {
-      if (!val || (strcmp(val, "+1") && strcmp(val, "1") && strcmp(val, "-1")))
-        return usage_error("--side must be +1 or -1, got '%s'", val ? val : "");
-      ineq.side = (val[0] == '-') ? -1 : 1;
-      have_side = have_point_opt = 1;
-      i++;
-      continue;
-    }
-    // the remaining options all take one finite number
-    if (strcmp(a, "--ti") && strcmp(a, "--thickness") && strcmp(a, "--tol") &&
-        strcmp(a, "--xc") && strcmp(a, "--xt") && strcmp(a, "--target") && strcmp(a, "--band"))
-      return usage_error("unknown option '%s'", a);
-    if (!parse_double(val, &v)) return usage_error("%s needs a finite number", a);
-    i++;
     have_point_opt = 1;
-    if (!strcmp(a, "--ti")) {
+    if (!strcmp(name, "ti")) {
       ineq.ti = v;
       have_ti = 1;
-    } else if (!strcmp(a, "--thickness")) {
+    } else if (!strcmp(name, "thickness")) {
       ineq.thickness = eq.thickness = v;
-    } else if (!strcmp(a, "--tol")) {
+    } else if (!strcmp(name, "tol")) {
       ineq.tol = eq.tol = v;
-    } else if (!strcmp(a, "--xc")) {
+    } else if (!strcmp(name, "xc")) {
       xc = v;
       have_xc = 1;
-    } else if (!strcmp(a, "--xt")) {
+    } else if (!strcmp(name, "xt")) {
       xt = v;
       have_xt = 1;
-    } else if (!strcmp(a, "--target")) {
+    } else if (!strcmp(name, "target")) {
       eq.target = v;
       equality = 1;
     } else {

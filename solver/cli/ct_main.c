@@ -3,6 +3,7 @@
 #include <string.h>
 
 #include "cli.h"
+#include "ct/base/ct_suggest.h"
 #include "ct/base/ct_version.h"
 
 typedef struct {
@@ -46,6 +47,17 @@ int main(int argc, char** argv) {
   }
   for (int i = 0; i < nsubcommands; i++)
     if (!strcmp(argv[1], subcommands[i].name)) return subcommands[i].fn(argc - 1, argv + 1);
+  {
+    const char* names[sizeof(subcommands) / sizeof(subcommands[0])];
+    const char* near;
+    for (int i = 0; i < nsubcommands; i++) names[i] = subcommands[i].name;
+    near = ct_suggest(argv[1], names, nsubcommands);
+    if (near) {
+      fprintf(stderr, "ct: unknown command '%s' (did you mean '%s'?)\n", argv[1], near);
+      fprintf(stderr, "(ct --help for the commands)\n");
+      return 2;
+    }
+  }
   fprintf(stderr, "ct: unknown command '%s'\n", argv[1]);
   usage(stderr);
   return 2;

@@ -1,5 +1,7 @@
 #include "ct/base/ct_cfg.h"
 
+#include "ct/base/ct_suggest.h"
+
 #include <math.h>
 #include <stdarg.h>
 #include <stdio.h>
@@ -151,7 +153,9 @@ int ct_cfg_finish(ct_cfg* c, ct_cfg_obj* o) {
     for (int i = 0; i < o->nknown && !found; i++) found = !strcmp(o->known[i], it->string);
     if (!found) {
       char path[256];
+      const char* near = ct_suggest(it->string, o->known, o->nknown);
       child_path(path, sizeof(path), o, it->string);
+      if (near) return ct_cfg_error(c, path, "unknown key (did you mean '%s'?)", near);
       return ct_cfg_error(c, path, "unknown key");
     }
   }

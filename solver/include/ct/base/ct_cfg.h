@@ -1,7 +1,8 @@
 // ct_cfg.h: strict reading of JSON configs into definition structs. Every getter leaves the
 // default in place when the key is absent, and fails with a message naming the file and the
 // JSON path when the value has the wrong type or lies out of range; ct_cfg_finish rejects the
-// keys nobody asked for (typos must not be silently ignored).
+// keys nobody asked for (typos must not be silently ignored; the nearest known key is named:
+// "unknown key (did you mean 'correction'?)").
 //
 //   ct_cfg c; ct_cfg_begin(&c, "exp.json", err, sizeof err);
 //   ct_cfg_obj root; ct_cfg_root(&c, json, &root);
