@@ -3,11 +3,15 @@
 - Layers: solver/src/<layer>/ and solver/include/ct/<layer>/ hold the modules of one layer; a
   file includes ("ct/<layer>/...") only its own layer or a lower one. Order, lowest first:
   base, math, motion, kin, correct, then walk and glass (side by side: neither includes the
-  other), then exp; solver/cli and solver/bench may include every layer.
+  other), then exp, then sweep (the sweep engine) and export (a run's motion as BVH), side by
+  side; solver/cli and solver/bench may include every layer.
 - Size: no file of solver/ over 600 lines, no function over 120 lines (a function runs from a
   line at column 0 that opens it with `{` to the next `}` at column 0).
 - Names: a function declared in a header of solver/include/ct/math/ starts with ctu_, one
   declared in any other layer's header with ct_ (README, "Names").
+- No circles: file A calls file B when A's code names a function that B defines (not static);
+  no two source files of solver/ may reach each other through such calls (a cycle of any
+  length, found as the strongly connected components of the call graph).
 Prints every breach, one a line, and exits 1 if there is any. Standard library only.
 """
 import os
@@ -15,8 +19,8 @@ import re
 import sys
 
 RANK = {"base": 0, "math": 1, "motion": 2, "kin": 3, "correct": 4, "walk": 5, "glass": 5,
-        "exp": 6}
-TOP = 7   # solver/cli, solver/bench
+        "exp": 6, "sweep": 7, "export": 7}
+TOP = 8   # solver/cli, solver/bench
 MAX_FILE, MAX_FUNC = 600, 120
 INCLUDE = re.compile(r'^\s*#\s*include\s+"ct/([a-z]+)/[^"]+"')
 # a function declaration at column 0: its name is the identifier before the first "("
@@ -83,9 +87,64 @@ def functions(lines):
     return out
 
 
+IDENT_CALL = re.compile(r"\b([A-Za-z_]\w*)\s*\(")
+
+
+def call_graph(sources):
+    """{file: set of files it calls}: sources maps a file to its lines; a file defines the
+    functions of functions() whose header is not static"""
+    defined, edges = {}, {}
+    for rel, lines in sources.items():
+        for head, _, _ in functions(lines):
+            if head.startswith("static") or " static " in head.split("(")[0]:
+                continue
+            m = re.match(r"[^(]*?\b([A-Za-z_]\w*)\s*\(", head)
+            if m:
+                defined.setdefault(m.group(1), rel)
+    for rel, lines in sources.items():
+        state, names = [False], set()
+        for raw in lines:
+            names.update(IDENT_CALL.findall(strip_code(raw, state)))
+        edges[rel] = {defined[n] for n in names if n in defined and defined[n] != rel}
+    return edges
+
+
+def cycles(edges):
+    """the strongly connected components of more than one file (Tarjan's algorithm)"""
+    index, low, stack, on, out, counter = {}, {}, [], set(), [], [0]
+
+    def visit(v):
+        index[v] = low[v] = counter[0]
+        counter[0] += 1
+        stack.append(v)
+        on.add(v)
+        for w in sorted(edges.get(v, ())):
+            if w not in index:
+                visit(w)
+                low[v] = min(low[v], low[w])
+            elif w in on:
+                low[v] = min(low[v], index[w])
+        if low[v] == index[v]:
+            comp = []
+            while True:
+                w = stack.pop()
+                on.discard(w)
+                comp.append(w)
+                if w == v:
+                    break
+            if len(comp) > 1:
+                out.append(sorted(comp))
+
+    sys.setrecursionlimit(10000)
+    for v in sorted(edges):
+        if v not in index:
+            visit(v)
+    return out
+
+
 def main(argv):
     root = argv[1] if len(argv) > 1 else os.path.join(os.path.dirname(__file__), "..")
-    bad = []
+    bad, sources = [], {}
     for d, _, files in os.walk(os.path.join(root, "solver")):
         for f in sorted(files):
             if not f.endswith((".c", ".h", ".cpp")):
@@ -96,6 +155,8 @@ def main(argv):
                 lines = fp.read().split("\n")
             if lines and lines[-1] == "":
                 lines.pop()
+            if f.endswith((".c", ".cpp")):
+                sources[rel] = lines
             if len(lines) > MAX_FILE:
                 bad.append("%s: %d lines (at most %d)" % (rel, len(lines), MAX_FILE))
             for head, first, n in functions(lines):
@@ -122,6 +183,8 @@ def main(argv):
                     bad.append("%s:%d: includes unknown layer %s" % (rel, k + 1, other))
                 elif RANK[other] > rank or (RANK[other] == rank and other != me and me):
                     bad.append("%s:%d: layer %s includes layer %s" % (rel, k + 1, me, other))
+    for comp in cycles(call_graph(sources)):
+        bad.append("a circle of calls between %s" % ", ".join(comp))
     for b in bad:
         print(b)
     print("check-layout: %s" % ("%d breaches" % len(bad) if bad else "ok"))

@@ -29,7 +29,7 @@
 #include "ct/base/ct_io.h"
 #include "ct/base/ct_json.h"
 #include "ct/exp/ct_walktraj.h"
-#include "ct/exp/ct_export.h"
+#include "ct/export/ct_export.h"
 #include "ct/exp/ct_run.h"
 #include "ct/math/ct_mat3.h"
 #include "ct/walk/ct_walkbvh.h"

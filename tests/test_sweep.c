@@ -7,7 +7,7 @@
 #include <unistd.h>
 
 #include "ct/base/ct_io.h"
-#include "ct/exp/ct_sweep.h"
+#include "ct/sweep/ct_sweep.h"
 #include "ct_test.h"
 
 // parse a sweep from JSON text; returns the status, err filled

@@ -19,7 +19,7 @@
 
 #include "ct/base/ct_io.h"
 #include "ct/base/ct_json.h"
-#include "ct/exp/ct_sweep.h"
+#include "ct/sweep/ct_sweep.h"
 #include "ct_test.h"
 
 static const char* plan_a = "{\"name\": \"lk\", \"base\": {\"experiment\": \"selftest\", "

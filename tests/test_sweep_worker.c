@@ -11,7 +11,7 @@
 
 #include "ct/base/ct_json.h"
 #include "ct/exp/ct_run.h"
-#include "ct/exp/ct_sweep.h"
+#include "ct/sweep/ct_sweep.h"
 #include "ct_test.h"
 
 // the "probe" experiment: metrics {pid, nth (runs of this process so far, this one included)};

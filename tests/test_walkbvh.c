@@ -12,7 +12,7 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "ct/exp/ct_export.h"
+#include "ct/export/ct_export.h"
 #include "ct/kin/ct_model.h"
 #include "ct/motion/ct_bvhwrite.h"
 #include "ct/walk/ct_walkbvh.h"

@@ -4,7 +4,7 @@
 
 #include "cli.h"
 #include "cli_opts.h"
-#include "ct/exp/ct_export.h"
+#include "ct/export/ct_export.h"
 
 static const ct_cli_opt opts[] = {
     {'o', "out", "FILE", "the BVH file (required)"},

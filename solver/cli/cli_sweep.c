@@ -9,7 +9,7 @@
 
 #include "cli.h"
 #include "cli_opts.h"
-#include "ct/exp/ct_sweep.h"
+#include "ct/sweep/ct_sweep.h"
 
 static const ct_cli_opt opts_table[] = {
     {'o', "out", "DIR", "output directory (required)"},

@@ -112,6 +112,10 @@ int render_write_image(renderer* r, const char* outdir, const char* name, const 
 void render_tmp_add(const char* path);
 void render_tmp_forget(const char* path);
 void render_tmp_cleanup(void);
+// The temporary frames directory and its frame files [a, b) (dir NULL: none any more).
+void render_tmp_frames(const char* dir, int a, int b);
+// Remove the frame files [a, b) and the palette of a frames directory, then the directory.
+void render_remove_frames(const char* dir, int a, int b);
 
 // Write rgb (w x h x 3, bottom row first) as a PNG; fast: favour speed over size.
 int render_write_png(const unsigned char* rgb, int w, int h, const char* path, int fast,

@@ -1,7 +1,7 @@
-// render_encode.c: the encoder of `ct render`: PNG output (libpng), the video (its frames as
-// PNG in a temporary folder, encoded by ffmpeg into H.264 MP4 and GIF), and the temporary
-// files behind them: everything is written under a temporary name and renamed once complete,
-// and removed on any error. docs/render.md.
+// render_encode.c: the video of `ct render`: its frames as PNG in a temporary folder (drawn by
+// render_draw.c, written and registered by render_files.c), encoded by ffmpeg into H.264 MP4
+// and GIF; everything is written under a temporary name and renamed once complete, and
+// removed on any error. docs/render.md.
 #define _POSIX_C_SOURCE 200809L
 #include <errno.h>
 #include <stdio.h>
@@ -12,74 +12,8 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
-#include <png.h>
-
 #include "render.h"
 #include "ct/base/ct_io.h"
-
-#define MAX_TMP 8
-
-// ---------------------------------------------------------------- temporary files
-// everything written under a temporary name, removed on any error (also from the MuJoCo
-// error handler, which must not return)
-static struct {
-  char file[MAX_TMP][RENDER_PATH_SZ + 64];   // temporary files not yet renamed
-  char frames_dir[RENDER_PATH_SZ];           // temporary frames directory ("" = none)
-  int frame_a, frame_b;                      // frame files written in it: [a, b)
-} g_tmp;
-
-void render_tmp_add(const char* path) {
-  for (int i = 0; i < MAX_TMP; i++)
-    if (!g_tmp.file[i][0]) {
-      snprintf(g_tmp.file[i], sizeof(g_tmp.file[i]), "%s", path);
-      return;
-    }
-}
-
-void render_tmp_forget(const char* path) {
-  for (int i = 0; i < MAX_TMP; i++)
-    if (!strcmp(g_tmp.file[i], path)) g_tmp.file[i][0] = 0;
-}
-
-// remove the frame files [a, b) and the palette of a frames directory, then the directory
-static void remove_frames(const char* dir, int a, int b) {
-  char p[RENDER_PATH_SZ + 32];
-  for (int k = a; k < b; k++) {
-    snprintf(p, sizeof(p), "%s/%05d.png", dir, k);
-    remove(p);
-  }
-  snprintf(p, sizeof(p), "%s/palette.png", dir);
-  remove(p);
-  rmdir(dir);
-}
-
-void render_tmp_cleanup(void) {
-  for (int i = 0; i < MAX_TMP; i++)
-    if (g_tmp.file[i][0]) {
-      remove(g_tmp.file[i]);
-      g_tmp.file[i][0] = 0;
-    }
-  if (g_tmp.frames_dir[0]) remove_frames(g_tmp.frames_dir, g_tmp.frame_a, g_tmp.frame_b);
-  g_tmp.frames_dir[0] = 0;
-}
-
-// ---------------------------------------------------------------- PNG
-int render_write_png(const unsigned char* rgb, int w, int h, const char* path, int fast,
-                     char* err, int err_sz) {
-  png_image img;
-  memset(&img, 0, sizeof(img));
-  img.version = PNG_IMAGE_VERSION;
-  img.width = (png_uint_32)w;
-  img.height = (png_uint_32)h;
-  img.format = PNG_FORMAT_RGB;
-  img.flags = fast ? PNG_IMAGE_FLAG_FAST : 0;
-  if (!png_image_write_to_file(&img, path, 0, rgb, -(png_int_32)(3 * w), NULL)) {
-    snprintf(err, (size_t)err_sz, "%s: cannot write the PNG (%s)", path, img.message);
-    png_image_free(&img);
-    return 0;
-  }
-  return 1;
-}
 
 // ---------------------------------------------------------------- ffmpeg
 int render_find_program(const char* prog) {
@@ -190,8 +124,7 @@ static int write_frames(renderer* r, const render_recorder* rec, int a, int b,
     snprintf(err, (size_t)err_sz, "%s: cannot create (%s)", dir, strerror(errno));
     return 0;
   }
-  snprintf(g_tmp.frames_dir, RENDER_PATH_SZ, "%s", dir);
-  g_tmp.frame_a = g_tmp.frame_b = a;
+  render_tmp_frames(dir, a, a);
   if (!quiet && !isatty(2))
     fprintf(stderr, "ct render: video: %d frames of %dx%d\n", b - a, r->w, r->h);
   for (int k = a; k < b; k++) {
@@ -203,7 +136,7 @@ static int write_frames(renderer* r, const render_recorder* rec, int a, int b,
              mode);
     render_draw(r, left, right);
     snprintf(file, sizeof(file), "%s/%05d.png", dir, k);
-    g_tmp.frame_b = k + 1;
+    render_tmp_frames(dir, a, k + 1);
     if (!render_write_png(r->rgb, r->w, r->h, file, 1, err, err_sz)) return 0;
     if (!quiet && isatty(2) && ((k - a) % 20 == 0 || k == b - 1))
       fprintf(stderr, "\rct render: frame %d/%d", k - a + 1, b - a);
@@ -219,7 +152,7 @@ static int keep_frames_dir(const char* dir, const char* outdir, int b, int count
   char kept[RENDER_PATH_SZ], pal[RENDER_PATH_SZ + 32];
   struct stat sb;
   snprintf(kept, sizeof(kept), "%s/frames", outdir);
-  if (stat(kept, &sb) == 0) remove_frames(kept, 0, count > b ? count : b);
+  if (stat(kept, &sb) == 0) render_remove_frames(kept, 0, count > b ? count : b);
   snprintf(pal, sizeof(pal), "%s/palette.png", dir);
   remove(pal);
   if (rename(dir, kept) != 0) {
@@ -244,8 +177,8 @@ int render_video(renderer* r, const render_recorder* rec, int a, int b, double f
   if (keep_frames) {
     if (!keep_frames_dir(dir, outdir, b, rec->count, err, err_sz)) return 0;
   } else {
-    remove_frames(dir, a, b);
+    render_remove_frames(dir, a, b);
   }
-  g_tmp.frames_dir[0] = 0;
+  render_tmp_frames(NULL, 0, 0);
   return 1;
 }

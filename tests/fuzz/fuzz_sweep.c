@@ -10,7 +10,7 @@
 #include <stdio.h>
 #include <string.h>
 
-#include "ct/exp/ct_sweep.h"
+#include "ct/sweep/ct_sweep.h"
 #include "ct_fuzz.h"
 
 #define NAME "fuzz.json"

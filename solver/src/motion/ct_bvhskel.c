@@ -39,15 +39,6 @@ const char* ct_bvhskel_axis_name(int axis, int sign) {
   return axis >= 0 && axis < 3 ? names[sign > 0][axis] : "?";
 }
 
-void ct_bvhskel_point(const ct_bvh* b, ct_bvhpoint pt, const double R[][9], const double p[][3],
-                      double out[3]) {
-  const double* e = b->joint[pt.joint].end;
-  for (int i = 0; i < 3; i++)
-    out[i] = p[pt.joint][i] + (pt.end ? R[pt.joint][3 * i] * e[0] + R[pt.joint][3 * i + 1] * e[1] +
-                                            R[pt.joint][3 * i + 2] * e[2]
-                                      : 0);
-}
-
 // ---------------------------------------------------------------- the detection's state
 
 
@@ -340,20 +331,6 @@ static double order_sides(ct_sk_det* d, ct_sk_chain* ch, int* site, int first_ro
 }
 
 // ---------------------------------------------------------------- roles, carriers, map
-
-void ct_sk_set_role(ct_sk_det* d, int role, int joint, const char* fmt, ...) {
-  ct_bvhskel* sk = d->sk;
-  va_list ap;
-  size_t n;
-  sk->joint[role] = joint;
-  va_start(ap, fmt);
-  vsnprintf(sk->why[role], sizeof(sk->why[role]), fmt, ap);
-  va_end(ap);
-  if (joint < 0) return;
-  n = strlen(sk->why[role]);
-  snprintf(sk->why[role] + n, sizeof(sk->why[role]) - n, "%s",
-           ct_sk_name_role(jname(d, joint), role) ? "; the name agrees" : "");
-}
 
 static void leg_roles(ct_sk_det* d, double share) {
   static const char* const side_name[2] = {"right", "left"};

@@ -1,11 +1,14 @@
 // ct_bvhskel_chain.c: a limb's chain for the skeleton detection (ct_bvhskel_int.h): the path
 // from a junction to its deepest leaf, grouped into sites (points at one place: a joint and
 // its zero-length helpers) joined by segments (one bone; the pieces of a bone split by a roll
-// or twist joint that never bends are merged), and the name hints.
+// or twist joint that never bends are merged), the name hints, and the setting of a role
+// with its explanation (ct_sk_set_role).
 #include "ct/math/ct_mat3.h"
 #include "ct_bvhskel_int.h"
 
 #include <ctype.h>
+#include <stdarg.h>
+#include <stdio.h>
 #include <math.h>
 #include <string.h>
 
@@ -222,4 +225,18 @@ int ct_sk_name_role(const char* name, int role) {
   for (size_t i = 0; i < sizeof(words) / sizeof(words[0]); i++)
     if (strstr(low, words[i].word)) return words[i].role == want;
   return 0;
+}
+
+void ct_sk_set_role(ct_sk_det* d, int role, int joint, const char* fmt, ...) {
+  ct_bvhskel* sk = d->sk;
+  va_list ap;
+  size_t n;
+  sk->joint[role] = joint;
+  va_start(ap, fmt);
+  vsnprintf(sk->why[role], sizeof(sk->why[role]), fmt, ap);
+  va_end(ap);
+  if (joint < 0) return;
+  n = strlen(sk->why[role]);
+  snprintf(sk->why[role] + n, sizeof(sk->why[role]) - n, "%s",
+           ct_sk_name_role(d->g.b->joint[joint].name, role) ? "; the name agrees" : "");
 }

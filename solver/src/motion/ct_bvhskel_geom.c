@@ -1,6 +1,7 @@
 // ct_bvhskel_geom.c: a clip's geometry for the skeleton detection (ct_bvhskel_int.h): the
 // world positions of every joint and End Site at up to CT_SK_SAMPLES frames spread over the
 // clip, each bone's length measured on them (so position channels that move a joint count),
+// a point's world position from a pose (ct_bvhskel_point),
 // the longest chain below each joint and the tree's diameter.
 #include "ct_bvhskel_int.h"
 
@@ -118,4 +119,13 @@ ct_status ct_sk_geom_init(ct_sk_geom* g, const ct_bvh* b) {
 void ct_sk_geom_free(ct_sk_geom* g) {
   free(g->pos);
   g->pos = NULL;
+}
+
+void ct_bvhskel_point(const ct_bvh* b, ct_bvhpoint pt, const double R[][9], const double p[][3],
+                      double out[3]) {
+  const double* e = b->joint[pt.joint].end;
+  for (int i = 0; i < 3; i++)
+    out[i] = p[pt.joint][i] + (pt.end ? R[pt.joint][3 * i] * e[0] + R[pt.joint][3 * i + 1] * e[1] +
+                                            R[pt.joint][3 * i + 2] * e[2]
+                                      : 0);
 }

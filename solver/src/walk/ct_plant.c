@@ -86,10 +86,6 @@ ct_status ct_plant_check(const ct_plant_def* d, char* err, int err_sz) {
   return CT_ERR_RANGE;
 }
 
-double ct_plant_ground_at(const ct_plant_def* d, double x, double y) {
-  return d->ground ? d->ground(d->ground_ctx, x, y) : d->floor_z;
-}
-
 // ---------------------------------------------------------------- sampling the coach
 
 // the samples (ct_plant_int.h), allocated once before the run
@@ -319,39 +315,6 @@ static void flat_rule(ct_plant_plan* p, const samples* s) {
     }
     if (flat) add_flat(p, f, a, fmin(p->duration, p->off[f][pk]));
   }
-}
-
-// the ramped weight of t on the disjoint, ordered intervals [on_k, off_k] (ct_plant.h)
-static double interval_weight(const double* on, const double* off, int n, double ramp,
-                              double duration, double t) {
-  int lo = 0, hi = n;
-  double a, b, w = 1.0;
-  // the first interval that ends at or after t: a binary search, since this is called at
-  // every internal step of the run
-  while (lo < hi) {
-    int mid = (lo + hi) / 2;
-    if (off[mid] < t)
-      lo = mid + 1;
-    else
-      hi = mid;
-  }
-  if (lo >= n || t < on[lo]) return 0.0;
-  a = on[lo];
-  b = off[lo];
-  if (ramp > 0 && a > 0) w *= ctu_transition_f(1.0, fmin(1.0, (t - a) / ramp));
-  if (ramp > 0 && b < duration) w *= ctu_transition_f(1.0, fmin(1.0, (b - t) / ramp));
-  return w;
-}
-
-double ct_plant_flat_weight(const ct_plant_plan* p, int side, double t) {
-  if (!p || side < 0 || side > 1) return 0.0;
-  return interval_weight(p->flat_a[side], p->flat_b[side], p->nflat[side], p->def.ramp,
-                         p->duration, t);
-}
-
-double ct_plant_weight(const ct_plant_plan* p, int side, double t) {
-  if (!p || side < 0 || side > 1) return 0.0;
-  return interval_weight(p->on[side], p->off[side], p->n[side], p->def.ramp, p->duration, t);
 }
 
 // the fraction of the planned span each foot is planted (w > 0)

@@ -7,24 +7,6 @@
 
 #include "ct_walk_int.h"
 
-// height of a candidate point of a leg in state d (after forward kinematics); on a terrain,
-// its height above the ground counted from floor_z, z - h(x, y) + floor_z, so that every
-// comparison with floor_z holds on either ground
-double ct_walk_point_z(const ct_walk* w, const mjData* d, int side, int k) {
-  double p[3];
-  if (w->def.terrain) return ct_terrain_point_gap(&w->leg[side].tpt[k], d) + w->def.floor_z;
-  ct_body_point_pos(d, &w->leg[side].pt[k], p);
-  return p[2];
-}
-
-// the lowest of the candidate points of a leg
-int ct_walk_lowest_point(const ct_walk* w, const mjData* d, int side) {
-  int best = 0;
-  for (int k = 1; k < w->leg[side].npts; k++)
-    if (ct_walk_point_z(w, d, side, k) < ct_walk_point_z(w, d, side, best)) best = k;
-  return best;
-}
-
 // the candidate that drives a leg in this step (ct_walk_driving): the lowest now, or the
 // lowest at the step's end under the motion qvel holds (dz on this leg's dofs)
 static int driving_point(ct_walk* w, int side) {

@@ -3,7 +3,7 @@
 // skeleton (ct_walkbvh) or the clip's hierarchy through the inverse of the retargeting
 // (ct_bvhcoach_invert), written atomically (ct_bvh_write).
 #define _POSIX_C_SOURCE 200809L
-#include "ct/exp/ct_export.h"
+#include "ct/export/ct_export.h"
 
 #include <math.h>
 #include <stdio.h>

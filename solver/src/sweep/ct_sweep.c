@@ -2,7 +2,7 @@
 // its lists, the run ids, each run's config and the validation of every run before any runs.
 // The worker pool is ct_sweep_pool.c, the result files ct_sweep_results.c.
 #define _POSIX_C_SOURCE 200809L
-#include "ct/exp/ct_sweep.h"
+#include "ct/sweep/ct_sweep.h"
 
 #include <stdio.h>
 #include <stdlib.h>

@@ -15,7 +15,7 @@
 #include "ct/base/ct_json.h"
 #include "ct/base/ct_version.h"
 #include "ct/exp/ct_run.h"
-#include "ct/exp/ct_sweep.h"
+#include "ct/sweep/ct_sweep.h"
 #include "ct_sweep_int.h"
 
 // ---------------------------------------------------------------- runs on disk

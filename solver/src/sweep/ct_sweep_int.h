@@ -9,7 +9,7 @@
 #include <sys/types.h>
 
 #include "ct/base/ct_hash.h"
-#include "ct/exp/ct_sweep.h"
+#include "ct/sweep/ct_sweep.h"
 
 // the state of a run; RUN_OTHER: a run of another shard, not touched; RUN_OTHER_DONE: one
 // found finished
