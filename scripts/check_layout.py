@@ -93,19 +93,21 @@ IDENT_CALL = re.compile(r"\b([A-Za-z_]\w*)\s*\(")
 def call_graph(sources):
     """{file: set of files it calls}: sources maps a file to its lines; a file defines the
     functions of functions() whose header is not static"""
-    defined, edges = {}, {}
+    defined, own, edges = {}, {}, {}
     for rel, lines in sources.items():
+        own[rel] = set()
         for head, _, _ in functions(lines):
-            if head.startswith("static") or " static " in head.split("(")[0]:
-                continue
             m = re.match(r"[^(]*?\b([A-Za-z_]\w*)\s*\(", head)
-            if m:
+            if not m:
+                continue
+            own[rel].add(m.group(1))   # a file's own functions, static ones included
+            if not (head.startswith("static") or " static " in head.split("(")[0]):
                 defined.setdefault(m.group(1), rel)
     for rel, lines in sources.items():
         state, names = [False], set()
         for raw in lines:
             names.update(IDENT_CALL.findall(strip_code(raw, state)))
-        edges[rel] = {defined[n] for n in names if n in defined and defined[n] != rel}
+        edges[rel] = {defined[n] for n in names - own[rel] if n in defined}
     return edges
 
 

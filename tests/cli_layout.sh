@@ -1,8 +1,8 @@
 #!/usr/bin/env bash
 # cli_layout.sh BUILD_DIR: the layout rules of docs/architecture.md hold on solver/ (layers
-# include only their own or lower layers; no file over 600 lines, no function over 120), and
-# the prefix rule (ctu_ in math, ct_ elsewhere), and the checker itself catches a breach of
-# each rule.
+# include only their own or lower layers; no file over 600 lines, no function over 120; no
+# circle of calls between files), and the prefix rule (ctu_ in math, ct_ elsewhere), and the
+# checker itself catches a breach of each rule.
 set -u
 cd "$(dirname "$0")/.."
 PY=/usr/bin/python3; [ -x "$PY" ] || PY=python3
@@ -28,4 +28,15 @@ mkdir -p "$T/solver/include/ct/math"
 printf 'double ct_norm(const double* v, int n);\n' > "$T/solver/include/ct/math/ct_x.h"
 "$PY" scripts/check_layout.py "$T" > "$T/o4" && fail "a ct_ name in the math layer passed"
 grep -q "ct_norm declared in layer math" "$T/o4" || fail "prefix: $(cat "$T/o4")"
-echo "cli_layout: 5 passed, 0 failed"
+rm "$T/solver/include/ct/math/ct_x.h"
+# a circle of three files (a -> b -> c -> a), and its break (c no longer calls a)
+printf 'int ct_b(void);\nint ct_a(void) { return ct_b(); }\n' > "$T/solver/src/base/a.c"
+printf 'int ct_c(void);\nint ct_b(void) { return ct_c(); }\n' > "$T/solver/src/base/b.c"
+printf 'int ct_a(void);\nint ct_c(void) { return ct_a(); }\n' > "$T/solver/src/base/c.c"
+"$PY" scripts/check_layout.py "$T" > "$T/o5" && fail "a circle of calls passed"
+grep -q "a circle of calls between solver/src/base/a.c, solver/src/base/b.c, solver/src/base/c.c" \
+  "$T/o5" || fail "circle: $(cat "$T/o5")"
+printf 'static int ct_a(void) { return 1; }\nint ct_c(void) { return ct_a(); }\n' \
+  > "$T/solver/src/base/c.c"   # a static function of its own is no call to a.c
+"$PY" scripts/check_layout.py "$T" > "$T/o6" || fail "a chain without a circle refused: $(cat "$T/o6")"
+echo "cli_layout: 7 passed, 0 failed"
