@@ -23,28 +23,60 @@
 const char* const ct_coach_source_names[] = {CT_COACH_SOURCE_LIST(CT_COACH_SOURCE_NAME_) NULL};
 #undef CT_COACH_SOURCE_NAME_
 
-static const char* const strict_names[] = {"limit", "coach", NULL};  // ct_strict_switch
-static const char* const svd_names[] = {"jacobi", "lapack", NULL};  // ctu_svd_kind order
-static const char* const points_names[] = {"paper", "corners", NULL};   // ct_walk_points order
-static const char* const contact_xy_names[] = {"free", "follow", NULL};  // ct_contact_xy
-static const char* const driving_names[] = {"lowest", "predicted", NULL};  // ct_walk_driving
-static const char* const contacts_names[] = {"one", "all", NULL};  // ct_walk_contacts
-static const char* const geometry_names[] = {"off", "collision", NULL};  // ct_walk_geometry
-static const char* const verify_names[] = {"violation", "goal", NULL};  // ct_walk_verify
-static const char* const goal_time_names[] = {"step_end", "step_start", NULL};  // ct_goal_time
-static const char* const leave_names[] = {"f_zero", "f_below_one", NULL};  // ct_leave_inverse
-
 static int goal_time_of(const ct_walk_def* w) { return (int)w->goal_time; }
 static int strict_of(const ct_walk_def* w) { return (int)w->strict; }
 static int leave_of(const ct_walk_def* w) { return (int)w->leave_inverse; }
 static int verify_of(const ct_walk_def* w) { return (int)w->verify; }
 
 const ct_walkexp_reading ct_walkexp_readings[] = {
-    {"correction.goal_time", goal_time_names, goal_time_of},
-    {"correction.strict_switch", strict_names, strict_of},
-    {"correction.leave_inverse", leave_names, leave_of},
-    {"correction.verify", verify_names, verify_of},
+    {"correction.goal_time", ct_walk_goal_time_names, goal_time_of},
+    {"correction.strict_switch", ct_walk_strict_names, strict_of},
+    {"correction.leave_inverse", ct_walk_leave_names, leave_of},
+    {"correction.verify", ct_walk_verify_names, verify_of},
     {NULL, NULL, NULL}};
+
+// ---------------------------------------------------------------- the options
+// The run config's own keys, the coach's and the output's (ct_opt.h); the other objects' are
+// their modules' lists (walker, correction, terrain, metrics). DOC rows: read by code below.
+#define EXP_ROW_(...) CT_OPT_ROW(ct_walkexp_def, __VA_ARGS__)
+const ct_opt ct_walkexp_options[] = {
+    CT_OPT_DOC_ROW("name", NULL, "", "free label")
+    CT_OPT_DOC_ROW("duration", "10", "s",
+                   "walking output duration, (0, 3600]; a BVH coach: \"clip\" (or the key "
+                   "absent), the whole clip after coach.bvh_start, or a number that fits in it")
+    EXP_ROW_(fps, NUM, "fps", NULL, 1, 10000, NULL, "", "output frame rate; frames fall "
+             "exactly on k / fps")
+    EXP_ROW_(model, STR, "model", NULL, 0, 0, NULL, "",
+             "an MJCF walker with the names of docs/walker.md; \"\" = the generated walker")};
+const int ct_walkexp_noptions = CT_OPT_COUNT(ct_walkexp_options);
+const ct_opt ct_walkexp_coach_options[] = {
+    EXP_ROW_(source, CHOICE, "source", NULL, 0, 0, ct_coach_source_names, "",
+             "the walking model, the normative curves, a motion-capture clip (docs/coach-bvh.md)"
+             " or a blend of two periodic sources (docs/coach-blend.md)")
+    EXP_ROW_(boulic.speed, NUM, "speed", NULL, -1e9, 1e9, NULL, "m/s",
+             "walking speed (Boulic: V / (0.491 H) in (0, 3]; gait data: v* in [0.172, 0.694])")
+    EXP_ROW_(boulic.hip_gain, NUM, "hip_gain", NULL, 0, 2, NULL, "",
+             "personification: the hip's amplitude (docs/coach-boulic.md)")
+    EXP_ROW_(boulic.knee_gain, NUM, "knee_gain", NULL, 0, 2, NULL, "",
+             "personification: the knee's amplitude")
+    EXP_ROW_(boulic.ankle_gain, NUM, "ankle_gain", NULL, 0, 2, NULL, "",
+             "personification: the ankle's amplitude")
+    EXP_ROW_(boulic.step_gain, NUM, "step_gain", NULL, 0.5, 2, NULL, "",
+             "Boulic only: step length at the same speed")
+    EXP_ROW_(gait_csv, STR, "data", NULL, 0, 0, NULL, "", "the gait data source (a CSV file)")
+    CT_OPT_DOC_ROW("bvh", NULL, "", "a BVH clip of any humanoid layout, its skeleton found by "
+                   "shape (ct bvh-info; docs/coach-bvh.md); default the shared CMU clip 131_01")
+    CT_OPT_DOC_ROW("bvh_start", "auto", "s", "clip time of the run's t = 0, or \"auto\": the "
+                   "first frame after a reference pose")
+    CT_OPT_DOC_ROW("bvh_map", "{}", "", "joints named per role, overriding the shape; a bad "
+                   "name fails at $.coach.bvh_map.<role>")
+    CT_OPT_DOC_ROW("blend", NULL, "", "source blend: a and b (each source boulic or gaitdata, "
+                   "speed, gains, step_gain), t0, t1 s (docs/coach-blend.md)")};
+const int ct_walkexp_coach_noptions = CT_OPT_COUNT(ct_walkexp_coach_options);
+const ct_opt ct_walkexp_output_options[] = {
+    EXP_ROW_(trajectory, BOOL, "trajectory", NULL, 0, 0, NULL, "", "also write trajectory.csv")};
+const int ct_walkexp_output_noptions = CT_OPT_COUNT(ct_walkexp_output_options);
+#undef EXP_ROW_
 
 // ---------------------------------------------------------------- the definition
 
@@ -169,32 +201,22 @@ static void check_coach(ct_cfg* c, const ct_walkexp_def* def) {
 static void read_walker(ct_cfg* c, ct_cfg_obj* root, ct_walker_def* w) {
   ct_cfg_obj walker;
   ct_cfg_object(c, root, "walker", &walker);
-  ct_cfg_number(c, &walker, "height", &w->height, 1.0, 2.5);
-  ct_cfg_number(c, &walker, "leg_scale", &w->leg_scale, 0.5, 2.0);
-  ct_cfg_number(c, &walker, "thigh_shank", &w->thigh_shank, 0.5, 2.0);
-  ct_cfg_number(c, &walker, "foot_scale", &w->foot_scale, 0.5, 2.0);
-  ct_cfg_number(c, &walker, "margin", &w->margin, 0.0, 0.5);
+  ct_opt_read(c, &walker, ct_walker_options, ct_walker_noptions, w);
   ct_cfg_finish(c, &walker);
 }
 
 // $.coach: the source, its gains (one set for Boulic and gait data), files and blend
 static void read_coach(ct_cfg* c, ct_cfg_obj* root, ct_walkexp_def* def) {
   ct_cfg_obj coach;
-  int src = (int)def->source;
-  double speed = def->boulic.speed, hip = def->boulic.hip_gain, knee = def->boulic.knee_gain;
-  double ankle = def->boulic.ankle_gain;
   ct_cfg_object(c, root, "coach", &coach);
-  ct_cfg_choice(c, &coach, "source", ct_coach_source_names, &src);
-  read_coach_gains(c, &coach, &speed, &hip, &knee, &ankle, &def->boulic.step_gain);
-  ct_cfg_string(c, &coach, "data", def->gait_csv, (int)sizeof(def->gait_csv));
+  ct_opt_read(c, &coach, ct_walkexp_coach_options, ct_walkexp_coach_noptions, def);
   ct_walkexp_read_bvh(c, &coach, def);
-  read_blend(c, &coach, src, &def->walker, &def->blend);
+  read_blend(c, &coach, (int)def->source, &def->walker, &def->blend);
   ct_cfg_finish(c, &coach);
-  def->source = (ct_coach_source)src;
-  def->boulic.speed = def->gaitdata.speed = speed;
-  def->boulic.hip_gain = def->gaitdata.hip_gain = hip;
-  def->boulic.knee_gain = def->gaitdata.knee_gain = knee;
-  def->boulic.ankle_gain = def->gaitdata.ankle_gain = ankle;
+  def->gaitdata.speed = def->boulic.speed;
+  def->gaitdata.hip_gain = def->boulic.hip_gain;
+  def->gaitdata.knee_gain = def->boulic.knee_gain;
+  def->gaitdata.ankle_gain = def->boulic.ankle_gain;
   def->boulic.height = def->walker.height;
   def->gaitdata.leg_length = CT_WALKER_F_LEG * def->walker.height;
   check_coach(c, def);
@@ -202,97 +224,37 @@ static void read_coach(ct_cfg* c, ct_cfg_obj* root, ct_walkexp_def* def) {
 
 // $.correction.planting, .root and .plant: planted feet and the root offset
 static void read_plant(ct_cfg* c, ct_cfg_obj* corr, ct_plant_def* p) {
+  static const struct {
+    const char* key;
+    size_t hi, lo;
+  } pairs[] = {{"height_off", offsetof(ct_plant_def, height_off), offsetof(ct_plant_def, height_on)},
+               {"frac_off", offsetof(ct_plant_def, frac_off), offsetof(ct_plant_def, frac_on)},
+               {"flat_off", offsetof(ct_plant_def, flat_off), offsetof(ct_plant_def, flat_on)},
+               {"speed_off", offsetof(ct_plant_def, speed_off), offsetof(ct_plant_def, speed_on)}};
   ct_cfg_obj o;
-  int root = (int)p->root, rg = (int)p->root_ground;
-  ct_cfg_bool(c, corr, "planting", &p->enabled);
-  ct_cfg_choice(c, corr, "root", ct_root_mode_names, &root);
-  p->root = (ct_root_mode)root;
+  ct_opt_read(c, corr, ct_plant_switch_options, ct_plant_switch_noptions, p);
   ct_cfg_object(c, corr, "plant", &o);
-  ct_cfg_number(c, &o, "height_on", &p->height_on, 0, 0.5);
-  ct_cfg_number(c, &o, "height_off", &p->height_off, 0, 0.5);
-  ct_cfg_number(c, &o, "frac_on", &p->frac_on, 0, 1);
-  ct_cfg_number(c, &o, "frac_off", &p->frac_off, 0, 1);
-  ct_cfg_number(c, &o, "speed_on", &p->speed_on, 0, 10);
-  ct_cfg_number(c, &o, "speed_off", &p->speed_off, 0, 10);
-  ct_cfg_number(c, &o, "vfrac_on", &p->vfrac_on, 0, 1);
-  ct_cfg_number(c, &o, "vfrac_off", &p->vfrac_off, 0, 1);
-  ct_cfg_number(c, &o, "window", &p->window, 0.01, 10);
-  ct_cfg_number(c, &o, "min_stance", &p->min_stance, 0, 10);
-  ct_cfg_number(c, &o, "min_swing", &p->min_swing, 0, 10);
-  ct_cfg_number(c, &o, "level_pct", &p->level_pct, 0, 100);
-  ct_cfg_bool(c, &o, "whole_foot", &p->whole_foot);
-  ct_cfg_bool(c, &o, "hold_contacts", &p->hold_contacts);
-  ct_cfg_number(c, &o, "flat_on", &p->flat_on, 0, 90);
-  ct_cfg_number(c, &o, "flat_off", &p->flat_off, 0, 90);
-  ct_cfg_number(c, &o, "ramp", &p->ramp, 0, 1);
-  ct_cfg_bool(c, &o, "clearance", &p->clearance);
-  ct_cfg_number(c, &o, "pull_speed", &p->pull_speed, 1e-3, 10);
-  ct_cfg_choice(c, &o, "root_ground", ct_root_ground_names, &rg);
-  p->root_ground = (ct_root_ground)rg;
-  ct_cfg_number(c, &o, "root_smooth", &p->root_smooth, 0, 5);
-  ct_cfg_number(c, &o, "root_max", &p->root_max, 0, 1);
+  ct_opt_read(c, &o, ct_plant_options, ct_plant_noptions, p);
   ct_cfg_finish(c, &o);
-  if (!c->failed && p->height_off < p->height_on)
-    ct_cfg_error(c, "$.correction.plant.height_off", "%g is smaller than height_on = %g",
-                 p->height_off, p->height_on);
-  if (!c->failed && p->frac_off < p->frac_on)
-    ct_cfg_error(c, "$.correction.plant.frac_off", "%g is smaller than frac_on = %g",
-                 p->frac_off, p->frac_on);
-  if (!c->failed && p->flat_off < p->flat_on)
-    ct_cfg_error(c, "$.correction.plant.flat_off", "%g is smaller than flat_on = %g", p->flat_off,
-                 p->flat_on);
-  if (!c->failed && p->speed_off < p->speed_on)
-    ct_cfg_error(c, "$.correction.plant.speed_off", "%g is smaller than speed_on = %g",
-                 p->speed_off, p->speed_on);
+  // an _off threshold below its _on
+  for (int i = 0; i < 4 && !c->failed; i++) {
+    double hi = *(const double*)((const char*)p + pairs[i].hi);
+    double lo = *(const double*)((const char*)p + pairs[i].lo);
+    char path[64];
+    if (!(hi < lo)) continue;
+    snprintf(path, sizeof(path), "$.correction.plant.%s", pairs[i].key);
+    ct_cfg_error(c, path, "%g is smaller than %.*s_on = %g", hi,
+                 (int)(strlen(pairs[i].key) - 4), pairs[i].key, lo);
+  }
 }
 
 // $.correction: the mode, the zone, the readings, the limits, the steps, the loop, planting
 static void read_correction(ct_cfg* c, ct_cfg_obj* root, ct_walk_def* w, ct_plant_def* plant) {
   ct_cfg_obj corr, loop;
-  int mode = (int)w->mode, st = (int)w->strict, pts = (int)w->points;
-  int gt = (int)w->goal_time, li = (int)w->leave_inverse, cxy = (int)w->contact_xy;
-  int drv = (int)w->driving, cts = (int)w->contacts, geo = (int)w->geometry;
-  int ver = (int)w->verify;
-  double zone_deg = w->limit_zone * 180 / CT_PI;
   ct_cfg_object(c, root, "correction", &corr);
-  ct_cfg_choice(c, &corr, "mode", ct_walk_mode_names, &mode);
-  w->mode = (ct_walk_mode)mode;
-  ct_cfg_number(c, &corr, "thickness", &w->thickness, 0, 0.5);
-  ct_cfg_number(c, &corr, "floor", &w->floor_z, -1, 1);
-  ct_cfg_number(c, &corr, "tol", &w->tol, 0, 0.01);
-  ct_cfg_choice(c, &corr, "strict_switch", strict_names, &st);
-  w->strict = (ct_strict_switch)st;
-  ct_cfg_choice(c, &corr, "points", points_names, &pts);
-  w->points = (ct_walk_points)pts;
-  ct_cfg_choice(c, &corr, "contact_xy", contact_xy_names, &cxy);
-  w->contact_xy = (ct_contact_xy)cxy;
-  ct_cfg_choice(c, &corr, "driving", driving_names, &drv);
-  w->driving = (ct_walk_driving)drv;
-  ct_cfg_choice(c, &corr, "contacts", contacts_names, &cts);
-  w->contacts = (ct_walk_contacts)cts;
-  ct_cfg_choice(c, &corr, "geometry", geometry_names, &geo);
-  w->geometry = (ct_walk_geometry)geo;
-  ct_cfg_choice(c, &corr, "verify", verify_names, &ver);
-  w->verify = (ct_walk_verify)ver;
-  ct_cfg_choice(c, &corr, "goal_time", goal_time_names, &gt);
-  w->goal_time = (ct_goal_time)gt;
-  ct_cfg_choice(c, &corr, "leave_inverse", leave_names, &li);
-  w->leave_inverse = (ct_leave_inverse)li;
-  ct_cfg_bool(c, &corr, "joint_limits", &w->joint_limits);
-  ct_cfg_number(c, &corr, "limit_zone_deg", &zone_deg, 0, 45);
-  w->limit_zone = zone_deg * CT_PI / 180;
-  ct_cfg_number(c, &corr, "gap_rate", &w->secondary.gap_rate, 0, 100);
-  ct_cfg_number(c, &corr, "dt_max", &w->dt_max, 1e-5, 0.1);
-  ct_cfg_number(c, &corr, "dt_min", &w->dt_min, 1e-6, 0.1);
-  ct_cfg_number(c, &corr, "shorten", &w->shorten, 0.05, 0.95);
-  ct_cfg_number(c, &corr, "lengthen", &w->lengthen, 1, 4);
-  ct_cfg_number(c, &corr, "sigma0", &w->correct.pinv.sigma0, 0, 10);
-  ct_cfg_number(c, &corr, "lambda_max", &w->correct.pinv.lambda_max, 0, 10);
-  ct_cfg_choice(c, &corr, "svd", svd_names, &w->correct.pinv.svd);
+  ct_opt_read(c, &corr, ct_walk_options, ct_walk_noptions, w);
   ct_cfg_object(c, &corr, "loop", &loop);
-  ct_cfg_int(c, &loop, "max_iter", &w->loop.max_iter, 1, 100000);
-  ct_cfg_number(c, &loop, "max_step", &w->loop.max_step, 1e-5, 1);
-  ct_cfg_number(c, &loop, "gain", &w->loop.gain, 0, 1);
+  ct_opt_read(c, &loop, ct_walk_loop_options, ct_walk_loop_noptions, w);
   ct_cfg_finish(c, &loop);
   read_plant(c, &corr, plant);
   ct_cfg_finish(c, &corr);
@@ -307,23 +269,8 @@ static void read_correction(ct_cfg* c, ct_cfg_obj* root, ct_walk_def* w, ct_plan
 static void read_terrain(ct_cfg* c, ct_cfg_obj* root, ct_terrain_def* t) {
   ct_cfg_obj o;
   char err[512], path[320];
-  int kind = (int)t->kind;
   ct_cfg_object(c, root, "terrain", &o);
-  ct_cfg_choice(c, &o, "kind", ct_terrain_kind_names, &kind);
-  t->kind = (ct_terrain_kind)kind;
-  ct_cfg_number(c, &o, "x_start", &t->x_start, -5, 50);
-  ct_cfg_number(c, &o, "length", &t->length, 0.2, 50);
-  ct_cfg_number(c, &o, "half_width", &t->half_width, 0.2, 5);
-  ct_cfg_number(c, &o, "angle_deg", &t->angle_deg, 0, 15);
-  ct_cfg_number(c, &o, "ramp_length", &t->ramp_length, 0.1, 25);
-  ct_cfg_number(c, &o, "step_height", &t->step_height, 0, 0.3);
-  ct_cfg_number(c, &o, "step_length", &t->step_length, 0.1, 10);
-  ct_cfg_int(c, &o, "step_count", &t->step_count, 1, 20);
-  ct_cfg_number(c, &o, "amplitude", &t->amplitude, 0, 0.1);
-  ct_cfg_number(c, &o, "wavelength", &t->wavelength, 0.1, 5);
-  ct_cfg_int(c, &o, "seed", &t->seed, 0, 2147483647);
-  ct_cfg_number(c, &o, "cell", &t->cell, 0.005, 0.5);
-  ct_cfg_number(c, &o, "cell_y", &t->cell_y, 0.005, 1);
+  ct_opt_read(c, &o, ct_terrain_options, ct_terrain_noptions, t);
   ct_cfg_finish(c, &o);
   if (!c->failed && ct_terrain_check(t, err, (int)sizeof(err)) != CT_OK) {
     size_t n = strcspn(err, ":");
@@ -337,19 +284,14 @@ static void read_metrics_output(ct_cfg* c, ct_cfg_obj* root, ct_walkexp_def* def
   ct_cfg_obj metrics, output;
   ct_metrics_def* m = &def->metrics;
   ct_cfg_object(c, root, "metrics", &metrics);
-  ct_cfg_number(c, &metrics, "contact_height", &m->contact_height, 0, 0.1);
-  ct_cfg_number(c, &metrics, "skate_height", &m->skate_height, 0, 0.5);
-  ct_cfg_number(c, &metrics, "skate_speed", &m->skate_speed, 0, 10);
-  ct_cfg_number(c, &metrics, "window", &m->window, 1e-3, 1);
-  ct_cfg_number(c, &metrics, "band_top", &m->band_top, 0, 0.5);
-  ct_cfg_number(c, &metrics, "band_bottom", &m->band_bottom, 0, 0.5);
+  ct_opt_read(c, &metrics, ct_metrics_options, ct_metrics_noptions, m);
   ct_cfg_finish(c, &metrics);
   if (!c->failed && !(m->band_bottom < m->band_top))
     ct_cfg_error(c, "$.metrics.band_bottom", "%g m is not below band_top = %g m",
                  m->band_bottom, m->band_top);
   m->margin = def->walker.margin;
   ct_cfg_object(c, root, "output", &output);
-  ct_cfg_bool(c, &output, "trajectory", &def->trajectory);
+  ct_opt_read(c, &output, ct_walkexp_output_options, ct_walkexp_output_noptions, def);
   ct_cfg_finish(c, &output);
 }
 
@@ -372,8 +314,7 @@ int ct_walkexp_read(ct_cfg* c, ct_cfg_obj* root, ct_walkexp_def* def) {
   ct_cfg_accept(root, "experiment");
   ct_cfg_accept(root, "name");
   clip = read_duration(c, root, def);
-  ct_cfg_number(c, root, "fps", &def->fps, 1, 10000);
-  ct_cfg_string(c, root, "model", def->model, (int)sizeof(def->model));
+  ct_opt_read(c, root, ct_walkexp_options, ct_walkexp_noptions, def);
   check_model(c, def->model);
   read_walker(c, root, &def->walker);
   read_coach(c, root, def);
@@ -396,13 +337,7 @@ int ct_walkexp_read(ct_cfg* c, ct_cfg_obj* root, ct_walkexp_def* def) {
 // the coach object: every key, and the blend only for its own source
 static void coach_json(cJSON* cfg, const ct_walkexp_def* d) {
   cJSON* coach = cJSON_AddObjectToObject(cfg, "coach");
-  cJSON_AddStringToObject(coach, "source", ct_coach_source_names[d->source]);
-  cJSON_AddNumberToObject(coach, "speed", d->boulic.speed);
-  cJSON_AddNumberToObject(coach, "hip_gain", d->boulic.hip_gain);
-  cJSON_AddNumberToObject(coach, "knee_gain", d->boulic.knee_gain);
-  cJSON_AddNumberToObject(coach, "ankle_gain", d->boulic.ankle_gain);
-  cJSON_AddNumberToObject(coach, "step_gain", d->boulic.step_gain);
-  cJSON_AddStringToObject(coach, "data", d->gait_csv);
+  ct_opt_write(coach, ct_walkexp_coach_options, ct_walkexp_coach_noptions, d);
   ct_walkexp_bvh_json(coach, d);
   if (d->source == CT_COACH_BLEND) {
     // only for this source, so the other sources' records are unchanged
@@ -423,114 +358,31 @@ static void coach_json(cJSON* cfg, const ct_walkexp_def* d) {
   }
 }
 
-// the planting keys of the correction object
-static void plant_json(cJSON* corr, const ct_plant_def* p) {
-  cJSON* o;
-  cJSON_AddBoolToObject(corr, "planting", p->enabled);
-  cJSON_AddStringToObject(corr, "root", ct_root_mode_names[p->root]);
-  o = cJSON_AddObjectToObject(corr, "plant");
-  cJSON_AddNumberToObject(o, "height_on", p->height_on);
-  cJSON_AddNumberToObject(o, "height_off", p->height_off);
-  cJSON_AddNumberToObject(o, "frac_on", p->frac_on);
-  cJSON_AddNumberToObject(o, "frac_off", p->frac_off);
-  cJSON_AddNumberToObject(o, "speed_on", p->speed_on);
-  cJSON_AddNumberToObject(o, "speed_off", p->speed_off);
-  cJSON_AddNumberToObject(o, "vfrac_on", p->vfrac_on);
-  cJSON_AddNumberToObject(o, "vfrac_off", p->vfrac_off);
-  cJSON_AddNumberToObject(o, "window", p->window);
-  cJSON_AddNumberToObject(o, "min_stance", p->min_stance);
-  cJSON_AddNumberToObject(o, "min_swing", p->min_swing);
-  cJSON_AddNumberToObject(o, "level_pct", p->level_pct);
-  cJSON_AddBoolToObject(o, "whole_foot", p->whole_foot);
-  cJSON_AddBoolToObject(o, "hold_contacts", p->hold_contacts);
-  cJSON_AddNumberToObject(o, "flat_on", p->flat_on);
-  cJSON_AddNumberToObject(o, "flat_off", p->flat_off);
-  cJSON_AddNumberToObject(o, "ramp", p->ramp);
-  cJSON_AddBoolToObject(o, "clearance", p->clearance);
-  cJSON_AddNumberToObject(o, "pull_speed", p->pull_speed);
-  cJSON_AddStringToObject(o, "root_ground", ct_root_ground_names[p->root_ground]);
-  cJSON_AddNumberToObject(o, "root_smooth", p->root_smooth);
-  cJSON_AddNumberToObject(o, "root_max", p->root_max);
-}
-
-// the correction object
+// the correction object: the walk's options, its loop, the planting keys
 static void correction_json(cJSON* cfg, const ct_walk_def* w, const ct_plant_def* plant) {
   cJSON* corr = cJSON_AddObjectToObject(cfg, "correction");
-  cJSON* loop;
-  cJSON_AddStringToObject(corr, "mode", ct_walk_mode_names[w->mode]);
-  cJSON_AddNumberToObject(corr, "thickness", w->thickness);
-  cJSON_AddNumberToObject(corr, "floor", w->floor_z);
-  cJSON_AddNumberToObject(corr, "tol", w->tol);
-  cJSON_AddStringToObject(corr, "strict_switch", strict_names[w->strict]);
-  cJSON_AddStringToObject(corr, "points", points_names[w->points]);
-  cJSON_AddStringToObject(corr, "contact_xy", contact_xy_names[w->contact_xy]);
-  cJSON_AddStringToObject(corr, "driving", driving_names[w->driving]);
-  cJSON_AddStringToObject(corr, "contacts", contacts_names[w->contacts]);
-  cJSON_AddStringToObject(corr, "geometry", geometry_names[w->geometry]);
-  cJSON_AddStringToObject(corr, "verify", verify_names[w->verify]);
-  cJSON_AddStringToObject(corr, "goal_time", goal_time_names[w->goal_time]);
-  cJSON_AddStringToObject(corr, "leave_inverse", leave_names[w->leave_inverse]);
-  cJSON_AddBoolToObject(corr, "joint_limits", w->joint_limits);
-  cJSON_AddNumberToObject(corr, "limit_zone_deg", w->limit_zone * 180 / CT_PI);
-  cJSON_AddNumberToObject(corr, "gap_rate", w->secondary.gap_rate);
-  cJSON_AddNumberToObject(corr, "dt_max", w->dt_max);
-  cJSON_AddNumberToObject(corr, "dt_min", w->dt_min);
-  cJSON_AddNumberToObject(corr, "shorten", w->shorten);
-  cJSON_AddNumberToObject(corr, "lengthen", w->lengthen);
-  cJSON_AddNumberToObject(corr, "sigma0", w->correct.pinv.sigma0);
-  cJSON_AddNumberToObject(corr, "lambda_max", w->correct.pinv.lambda_max);
-  cJSON_AddStringToObject(corr, "svd", svd_names[w->correct.pinv.svd ? 1 : 0]);
-  loop = cJSON_AddObjectToObject(corr, "loop");
-  cJSON_AddNumberToObject(loop, "max_iter", w->loop.max_iter);
-  cJSON_AddNumberToObject(loop, "max_step", w->loop.max_step);
-  cJSON_AddNumberToObject(loop, "gain", w->loop.gain);
-  plant_json(corr, plant);
-}
-
-// the terrain object: every key
-static void terrain_json(cJSON* cfg, const ct_terrain_def* t) {
-  cJSON* o = cJSON_AddObjectToObject(cfg, "terrain");
-  cJSON_AddStringToObject(o, "kind", ct_terrain_kind_names[t->kind]);
-  cJSON_AddNumberToObject(o, "x_start", t->x_start);
-  cJSON_AddNumberToObject(o, "length", t->length);
-  cJSON_AddNumberToObject(o, "half_width", t->half_width);
-  cJSON_AddNumberToObject(o, "angle_deg", t->angle_deg);
-  cJSON_AddNumberToObject(o, "ramp_length", t->ramp_length);
-  cJSON_AddNumberToObject(o, "step_height", t->step_height);
-  cJSON_AddNumberToObject(o, "step_length", t->step_length);
-  cJSON_AddNumberToObject(o, "step_count", t->step_count);
-  cJSON_AddNumberToObject(o, "amplitude", t->amplitude);
-  cJSON_AddNumberToObject(o, "wavelength", t->wavelength);
-  cJSON_AddNumberToObject(o, "seed", t->seed);
-  cJSON_AddNumberToObject(o, "cell", t->cell);
-  cJSON_AddNumberToObject(o, "cell_y", t->cell_y);
+  ct_opt_write(corr, ct_walk_options, ct_walk_noptions, w);
+  ct_opt_write(cJSON_AddObjectToObject(corr, "loop"), ct_walk_loop_options, ct_walk_loop_noptions,
+               w);
+  ct_opt_write(corr, ct_plant_switch_options, ct_plant_switch_noptions, plant);
+  ct_opt_write(cJSON_AddObjectToObject(corr, "plant"), ct_plant_options, ct_plant_noptions, plant);
 }
 
 cJSON* ct_walkexp_config_json(const ct_walkexp_def* d) {
   cJSON* cfg = cJSON_CreateObject();
-  cJSON *walker, *metrics, *output;
   cJSON_AddStringToObject(cfg, "experiment", "walk");
   cJSON_AddNumberToObject(cfg, "duration", d->duration);
-  cJSON_AddNumberToObject(cfg, "fps", d->fps);
-  cJSON_AddStringToObject(cfg, "model", d->model);
-  walker = cJSON_AddObjectToObject(cfg, "walker");
-  cJSON_AddNumberToObject(walker, "height", d->walker.height);
-  cJSON_AddNumberToObject(walker, "leg_scale", d->walker.leg_scale);
-  cJSON_AddNumberToObject(walker, "thigh_shank", d->walker.thigh_shank);
-  cJSON_AddNumberToObject(walker, "foot_scale", d->walker.foot_scale);
-  cJSON_AddNumberToObject(walker, "margin", d->walker.margin);
+  ct_opt_write(cfg, ct_walkexp_options, ct_walkexp_noptions, d);
+  ct_opt_write(cJSON_AddObjectToObject(cfg, "walker"), ct_walker_options, ct_walker_noptions,
+               &d->walker);
   coach_json(cfg, d);
   correction_json(cfg, &d->walk, &d->plant);
-  terrain_json(cfg, &d->terrain);
-  metrics = cJSON_AddObjectToObject(cfg, "metrics");
-  cJSON_AddNumberToObject(metrics, "contact_height", d->metrics.contact_height);
-  cJSON_AddNumberToObject(metrics, "skate_height", d->metrics.skate_height);
-  cJSON_AddNumberToObject(metrics, "skate_speed", d->metrics.skate_speed);
-  cJSON_AddNumberToObject(metrics, "window", d->metrics.window);
-  cJSON_AddNumberToObject(metrics, "band_top", d->metrics.band_top);
-  cJSON_AddNumberToObject(metrics, "band_bottom", d->metrics.band_bottom);
-  output = cJSON_AddObjectToObject(cfg, "output");
-  cJSON_AddBoolToObject(output, "trajectory", d->trajectory);
+  ct_opt_write(cJSON_AddObjectToObject(cfg, "terrain"), ct_terrain_options, ct_terrain_noptions,
+               &d->terrain);
+  ct_opt_write(cJSON_AddObjectToObject(cfg, "metrics"), ct_metrics_options, ct_metrics_noptions,
+               &d->metrics);
+  ct_opt_write(cJSON_AddObjectToObject(cfg, "output"), ct_walkexp_output_options,
+               ct_walkexp_output_noptions, d);
   return cfg;
 }
 

@@ -15,42 +15,36 @@
 const char* const ct_root_mode_names[] = {"fixed", "follow", NULL};
 const char* const ct_root_ground_names[] = {"float", "contact", NULL};
 
+#define PLANT_ROW_(...) CT_OPT_ROW(ct_plant_def, __VA_ARGS__)
+const ct_opt ct_plant_switch_options[] = {CT_PLANT_SWITCH_OPTIONS(PLANT_ROW_)};
+const int ct_plant_switch_noptions = CT_OPT_COUNT(ct_plant_switch_options);
+const ct_opt ct_plant_options[] = {CT_PLANT_OPTIONS(PLANT_ROW_)};
+const int ct_plant_noptions = CT_OPT_COUNT(ct_plant_options);
+#undef PLANT_ROW_
+
 ct_plant_def ct_default_plant_def(void) {
   ct_plant_def d;
   memset(&d, 0, sizeof(d));
-  d.enabled = 0;
-  d.height_on = 0.01;
-  d.height_off = 0.02;
-  d.frac_on = 0.3;
-  d.frac_off = 0.4;
-  d.speed_on = 0.5;
-  d.speed_off = 1.0;
-  d.vfrac_on = 0.0;
-  d.vfrac_off = 0.0;
-  d.window = 0.75;
-  d.min_stance = 0.1;
-  d.min_swing = 0.05;
-  d.level_pct = 0.0;
-  d.whole_foot = 0;
-  d.hold_contacts = 0;
-  d.flat_on = 5.0;
-  d.flat_off = 10.0;
-  d.ramp = 0.1;
-  d.clearance = 0;
-  d.pull_speed = 0.25;
   d.dt = 0.005;
-  d.root = CT_ROOT_FIXED;
-  d.root_ground = CT_ROOT_GROUND_CONTACT;
-  d.root_smooth = 0.3;
-  d.root_max = 0.15;
   d.floor_z = 0.0;
   d.ground = NULL;
   d.ground_ctx = NULL;
+  ct_opt_defaults(ct_plant_switch_options, ct_plant_switch_noptions, &d);
+  ct_opt_defaults(ct_plant_options, ct_plant_noptions, &d);
   return d;
 }
 
 ct_status ct_plant_check(const ct_plant_def* d, char* err, int err_sz) {
   const char* bad = NULL;
+  char why[256];
+  // every option in its type and range (the lists of ct_plant.h), then what joins two of them
+  if (!ct_opt_check(ct_plant_switch_options, ct_plant_switch_noptions, d, "correction", why,
+                    (int)sizeof(why)) ||
+      !ct_opt_check(ct_plant_options, ct_plant_noptions, d, "correction.plant", why,
+                    (int)sizeof(why))) {
+    snprintf(err, (size_t)err_sz, "planting: invalid definition: %s", why);
+    return CT_ERR_RANGE;
+  }
   if (!(d->height_on >= 0 && d->height_off >= d->height_on && isfinite(d->height_off)))
     bad = "0 <= height_on <= height_off";
   else if (!(d->frac_on >= 0 && d->frac_off >= d->frac_on && d->frac_off <= 1))

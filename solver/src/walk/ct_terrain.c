@@ -20,28 +20,19 @@ const char* const ct_terrain_kind_names[] = {"flat", "ramp", "steps", "bumps", N
 
 #define PI_ 3.14159265358979323846
 
+#define TERRAIN_ROW_(...) CT_OPT_ROW(ct_terrain_def, __VA_ARGS__)
+const ct_opt ct_terrain_options[] = {CT_TERRAIN_OPTIONS(TERRAIN_ROW_)};
+const int ct_terrain_noptions = CT_OPT_COUNT(ct_terrain_options);
+#undef TERRAIN_ROW_
+
 ct_terrain_def ct_default_terrain_def(void) {
   ct_terrain_def d;
-  d.kind = CT_TERRAIN_FLAT;
-  d.x_start = 1.5;
-  d.length = 4.0;
-  d.half_width = 1.0;
-  d.angle_deg = 8.0;
-  d.ramp_length = 1.0;
-  d.step_height = 0.1;
-  d.step_length = 0.5;
-  d.step_count = 1;
-  d.amplitude = 0.03;
-  d.wavelength = 0.5;
-  d.seed = 1;
-  d.cell = 0.025;
-  d.cell_y = 0.05;
+  memset(&d, 0, sizeof(d));
+  ct_opt_defaults(ct_terrain_options, ct_terrain_noptions, &d);
   return d;
 }
 
 // ---------------------------------------------------------------- the check
-
-static int in_range(double v, double lo, double hi) { return v >= lo && v <= hi; }
 
 static int grid_cols(const ct_terrain_def* d) {
   long n = lround(d->length / d->cell);
@@ -54,42 +45,10 @@ static int grid_rows(const ct_terrain_def* d) {
 }
 
 ct_status ct_terrain_check(const ct_terrain_def* d, char* err, int err_sz) {
-  static const struct {
-    const char* name;
-    size_t off;
-    double lo, hi;
-  } nums[] = {
-      {"x_start", offsetof(ct_terrain_def, x_start), -5, 50},
-      {"length", offsetof(ct_terrain_def, length), 0.2, 50},
-      {"half_width", offsetof(ct_terrain_def, half_width), 0.2, 5},
-      {"angle_deg", offsetof(ct_terrain_def, angle_deg), 0, 15},
-      {"ramp_length", offsetof(ct_terrain_def, ramp_length), 0.1, 25},
-      {"step_height", offsetof(ct_terrain_def, step_height), 0, 0.3},
-      {"step_length", offsetof(ct_terrain_def, step_length), 0.1, 10},
-      {"amplitude", offsetof(ct_terrain_def, amplitude), 0, 0.1},
-      {"wavelength", offsetof(ct_terrain_def, wavelength), 0.1, 5},
-      {"cell", offsetof(ct_terrain_def, cell), 0.005, 0.5},
-      {"cell_y", offsetof(ct_terrain_def, cell_y), 0.005, 1},
-  };
   if (!d) return CT_ERR_ARG;
-  if ((int)d->kind < 0 || d->kind > CT_TERRAIN_BUMPS) {
-    snprintf(err, (size_t)err_sz, "kind: %d is not a terrain kind", (int)d->kind);
+  // every option in its type and range (the list of ct_terrain.h), then what joins them
+  if (!ct_opt_check(ct_terrain_options, ct_terrain_noptions, d, NULL, err, err_sz))
     return CT_ERR_RANGE;
-  }
-  for (size_t i = 0; i < sizeof(nums) / sizeof(nums[0]); i++) {
-    double v = *(const double*)((const char*)d + nums[i].off);
-    if (!in_range(v, nums[i].lo, nums[i].hi)) {
-      snprintf(err, (size_t)err_sz, "%s: %g is out of range [%g, %g]", nums[i].name, v,
-               nums[i].lo, nums[i].hi);
-      return CT_ERR_RANGE;
-    }
-  }
-  if (d->step_count < 1 || d->step_count > 20 || d->seed < 0) {
-    snprintf(err, (size_t)err_sz, "%s: %d is out of range [%d, %d]",
-             d->seed < 0 ? "seed" : "step_count", d->seed < 0 ? d->seed : d->step_count,
-             d->seed < 0 ? 0 : 1, d->seed < 0 ? 2147483647 : 20);
-    return CT_ERR_RANGE;
-  }
   if (d->kind == CT_TERRAIN_RAMP && 2 * d->ramp_length > d->length + 1e-12) {
     snprintf(err, (size_t)err_sz, "ramp_length: 2 x %g m is longer than length = %g m",
              d->ramp_length, d->length);

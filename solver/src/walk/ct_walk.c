@@ -14,33 +14,33 @@
 
 const char* const ct_walk_mode_names[] = {"coach",        "loop",       "none", "symmetric",
                                           "dissymmetric", "separating", NULL};
+const char* const ct_walk_strict_names[] = {"limit", "coach", NULL};
+const char* const ct_walk_points_names[] = {"paper", "corners", NULL};
+const char* const ct_walk_contact_xy_names[] = {"free", "follow", NULL};
+const char* const ct_walk_driving_names[] = {"lowest", "predicted", NULL};
+const char* const ct_walk_contacts_names[] = {"one", "all", NULL};
+const char* const ct_walk_geometry_names[] = {"off", "collision", NULL};
+const char* const ct_walk_verify_names[] = {"violation", "goal", NULL};
+const char* const ct_walk_goal_time_names[] = {"step_end", "step_start", NULL};
+const char* const ct_walk_leave_names[] = {"f_zero", "f_below_one", NULL};
+const char* const ct_walk_svd_names[] = {"jacobi", "lapack", NULL};
+
+#define WALK_ROW_(...) CT_OPT_ROW(ct_walk_def, __VA_ARGS__)
+const ct_opt ct_walk_options[] = {CT_WALK_OPTIONS(WALK_ROW_)};
+const int ct_walk_noptions = CT_OPT_COUNT(ct_walk_options);
+const ct_opt ct_walk_loop_options[] = {CT_WALK_LOOP_OPTIONS(WALK_ROW_)};
+const int ct_walk_loop_noptions = CT_OPT_COUNT(ct_walk_loop_options);
+#undef WALK_ROW_
 
 ct_walk_def ct_default_walk_def(void) {
   ct_walk_def d;
-  d.mode = CT_WALK_DISSYMMETRIC;
-  d.thickness = 0.02;
-  d.floor_z = 0.0;
+  memset(&d, 0, sizeof(d));
   d.terrain = NULL;
-  d.tol = 1e-4;
-  d.strict = CT_STRICT_COACH;
-  d.goal_time = CT_GOAL_STEP_START;
-  d.leave_inverse = CT_LEAVE_F_ZERO;
-  d.points = CT_POINTS_PAPER;
-  d.contact_xy = CT_CONTACT_XY_FREE;
-  d.driving = CT_DRIVING_LOWEST;
-  d.contacts = CT_CONTACTS_ONE;
-  d.geometry = CT_GEOMETRY_OFF;
-  d.verify = CT_VERIFY_VIOLATION;
-  d.dt_max = 0.005;
-  d.dt_min = 1e-4;
-  d.shorten = 0.5;
-  d.lengthen = 1.5;
-  d.joint_limits = 0;
-  d.limit_zone = 5.0 * CT_PI / 180.0;
   d.limit_tol = 1e-4;
   d.secondary = ctu_default_secondary_def();
   d.correct = ct_default_correct_def();
   d.loop = ct_default_loop_def();
+  ct_opt_defaults(ct_walk_options, ct_walk_noptions, &d);
   return d;
 }
 
@@ -68,31 +68,16 @@ void ct_walk_free(ct_walk* w) {
 }
 
 static ct_status check_def(const ct_walk_def* d, char* err, int err_sz) {
-  if ((int)d->mode < 0 || d->mode > CT_WALK_SEPARATING) {
-    snprintf(err, (size_t)err_sz, "walk: invalid mode %d", (int)d->mode);
+  char why[256];
+  // every option in its type and range (the lists of ct_walk.h), then what joins two of them
+  if (!ct_opt_check(ct_walk_options, ct_walk_noptions, d, "correction", why, (int)sizeof(why)) ||
+      !ct_opt_check(ct_walk_loop_options, ct_walk_loop_noptions, d, "correction.loop", why,
+                    (int)sizeof(why))) {
+    snprintf(err, (size_t)err_sz, "walk: invalid definition: %s", why);
     return CT_ERR_RANGE;
   }
-  if ((int)d->goal_time < 0 || d->goal_time > CT_GOAL_STEP_START || (int)d->leave_inverse < 0 ||
-      d->leave_inverse > CT_LEAVE_F_BELOW_ONE || (int)d->strict < 0 ||
-      d->strict > CT_STRICT_COACH || (int)d->contact_xy < 0 ||
-      d->contact_xy > CT_CONTACT_XY_FOLLOW || (int)d->driving < 0 ||
-      d->driving > CT_DRIVING_PREDICTED || (int)d->contacts < 0 ||
-      d->contacts > CT_CONTACTS_ALL || (int)d->geometry < 0 ||
-      d->geometry > CT_GEOMETRY_COLLISION || (int)d->verify < 0 ||
-      d->verify > CT_VERIFY_GOAL) {
-    snprintf(err, (size_t)err_sz, "walk: invalid goal_time %d, leave_inverse %d or strict %d",
-             (int)d->goal_time, (int)d->leave_inverse, (int)d->strict);
-    return CT_ERR_RANGE;
-  }
-  if (!(d->thickness >= 0) || !isfinite(d->thickness) || !(d->tol >= 0) || !(d->dt_min > 0) ||
-      !(d->dt_max >= d->dt_min) || !(d->shorten > 0 && d->shorten < 1) || !(d->lengthen >= 1) ||
-      !isfinite(d->floor_z) || !(d->limit_zone >= 0) || !(d->limit_zone <= 0.25 * CT_PI + 1e-12) ||
-      !(d->limit_tol >= 0) || !isfinite(d->limit_tol)) {
-    snprintf(err, (size_t)err_sz,
-             "walk: invalid definition (thickness >= 0, tol >= 0, 0 < dt_min "
-             "<= dt_max, "
-             "0 < shorten < 1, lengthen >= 1, 0 <= limit_zone <= pi/4, "
-             "limit_tol >= 0)");
+  if (!(d->dt_max >= d->dt_min) || !(d->limit_tol >= 0) || !isfinite(d->limit_tol)) {
+    snprintf(err, (size_t)err_sz, "walk: invalid definition (dt_min <= dt_max, limit_tol >= 0)");
     return CT_ERR_RANGE;
   }
   if (d->terrain && !(d->terrain->floor_z == d->floor_z)) {

@@ -80,42 +80,28 @@ const char* const ct_walker_leg_joint_names[2][CT_LEG_NJOINT] = {
 #undef LEFT_
 
 // ---------------------------------------------------------------- definition
+#define WALKER_ROW_(...) CT_OPT_ROW(ct_walker_def, __VA_ARGS__)
+const ct_opt ct_walker_options[] = {CT_WALKER_OPTIONS(WALKER_ROW_)};
+const int ct_walker_noptions = CT_OPT_COUNT(ct_walker_options);
+#undef WALKER_ROW_
+
 ct_walker_def ct_default_walker_def(void) {
   ct_walker_def d;
-  d.height = 1.75;
-  d.leg_scale = 1.0;
+  memset(&d, 0, sizeof(d));
   d.thigh_shank = CT_WALKER_F_THIGH / CT_WALKER_F_SHANK;
-  d.foot_scale = 1.0;
-  d.margin = 0.05;
+  ct_opt_defaults(ct_walker_options, ct_walker_noptions, &d);
   return d;
 }
 
-// true if lo <= v <= hi (false for NaN)
-static int in_range(double v, double lo, double hi) { return v >= lo && v <= hi; }
-
 ct_status ct_walker_check(const ct_walker_def* def, char* err, int err_sz) {
-  const char* field = NULL;
-  double v = 0, lo = 0, hi = 0;
   if (!def) {
     if (err && err_sz > 0) snprintf(err, (size_t)err_sz, "walker: no definition given");
     return CT_ERR_ARG;
   }
-  // the first field out of its range names the error
-  if (!in_range(def->height, 1.0, 2.5)) {
-    field = "height"; v = def->height; lo = 1.0; hi = 2.5;
-  } else if (!in_range(def->leg_scale, 0.5, 2.0)) {
-    field = "leg_scale"; v = def->leg_scale; lo = 0.5; hi = 2.0;
-  } else if (!in_range(def->thigh_shank, 0.5, 2.0)) {
-    field = "thigh_shank"; v = def->thigh_shank; lo = 0.5; hi = 2.0;
-  } else if (!in_range(def->foot_scale, 0.5, 2.0)) {
-    field = "foot_scale"; v = def->foot_scale; lo = 0.5; hi = 2.0;
-  } else if (!in_range(def->margin, 0.0, 0.5)) {
-    field = "margin"; v = def->margin; lo = 0.0; hi = 0.5;
-  }
-  if (!field) return CT_OK;
-  if (err && err_sz > 0)
-    snprintf(err, (size_t)err_sz, "walker.%s = %g is outside [%g, %g]", field, v, lo, hi);
-  return CT_ERR_RANGE;
+  // the first option out of its range names the error (the list of ct_walker.h)
+  return ct_opt_check(ct_walker_options, ct_walker_noptions, def, "walker", err, err_sz)
+             ? CT_OK
+             : CT_ERR_RANGE;
 }
 
 void ct_walker_dimensions(const ct_walker_def* def, ct_walker_dims* dims) {

@@ -15,15 +15,16 @@ const ct_walk_metric_info ct_walk_metric_table[CT_WALK_NMETRICS] = {
     CT_WALK_METRIC_LIST(INFO_)};
 #undef INFO_
 
+#define METRICS_ROW_(...) CT_OPT_ROW(ct_metrics_def, __VA_ARGS__)
+const ct_opt ct_metrics_options[] = {CT_METRICS_OPTIONS(METRICS_ROW_)};
+const int ct_metrics_noptions = CT_OPT_COUNT(ct_metrics_options);
+#undef METRICS_ROW_
+
 ct_metrics_def ct_default_metrics_def(void) {
   ct_metrics_def d;
-  d.contact_height = 0.005;
-  d.skate_height = 0.05;
-  d.skate_speed = 0.5;
-  d.window = 0.05;
-  d.band_top = 0.03;
-  d.band_bottom = 0.001;
+  memset(&d, 0, sizeof(d));
   d.margin = 0.05;
+  ct_opt_defaults(ct_metrics_options, ct_metrics_noptions, &d);
   return d;
 }
 

@@ -74,6 +74,16 @@ typedef struct ct_walkexp_def_ {
   int trajectory;            // 1: write trajectory.csv; default 0
 } ct_walkexp_def;
 
+// The option tables of the run config's own keys, of "coach" and of "output" (ct_opt.h; the
+// other objects' are their modules': ct_walker_options, ct_walk_options, ct_walk_loop_options,
+// ct_plant_switch_options, ct_plant_options, ct_terrain_options, ct_metrics_options).
+extern const ct_opt ct_walkexp_options[];
+extern const int ct_walkexp_noptions;
+extern const ct_opt ct_walkexp_coach_options[];
+extern const int ct_walkexp_coach_noptions;
+extern const ct_opt ct_walkexp_output_options[];
+extern const int ct_walkexp_output_noptions;
+
 // Default definition (the nominal walker at 1.4 m/s, dissymmetric correction, 2 cm zone).
 ct_walkexp_def ct_default_walkexp_def(void);
 

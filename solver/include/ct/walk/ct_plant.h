@@ -40,6 +40,7 @@
 #ifndef CT_PLANT_H
 #define CT_PLANT_H
 
+#include "ct/base/ct_opt.h"
 #include "ct/kin/ct_coach.h"
 #include "ct/walk/ct_walker.h"
 
@@ -84,7 +85,7 @@ typedef struct ct_plant_def_ {
   double min_swing;     // s, shorter interruptions are merged; default 0.05
   double level_pct;     // percentile of z over the window taken as the foot's stance level
                         // (the zmin of the rule); 0: the window's minimum (the first release's
-                        // rule); default 25 (a brief dip does not set the level)
+                        // rule); default 0
   int whole_foot;       // 1: a flat planted foot is held at both ends of its sole; default 0
   int hold_contacts;    // 1: a planted foot's other candidates in contact, with their coach's,
                         // are kept on the ground too (docs/contact.md); default 0
@@ -109,7 +110,61 @@ typedef struct ct_plant_def_ {
   const void* ground_ctx;
 } ct_plant_def;
 
-// Default definition (planting off, root fixed).
+// The planting options of the config's "correction" object (ct_opt.h), after the walk's.
+#define CT_PLANT_SWITCH_OPTIONS(X)                                                             \
+  X(enabled, BOOL, "planting", "false", 0, 0, NULL, "",                                        \
+    "planted feet (beyond the paper; docs/contact.md): while the coach's foot is in stance, "  \
+    "the driving point is held where the hold started, by rows whose f is the plant weight")  \
+  X(root, CHOICE, "root", "fixed", 0, 0, ct_root_mode_names, "",                               \
+    "follow: the coach's pelvis height is raised by a smoothed root offset that puts its "     \
+    "planted foot on the ground, which the trainee follows (docs/contact.md)")
+
+// The options of "correction.plant": the stance rule and the holds (docs/contact.md).
+#define CT_PLANT_OPTIONS(X)                                                                    \
+  X(height_on, NUM, "height_on", "0.01", 0, 0.5, NULL, "m",                                    \
+    "planted at or below zmin + height_on + frac_on (zmax - zmin) (the coach's lowest point)") \
+  X(height_off, NUM, "height_off", "0.02", 0, 0.5, NULL, "m",                                  \
+    "released above zmin + height_off + frac_off (zmax - zmin); >= height_on")                \
+  X(frac_on, NUM, "frac_on", "0.3", 0, 1, NULL, "", "the step height's share in height_on's rule") \
+  X(frac_off, NUM, "frac_off", "0.4", 0, 1, NULL, "",                                          \
+    "the step height's share in height_off's rule; >= frac_on")                               \
+  X(speed_on, NUM, "speed_on", "0.5", 0, 10, NULL, "m/s",                                      \
+    "planted at or below this horizontal speed of the coach's lowest point (+ vfrac_on)")     \
+  X(speed_off, NUM, "speed_off", "1", 0, 10, NULL, "m/s", "released above it; >= speed_on")    \
+  X(vfrac_on, NUM, "vfrac_on", "0", 0, 1, NULL, "",                                            \
+    "the local speed range's share added to speed_on")                                        \
+  X(vfrac_off, NUM, "vfrac_off", "0", 0, 1, NULL, "", "the same for speed_off")               \
+  X(window, NUM, "window", "0.75", 0.01, 10, NULL, "s", "half-width of the window of zmin, zmax") \
+  X(min_stance, NUM, "min_stance", "0.1", 0, 10, NULL, "s", "shorter plants are dropped")     \
+  X(min_swing, NUM, "min_swing", "0.05", 0, 10, NULL, "s", "shorter interruptions are merged") \
+  X(level_pct, NUM, "level_pct", "0", 0, 100, NULL, "",                                        \
+    "the rule's zmin: this percentile of z over the window (0: the minimum)")                 \
+  X(whole_foot, BOOL, "whole_foot", "false", 0, 0, NULL, "",                                   \
+    "a flat planted foot is also held at the other end of its sole (docs/contact.md)")        \
+  X(hold_contacts, BOOL, "hold_contacts", "false", 0, 0, NULL, "",                             \
+    "a planted foot's other candidates in contact are kept on the floor too")                 \
+  X(flat_on, NUM, "flat_on", "5", 0, 90, NULL, "deg",                                          \
+    "a planted foot is flat while its sole pitches at most this much")                        \
+  X(flat_off, NUM, "flat_off", "10", 0, 90, NULL, "deg", "and no longer above this; >= flat_on") \
+  X(ramp, NUM, "ramp", "0.1", 0, 1, NULL, "s", "the weight's ramps at a plant's start and end") \
+  X(clearance, BOOL, "clearance", "false", 0, 0, NULL, "",                                     \
+    "on a terrain, a swing foot clears the highest ground under the coach's coming path")     \
+  X(pull_speed, NUM, "pull_speed", "0.25", 1e-3, 10, NULL, "m/s",                              \
+    "a floating held point is brought down at most this fast; one in the ground at once")     \
+  X(root_ground, CHOICE, "root_ground", "contact", 0, 0, ct_root_ground_names, "",             \
+    "root follow: the coach's lowest point put on the ground whether it floats or sinks "      \
+    "(contact), or only when it floats (float)")                                              \
+  X(root_smooth, NUM, "root_smooth", "0.3", 0, 5, NULL, "s",                                   \
+    "root follow: the width of the root offset's moving average")                             \
+  X(root_max, NUM, "root_max", "0.15", 0, 1, NULL, "m", "root follow: its largest magnitude")
+
+// The tables of the two lists (ct_opt.h).
+extern const ct_opt ct_plant_switch_options[];
+extern const int ct_plant_switch_noptions;
+extern const ct_opt ct_plant_options[];
+extern const int ct_plant_noptions;
+
+// Default definition (planting off, root fixed: the defaults of the lists).
 ct_plant_def ct_default_plant_def(void);
 
 // CT_OK or CT_ERR_RANGE with a message naming the field (err, err_sz bytes).

@@ -19,6 +19,7 @@
 #ifndef CT_TERRAIN_H
 #define CT_TERRAIN_H
 
+#include "ct/base/ct_opt.h"
 #include <mujoco/mujoco.h>
 #include "ct/base/ct_status.h"
 #include "ct/kin/ct_constraint.h"
@@ -54,6 +55,30 @@ typedef struct ct_terrain_def_ {
                           // the steps spans one cell; length / cell is rounded to whole cells)
   double cell_y;          // grid spacing along y, m; default 0.05; [0.005, 1]
 } ct_terrain_def;
+
+// The options of the config's "terrain" object (ct_opt.h); every key is read whatever the kind.
+#define CT_TERRAIN_OPTIONS(X)                                                                  \
+  X(kind, CHOICE, "kind", "flat", 0, 0, ct_terrain_kind_names, "",                             \
+    "the ground: the plane alone, or a MuJoCo heightfield on it (docs/terrain.md)")           \
+  X(x_start, NUM, "x_start", "1.5", -5, 50, NULL, "m", "where the feature starts along +x")   \
+  X(length, NUM, "length", "4", 0.2, 50, NULL, "m", "its extent along x")                     \
+  X(half_width, NUM, "half_width", "1", 0.2, 5, NULL, "m", "half its extent in y")            \
+  X(angle_deg, NUM, "angle_deg", "8", 0, 15, NULL, "deg", "ramp: the slope up and down")      \
+  X(ramp_length, NUM, "ramp_length", "1", 0.1, 25, NULL, "m",                                  \
+    "ramp: the horizontal length of each slope (2 ramp_length <= length)")                    \
+  X(step_height, NUM, "step_height", "0.1", 0, 0.3, NULL, "m", "steps: the rise")             \
+  X(step_length, NUM, "step_length", "0.5", 0.1, 10, NULL, "m",                                \
+    "steps: the tread (2 step_count step_length <= length)")                                  \
+  X(step_count, INT, "step_count", "1", 1, 20, NULL, "", "steps: steps up, then as many down") \
+  X(amplitude, NUM, "amplitude", "0.03", 0, 0.1, NULL, "m", "bumps: the highest")             \
+  X(wavelength, NUM, "wavelength", "0.5", 0.1, 5, NULL, "m", "bumps: the lattice spacing")    \
+  X(seed, INT, "seed", "1", 0, 2147483647, NULL, "", "bumps: the seed of their heights")      \
+  X(cell, NUM, "cell", "0.025", 0.005, 0.5, NULL, "m",                                         \
+    "heightfield grid spacing along x (a riser spans one cell)")                              \
+  X(cell_y, NUM, "cell_y", "0.05", 0.005, 1, NULL, "m", "heightfield grid spacing along y")
+
+extern const ct_opt ct_terrain_options[];
+extern const int ct_terrain_noptions;
 
 // Default definition (flat; the other fields the defaults of their kinds).
 ct_terrain_def ct_default_terrain_def(void);

@@ -30,6 +30,7 @@
 #ifndef CT_WALK_H
 #define CT_WALK_H
 
+#include "ct/base/ct_opt.h"
 #include "ct/kin/ct_coach.h"
 #include "ct/correct/ct_correct.h"
 #include "ct/correct/ct_loop.h"
@@ -204,13 +205,93 @@ typedef struct ct_walk_def_ {
                                 // a joint gets a row when the trainee is within it of a limit;
                                 // default 5 deg
   double limit_tol;             // tolerance of a joint limit (violated beyond it), rad (>= 0);
-                                // default 1e-3
+                                // default 1e-4
   ctu_secondary_def secondary;   // gap saturation (rad/s)
   ct_correct_def correct;       // pseudo-inverse damping
   ct_loop_def loop;             // the baseline loop (mode CT_WALK_LOOP)
 } ct_walk_def;
 
-// Default definition.
+// The names of the choices (NULL-terminated, in the order of their enums).
+extern const char* const ct_walk_strict_names[];      // ct_strict_switch
+extern const char* const ct_walk_points_names[];      // ct_walk_points
+extern const char* const ct_walk_contact_xy_names[];  // ct_contact_xy
+extern const char* const ct_walk_driving_names[];     // ct_walk_driving
+extern const char* const ct_walk_contacts_names[];    // ct_walk_contacts
+extern const char* const ct_walk_geometry_names[];    // ct_walk_geometry
+extern const char* const ct_walk_verify_names[];      // ct_walk_verify
+extern const char* const ct_walk_goal_time_names[];   // ct_goal_time
+extern const char* const ct_walk_leave_names[];       // ct_leave_inverse
+extern const char* const ct_walk_svd_names[];         // the pseudo-inverse's SVD (ctu_pinv)
+
+// The options of the config's "correction" object (ct_opt.h: member, type, key, default,
+// range, choices, unit, doc), in the effective config's order; the planting keys follow them
+// (ct_plant.h). Defaults NULL: the module's own (ctu_secondary, ct_correct).
+#define CT_WALK_OPTIONS(X)                                                                     \
+  X(mode, CHOICE, "mode", "dissymmetric", 0, 0, ct_walk_mode_names, "",                        \
+    "see docs/walking.md; separating is the project's variant, beyond the paper")             \
+  X(thickness, NUM, "thickness", "0.02", 0, 0.5, NULL, "m", "transition-zone thickness TD - TI") \
+  X(floor_z, NUM, "floor", "0", -1, 1, NULL, "m", "TI, the floor height of the constraint")   \
+  X(tol, NUM, "tol", "1e-4", 0, 0.01, NULL, "m",                                               \
+    "constraint tolerance (verification of step 5)")                                          \
+  X(strict, CHOICE, "strict_switch", "coach", 0, 0, ct_walk_strict_names, "",                  \
+    "reading: the zero-thickness zone: coach = also held at the floor while the coach is on " \
+    "or below it (the switch of the studies the paper cites); limit = the limit of the "      \
+    "paper's function (docs/transition.md)")                                                  \
+  X(points, CHOICE, "points", "paper", 0, 0, ct_walk_points_names, "",                         \
+    "candidate points per foot: the paper's four (Fig. 6), or the four and the 16 vertices "  \
+    "of the foot and toe boxes")                                                              \
+  X(contact_xy, CHOICE, "contact_xy", "free", 0, 0, ct_walk_contact_xy_names, "",              \
+    "beyond the paper: follow adds the driving point's x and y with f = 0 as the secondary "  \
+    "level of the solution (docs/contact.md)")                                                \
+  X(driving, CHOICE, "driving", "lowest", 0, 0, ct_walk_driving_names, "",                     \
+    "which candidate drives a leg: the lowest at the step's start (the paper), or at its "    \
+    "end under the secondary task's motion")                                                  \
+  X(contacts, CHOICE, "contacts", "one", 0, 0, ct_walk_contacts_names, "",                     \
+    "all: every other candidate at or below the floor + 1 mm also gets a floor row")          \
+  X(geometry, CHOICE, "geometry", "off", 0, 0, ct_walk_geometry_names, "",                     \
+    "collision: rows from MuJoCo's collision of the soles with the ground, and step 5 "       \
+    "rejects a sole through it (docs/contact.md)")                                            \
+  X(verify, CHOICE, "verify", "violation", 0, 0, ct_walk_verify_names, "",                     \
+    "reading: what step 5 checks of a held point: that no point is through the floor (the "   \
+    "paper), or also that a held point ends within tol of its goal (docs/transition.md)")     \
+  X(goal_time, CHOICE, "goal_time", "step_start", 0, 0, ct_walk_goal_time_names, "",           \
+    "reading: which coach sets the goal of a step from t to t + h: at t or at t + h "         \
+    "(docs/transition.md)")                                                                   \
+  X(leave_inverse, CHOICE, "leave_inverse", "f_zero", 0, 0, ct_walk_leave_names, "",           \
+    "reading: what ends a leg's INVERSE state in mode dissymmetric: f = 0 or f < 1")          \
+  X(joint_limits, BOOL, "joint_limits", "false", 0, 0, NULL, "",                               \
+    "the leg joints' ranges as inequality rows, checked by step 5 (docs/walking.md)")         \
+  X(limit_zone, DEG, "limit_zone_deg", "5", 0, 45, NULL, "deg",                                \
+    "transition-zone thickness of a joint limit; 0 = strict switch")                          \
+  X(secondary.gap_rate, NUM, "gap_rate", NULL, 0, 100, NULL, "rad/s",                          \
+    "saturation of the coach-trainee gap in dz")                                              \
+  X(dt_max, NUM, "dt_max", "0.005", 1e-5, 0.1, NULL, "s",                                      \
+    "largest internal step (5 ms: a held foot's hop under 1 mm at 24 to 120 fps; "            \
+    "docs/transition.md)")                                                                    \
+  X(dt_min, NUM, "dt_min", "1e-4", 1e-6, 0.1, NULL, "s", "smallest internal step")            \
+  X(shorten, NUM, "shorten", "0.5", 0.05, 0.95, NULL, "", "step factor after a rejected step") \
+  X(lengthen, NUM, "lengthen", "1.5", 1, 4, NULL, "", "step factor after an accepted step")    \
+  X(correct.pinv.sigma0, NUM, "sigma0", NULL, 0, 10, NULL, "m/rad",                            \
+    "damping rule: below this singular value (docs/solver.md)")                               \
+  X(correct.pinv.lambda_max, NUM, "lambda_max", NULL, 0, 10, NULL, "m/rad",                    \
+    "damping rule: the largest damping (docs/solver.md)")                                     \
+  X(correct.pinv.svd, CHOICE, "svd", NULL, 0, 0, ct_walk_svd_names, "",                        \
+    "SVD backend of multi-row solves (LAPACKE's dgesvd is the reference)")
+
+// The options of "correction.loop": the baseline loop of Fig. 1a (mode loop).
+#define CT_WALK_LOOP_OPTIONS(X)                                                                \
+  X(loop.max_iter, INT, "max_iter", NULL, 1, 100000, NULL, "", "baseline: iterations per frame") \
+  X(loop.max_step, NUM, "max_step", NULL, 1e-5, 1, NULL, "m",                                  \
+    "baseline: constant-time iteration step")                                                 \
+  X(loop.gain, NUM, "gain", NULL, 0, 1, NULL, "", "baseline: configuration-tracking gain")
+
+// The tables of the two lists (ct_opt.h).
+extern const ct_opt ct_walk_options[];
+extern const int ct_walk_noptions;
+extern const ct_opt ct_walk_loop_options[];
+extern const int ct_walk_loop_noptions;
+
+// Default definition (the defaults of the lists, and of the modules' own members).
 ct_walk_def ct_default_walk_def(void);
 
 // ---------------------------------------------------------------- diagnostics (data)

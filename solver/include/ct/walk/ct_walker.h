@@ -14,6 +14,7 @@
 #ifndef CT_WALKER_H
 #define CT_WALKER_H
 
+#include "ct/base/ct_opt.h"
 #include <mujoco/mujoco.h>
 #include "ct/motion/ct_gait_pose.h"
 #include "ct/base/ct_status.h"
@@ -75,6 +76,20 @@ typedef struct ct_walker_def_ {
   double foot_scale;    // caricature: foot and toe lengths x this; default 1; valid [0.5, 2]
   double margin;        // contact margin = gap of the foot geoms, m; default 0.05; valid [0, 0.5]
 } ct_walker_def;
+
+// The options of the config's "walker" object (ct_opt.h). thigh_shank's default is the nominal
+// body's ratio, CT_WALKER_F_THIGH / CT_WALKER_F_SHANK.
+#define CT_WALKER_OPTIONS(X)                                                                   \
+  X(height, NUM, "height", "1.75", 1, 2.5, NULL, "m", "body height H")                        \
+  X(leg_scale, NUM, "leg_scale", "1", 0.5, 2, NULL, "", "caricature: thigh and shank lengths x this") \
+  X(thigh_shank, NUM, "thigh_shank", NULL, 0.5, 2, NULL, "",                                   \
+    "caricature: thigh / shank ratio (their sum kept)")                                       \
+  X(foot_scale, NUM, "foot_scale", "1", 0.5, 2, NULL, "", "caricature: foot length x this")   \
+  X(margin, NUM, "margin", "0.05", 0, 0.5, NULL, "m",                                          \
+    "contact margin (= gap) of the foot geoms, caps Float")
+
+extern const ct_opt ct_walker_options[];
+extern const int ct_walker_noptions;
 
 // Default definition: the nominal 1.75 m body.
 ct_walker_def ct_default_walker_def(void);

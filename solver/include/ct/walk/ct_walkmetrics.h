@@ -8,6 +8,7 @@
 #ifndef CT_WALKMETRICS_H
 #define CT_WALKMETRICS_H
 
+#include "ct/base/ct_opt.h"
 #include <mujoco/mujoco.h>
 #include "ct/walk/ct_walk.h"
 #include "ct/walk/ct_walker.h"
@@ -40,6 +41,23 @@ typedef struct ct_metrics_def_ {
                            // within the constraint's tolerance counts as down; default 0.001
   double margin;           // m, the walker's contact margin (caps Float); default 0.05
 } ct_metrics_def;
+
+// The options of the config's "metrics" object (ct_opt.h); margin is the walker's.
+#define CT_METRICS_OPTIONS(X)                                                                  \
+  X(contact_height, NUM, "contact_height", "0.005", 0, 0.1, NULL, "m",                         \
+    "contact tolerance of Skate and of the events")                                           \
+  X(skate_height, NUM, "skate_height", "0.05", 0, 0.5, NULL, "m",                              \
+    "foot-skating ratio: the contact height (GMD)")                                           \
+  X(skate_speed, NUM, "skate_speed", "0.5", 0, 10, NULL, "m/s",                                \
+    "foot-skating ratio: the speed threshold (GMD)")                                          \
+  X(window, NUM, "window", "0.05", 1e-3, 1, NULL, "s",                                         \
+    "half-width of the lift-off acceleration window, the span of the snap's velocities")      \
+  X(band_top, NUM, "band_top", "0.03", 0, 0.5, NULL, "m", "the touchdown slowdown's band: top") \
+  X(band_bottom, NUM, "band_bottom", "0.001", 0, 0.5, NULL, "m",                               \
+    "the band's bottom, below band_top")
+
+extern const ct_opt ct_metrics_options[];
+extern const int ct_metrics_noptions;
 
 // Default metric parameters.
 ct_metrics_def ct_default_metrics_def(void);
