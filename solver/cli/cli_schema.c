@@ -9,6 +9,7 @@
 #include "cli.h"
 #include "cli_opts.h"
 #include "ct/exp/ct_walkexp.h"
+#include "ct/sweep/ct_sweep.h"
 
 static void usage(FILE* out) {
   fprintf(out,
@@ -22,6 +23,8 @@ static void usage(FILE* out) {
           "  modes     the values of correction.mode\n"
           "  readings  correction.goal_time, strict_switch, leave_inverse, verify: values (the\n"
           "            default first) and default\n"
+          "  config    every key of the walk, glass and sweep configs, per object: its type,\n"
+          "            default, range or choices, unit and doc (the option lists of ct_opt.h)\n"
           "\n"
           "exit status: 0 success, 1 runtime error, 2 usage error\n");
 }
@@ -33,6 +36,11 @@ int ct_cli_schema(int argc, char** argv) {
   int rc_args = ct_cli_parse("schema", NULL, 0, 0, usage, argc, argv, &a);
   if (rc_args >= 0) return rc_args;
   schema = ct_walkexp_schema();
+  if (schema) {   // the sweep config's keys: the sweep layer's, above the experiments
+    cJSON* sweep = cJSON_AddObjectToObject(cJSON_GetObjectItemCaseSensitive(schema, "config"),
+                                           "sweep");
+    cJSON_AddItemToObject(sweep, "", ct_opt_schema(ct_sweep_options, ct_sweep_noptions, NULL));
+  }
   text = schema ? cJSON_Print(schema) : NULL;
   cJSON_Delete(schema);
   if (!text) {

@@ -17,43 +17,31 @@ const char* const ct_glass_hand_names[] = {"none", "secondary", NULL};
 
 // ---------------------------------------------------------------- config
 
+#define GLASS_ROW_(...) CT_OPT_ROW(ct_glass_def, __VA_ARGS__)
+const ct_opt ct_glass_options[] = {CT_GLASS_OPTIONS(GLASS_ROW_)};
+const int ct_glass_noptions = CT_OPT_COUNT(ct_glass_options);
+const ct_opt ct_glass_coach_options[] = {CT_GLASS_COACH_OPTIONS(GLASS_ROW_)};
+const int ct_glass_coach_noptions = CT_OPT_COUNT(ct_glass_coach_options);
+#undef GLASS_ROW_
+
 ct_glass_def ct_default_glass_def(void) {
   ct_glass_def d;
   memset(&d, 0, sizeof(d));
-  d.duration = 8.0;
-  d.fps = 100.0;
-  d.band_deg = 5.0;
-  d.thickness_deg = 3.0;
-  d.tol_deg = 0.1;
-  d.mode = CT_GLASS_MODE_CORRECTED;
-  d.hand = CT_GLASS_HAND_NONE;
-  d.hand_gain = 1.0;
   d.secondary = ctu_default_secondary_def();
   d.correct = ct_default_correct_def();
   d.coach = ct_default_glass_coach_def();
   d.arm = ct_default_glass_arm_def();
+  ct_opt_defaults(ct_glass_options, ct_glass_noptions, &d);
   return d;
 }
 
 int ct_glass_read(ct_cfg* c, ct_cfg_obj* root, ct_glass_def* def) {
   ct_cfg_obj coach;
-  int mode = (int)def->mode, hand = (int)def->hand;
   ct_cfg_accept(root, "experiment");
   ct_cfg_accept(root, "name");
-  ct_cfg_number(c, root, "duration", &def->duration, 1e-3, 3600);
-  ct_cfg_number(c, root, "fps", &def->fps, 1, 10000);
-  ct_cfg_number(c, root, "band_deg", &def->band_deg, 0, 45);
-  ct_cfg_number(c, root, "thickness_deg", &def->thickness_deg, 0, 45);
-  ct_cfg_number(c, root, "tol_deg", &def->tol_deg, 0, 10);
-  ct_cfg_number(c, root, "gap_rate", &def->secondary.gap_rate, 0, 100);
-  ct_cfg_choice(c, root, "mode", ct_glass_mode_names, &mode);
-  def->mode = (ct_glass_mode)mode;
-  ct_cfg_choice(c, root, "hand", ct_glass_hand_names, &hand);
-  def->hand = (ct_glass_hand)hand;
-  ct_cfg_number(c, root, "hand_gain", &def->hand_gain, 0, 1);
+  ct_opt_read(c, root, ct_glass_options, ct_glass_noptions, def);
   ct_cfg_object(c, root, "coach", &coach);
-  ct_cfg_number(c, &coach, "period", &def->coach.period, 0.1, 100);
-  ct_cfg_number(c, &coach, "scale", &def->coach.scale, 0, 2);
+  ct_opt_read(c, &coach, ct_glass_coach_options, ct_glass_coach_noptions, def);
   ct_cfg_finish(c, &coach);
   if (!c->failed && def->thickness_deg > def->band_deg)
     ct_cfg_error(c, "$.thickness_deg", "%g is larger than band_deg = %g", def->thickness_deg,
@@ -68,19 +56,9 @@ cJSON* ct_glass_config_json(const ct_glass_def* d) {
   cJSON* cfg = cJSON_CreateObject();
   cJSON *coach, *arm;
   cJSON_AddStringToObject(cfg, "experiment", "glass");
-  cJSON_AddNumberToObject(cfg, "duration", d->duration);
-  cJSON_AddNumberToObject(cfg, "fps", d->fps);
-  cJSON_AddNumberToObject(cfg, "band_deg", d->band_deg);
-  cJSON_AddNumberToObject(cfg, "thickness_deg", d->thickness_deg);
-  cJSON_AddNumberToObject(cfg, "tol_deg", d->tol_deg);
-  cJSON_AddNumberToObject(cfg, "gap_rate", d->secondary.gap_rate);
-  cJSON_AddStringToObject(cfg, "mode", ct_glass_mode_names[d->mode]);
-  cJSON_AddStringToObject(cfg, "hand", ct_glass_hand_names[d->hand]);
-  cJSON_AddNumberToObject(cfg, "hand_gain", d->hand_gain);
+  ct_opt_write(cfg, ct_glass_options, ct_glass_noptions, d);
   coach = cJSON_AddObjectToObject(cfg, "coach");
-  cJSON_AddNumberToObject(coach, "period", d->coach.period);
-  cJSON_AddNumberToObject(coach, "scale", d->coach.scale);
-  // fixed parameters, recorded so the result says what it ran with (not config keys)
+  ct_opt_write(coach, ct_glass_coach_options, ct_glass_coach_noptions, d);
   arm = cJSON_AddObjectToObject(cfg, "fixed");
   cJSON_AddNumberToObject(arm, "upper_arm_m", d->arm.upper_arm);
   cJSON_AddNumberToObject(arm, "forearm_m", d->arm.forearm);

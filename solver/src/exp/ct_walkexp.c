@@ -40,10 +40,11 @@ const ct_walkexp_reading ct_walkexp_readings[] = {
 // their modules' lists (walker, correction, terrain, metrics). DOC rows: read by code below.
 #define EXP_ROW_(...) CT_OPT_ROW(ct_walkexp_def, __VA_ARGS__)
 const ct_opt ct_walkexp_options[] = {
-    CT_OPT_DOC_ROW("name", NULL, "", "free label")
+    CT_OPT_DOC_ROW("name", NULL, "", "string: a free label")
     CT_OPT_DOC_ROW("duration", "10", "s",
-                   "walking output duration, (0, 3600]; a BVH coach: \"clip\" (or the key "
-                   "absent), the whole clip after coach.bvh_start, or a number that fits in it")
+                   "number or \"clip\": the walking output duration, (0, 3600]; a BVH coach: "
+                   "\"clip\" (or the key absent), the whole clip after coach.bvh_start, or a "
+                   "number that fits in it")
     EXP_ROW_(fps, NUM, "fps", NULL, 1, 10000, NULL, "", "output frame rate; frames fall "
              "exactly on k / fps")
     EXP_ROW_(model, STR, "model", NULL, 0, 0, NULL, "",
@@ -64,13 +65,13 @@ const ct_opt ct_walkexp_coach_options[] = {
     EXP_ROW_(boulic.step_gain, NUM, "step_gain", NULL, 0.5, 2, NULL, "",
              "Boulic only: step length at the same speed")
     EXP_ROW_(gait_csv, STR, "data", NULL, 0, 0, NULL, "", "the gait data source (a CSV file)")
-    CT_OPT_DOC_ROW("bvh", NULL, "", "a BVH clip of any humanoid layout, its skeleton found by "
+    CT_OPT_DOC_ROW("bvh", NULL, "", "string: a BVH clip of any humanoid layout, its skeleton found by "
                    "shape (ct bvh-info; docs/coach-bvh.md); default the shared CMU clip 131_01")
-    CT_OPT_DOC_ROW("bvh_start", "auto", "s", "clip time of the run's t = 0, or \"auto\": the "
+    CT_OPT_DOC_ROW("bvh_start", "auto", "s", "number or \"auto\": the clip time of the run's t = 0, or \"auto\": the "
                    "first frame after a reference pose")
-    CT_OPT_DOC_ROW("bvh_map", "{}", "", "joints named per role, overriding the shape; a bad "
+    CT_OPT_DOC_ROW("bvh_map", "{}", "", "object: joints named per role, overriding the shape; a bad "
                    "name fails at $.coach.bvh_map.<role>")
-    CT_OPT_DOC_ROW("blend", NULL, "", "source blend: a and b (each source boulic or gaitdata, "
+    CT_OPT_DOC_ROW("blend", NULL, "", "object: for source blend, a and b (each source boulic or gaitdata, "
                    "speed, gains, step_gain), t0, t1 s (docs/coach-blend.md)")};
 const int ct_walkexp_coach_noptions = CT_OPT_COUNT(ct_walkexp_coach_options);
 const ct_opt ct_walkexp_output_options[] = {

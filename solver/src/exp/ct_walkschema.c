@@ -1,9 +1,18 @@
 // ct_walkschema.c: what a reader of a walk run.json needs and must not retype (ct_walkexp.h,
 // `ct schema`): the gait-event constants and the metric parameters' defaults, every metric
-// key with its label and unit, the correction modes, the readings with their values.
+// key with its label and unit, the correction modes, the readings with their values, and
+// every option of the walk config from the option lists (the source of docs/experiments.md's
+// table of keys, scripts/options_docs).
 #include "ct/exp/ct_walkexp.h"
 
+#include <string.h>
+
+#include "ct/exp/ct_glassexp.h"
 #include "ct/walk/ct_gaitevents.h"
+
+#ifndef CT_SOURCE_DIR
+#define CT_SOURCE_DIR "."
+#endif
 
 // the event rule's constants, and the defaults of the parameters a config may change
 static cJSON* events_json(void) {
@@ -52,6 +61,68 @@ static cJSON* readings_json(void) {
   return all;
 }
 
+typedef struct schema_list_ {
+  const char* object;   // its object ("" the root)
+  const ct_opt* table;
+  const int* n;
+  const void* dflt;     // the default definition it reads its defaults from
+} schema_list;
+
+// the lists as {object: rows}, the rows of two lists of one object joined in order; string
+// defaults under the source tree given from it ("../shared/..." rather than a machine's path)
+static cJSON* objects_json(const schema_list* lists, int n) {
+  cJSON* all = cJSON_CreateObject();
+  const size_t src = strlen(CT_SOURCE_DIR "/");
+  for (int i = 0; i < n; i++) {
+    cJSON* arr = cJSON_GetObjectItemCaseSensitive(all, lists[i].object);
+    cJSON* rows = ct_opt_schema(lists[i].table, *lists[i].n, lists[i].dflt);
+    cJSON* row;
+    cJSON_ArrayForEach(row, rows) {
+      cJSON* d = cJSON_GetObjectItemCaseSensitive(row, "default");
+      if (cJSON_IsString(d) && !strncmp(d->valuestring, CT_SOURCE_DIR "/", src))
+        cJSON_SetValuestring(d, d->valuestring + src);
+    }
+    if (!arr) {
+      cJSON_AddItemToObject(all, lists[i].object, rows);
+      continue;
+    }
+    while (cJSON_GetArraySize(rows) > 0)
+      cJSON_AddItemToArray(arr, cJSON_DetachItemFromArray(rows, 0));
+    cJSON_Delete(rows);
+  }
+  return all;
+}
+
+// every option of the walk and glass configs, per experiment and object (ct_opt.h), in the
+// effective config's order, each with its default from the default definition
+static cJSON* config_json(void) {
+  static ct_walkexp_def d;
+  static ct_glass_def g;
+  const schema_list walk[] = {
+      {"", ct_walkexp_options, &ct_walkexp_noptions, &d},
+      {"walker", ct_walker_options, &ct_walker_noptions, &d.walker},
+      {"coach", ct_walkexp_coach_options, &ct_walkexp_coach_noptions, &d},
+      {"correction", ct_walk_options, &ct_walk_noptions, &d.walk},
+      {"correction.loop", ct_walk_loop_options, &ct_walk_loop_noptions, &d.walk},
+      {"correction", ct_plant_switch_options, &ct_plant_switch_noptions, &d.plant},
+      {"correction.plant", ct_plant_options, &ct_plant_noptions, &d.plant},
+      {"terrain", ct_terrain_options, &ct_terrain_noptions, &d.terrain},
+      {"metrics", ct_metrics_options, &ct_metrics_noptions, &d.metrics},
+      {"output", ct_walkexp_output_options, &ct_walkexp_output_noptions, &d},
+  };
+  const schema_list glass[] = {
+      {"", ct_glass_options, &ct_glass_noptions, &g},
+      {"coach", ct_glass_coach_options, &ct_glass_coach_noptions, &g},
+  };
+  cJSON* all = cJSON_CreateObject();
+  d = ct_default_walkexp_def();
+  g = ct_default_glass_def();
+  cJSON_AddItemToObject(all, "walk", objects_json(walk, (int)(sizeof(walk) / sizeof(walk[0]))));
+  cJSON_AddItemToObject(all, "glass",
+                        objects_json(glass, (int)(sizeof(glass) / sizeof(glass[0]))));
+  return all;
+}
+
 cJSON* ct_walkexp_schema(void) {
   cJSON* schema = cJSON_CreateObject();
   cJSON* modes = cJSON_CreateArray();
@@ -61,5 +132,6 @@ cJSON* ct_walkexp_schema(void) {
   cJSON_AddItemToObject(schema, "metrics", metrics_json());
   cJSON_AddItemToObject(schema, "modes", modes);
   cJSON_AddItemToObject(schema, "readings", readings_json());
+  cJSON_AddItemToObject(schema, "config", config_json());
   return schema;
 }

@@ -11,6 +11,16 @@
 #include "ct/base/ct_cfg.h"
 #include "ct/exp/ct_run.h"
 
+const ct_opt ct_sweep_options[] = {
+    CT_OPT_DOC_ROW("name", NULL, "", "string: the sweep's name, copied into metrics.json; "
+                   "default the file name without .json")
+    CT_OPT_DOC_ROW("description", NULL, "", "string: free text for the reader (the report "
+                   "shows it), not used")
+    CT_OPT_DOC_ROW("base", "{}", "", "object: the run config every run starts from")
+    CT_OPT_DOC_ROW("sweep", "{}", "", "object: dotted path -> non-empty list of values; the "
+                   "Cartesian product, the first key outermost ({} a single run)")};
+const int ct_sweep_noptions = CT_OPT_COUNT(ct_sweep_options);
+
 // ---------------------------------------------------------------- small helpers
 // copy src into dst (dst_sz bytes), replacing what is not safe in a file name by '_'
 static void sanitize(char* dst, int dst_sz, const char* src) {

@@ -6,6 +6,7 @@
 #ifndef CT_GLASSEXP_H
 #define CT_GLASSEXP_H
 
+#include "ct/base/ct_opt.h"
 #include <cjson/cJSON.h>
 #include "ct/base/ct_cfg.h"
 #include "ct/base/ct_status.h"
@@ -44,7 +45,31 @@ typedef struct ct_glass_def_ {
   ct_glass_arm_def arm;        // the structure (defaults; not in the config)
 } ct_glass_def;
 
-// Default experiment.
+// The options of a glass run config (ct_opt.h): its root, and its "coach" object (the arm's
+// structure is written under "fixed", not read).
+#define CT_GLASS_OPTIONS(X)                                                                    \
+  X(duration, NUM, "duration", "8", 1e-3, 3600, NULL, "s", "output duration")                 \
+  X(fps, NUM, "fps", "100", 1, 10000, NULL, "", "output frames = correction steps per s")     \
+  X(band_deg, NUM, "band_deg", "5", 0, 45, NULL, "deg", "half-width of each angle's band")     \
+  X(thickness_deg, NUM, "thickness_deg", "3", 0, 45, NULL, "deg",                              \
+    "transition zone inside the band, <= band_deg")                                           \
+  X(tol_deg, NUM, "tol_deg", "0.1", 0, 10, NULL, "deg", "tolerance of band_violation_frames") \
+  X(secondary.gap_rate, NUM, "gap_rate", NULL, 0, 100, NULL, "rad/s", "saturation of dz's gap") \
+  X(mode, CHOICE, "mode", "corrected", 0, 0, ct_glass_mode_names, "",                          \
+    "the coach alone, or corrected (docs/glass.md)")                                          \
+  X(hand, CHOICE, "hand", "none", 0, 0, ct_glass_hand_names, "",                               \
+    "what dz asks of the hand: nothing (the paper), or to follow the coach's wrist")          \
+  X(hand_gain, NUM, "hand_gain", "1", 0, 1, NULL, "", "the wrist gap's share closed by one step")
+#define CT_GLASS_COACH_OPTIONS(X)                                                              \
+  X(coach.period, NUM, "period", NULL, 0.1, 100, NULL, "s", "the keyframed coach's period")    \
+  X(coach.scale, NUM, "scale", NULL, 0, 2, NULL, "", "its amplitude scale")
+
+extern const ct_opt ct_glass_options[];
+extern const int ct_glass_noptions;
+extern const ct_opt ct_glass_coach_options[];
+extern const int ct_glass_coach_noptions;
+
+// Default experiment (the defaults of the lists, and of the modules' own members).
 ct_glass_def ct_default_glass_def(void);
 
 // Read the glass keys of a run config (the root object) into def, strictly.

@@ -28,7 +28,12 @@
 
 #include <cjson/cJSON.h>
 #include "ct/base/ct_json.h"    // ct_json_load: sweep configs and run.json are read with it
+#include "ct/base/ct_opt.h"
 #include "ct/base/ct_status.h"
+
+// The keys of a sweep config (ct_opt.h; read by ct_sweep_load, every one its own kind).
+extern const ct_opt ct_sweep_options[];
+extern const int ct_sweep_noptions;
 
 // ---------------------------------------------------------------- the plan (ct_sweep.c)
 #define CT_SWEEP_MAX_KEYS 16        // sweep keys per config
