@@ -6,6 +6,7 @@
 #include "ct/exp/ct_walkexp.h"
 
 #include <math.h>
+#include <stddef.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -468,19 +469,15 @@ static cJSON* diag_json(const ct_walk_diag* dg, const ct_walk_trace* trace, doub
   cJSON_AddNumberToObject(o, "trace_states", trace->n);
   cJSON_AddBoolToObject(o, "trace_truncated", trace->truncated);
   cJSON* tr = cJSON_CreateArray();
-  cJSON_AddNumberToObject(o, "steps", (double)dg->steps);
-  cJSON_AddNumberToObject(o, "shortenings", (double)dg->shortenings);
-  cJSON_AddNumberToObject(o, "unresolved", (double)dg->unresolved);
-  cJSON_AddNumberToObject(o, "kin_evals", (double)dg->kin_evals);
-  cJSON_AddNumberToObject(o, "loop_iterations", (double)dg->loop_iterations);
-  cJSON_AddNumberToObject(o, "loop_nonconverged", (double)dg->loop_nonconverged);
-  cJSON_AddNumberToObject(o, "singular_steps", (double)dg->singular_steps);
-  cJSON_AddNumberToObject(o, "numeric_errors", (double)dg->numeric_errors);
-  cJSON_AddNumberToObject(o, "limit_rows", (double)dg->limit_rows);
-  cJSON_AddNumberToObject(o, "geometry_rows", (double)dg->geometry_rows);
-  cJSON_AddNumberToObject(o, "clearance_rows", (double)dg->clearance_rows);
-  cJSON_AddNumberToObject(o, "limit_rejections", (double)dg->limit_rejections);
-  cJSON_AddNumberToObject(o, "hop_rejections", (double)dg->hop_rejections);
+#define DIAG_ENTRY_(member, key, doc) {key, offsetof(ct_walk_diag, member)},
+  static const struct {
+    const char* key;
+    size_t offset;
+  } counters[] = {CT_WALK_DIAG_LIST(DIAG_ENTRY_)};
+#undef DIAG_ENTRY_
+  for (size_t i = 0; i < sizeof(counters) / sizeof(counters[0]); i++)
+    cJSON_AddNumberToObject(o, counters[i].key,
+                            (double)*(const long*)((const char*)dg + counters[i].offset));
   for (int s = 0; s < 2; s++) {
     cJSON* leg = cJSON_CreateObject();
     cJSON_AddStringToObject(leg, "leg", s == 0 ? "right" : "left");

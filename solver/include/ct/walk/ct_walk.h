@@ -295,31 +295,39 @@ extern const int ct_walk_loop_noptions;
 ct_walk_def ct_default_walk_def(void);
 
 // ---------------------------------------------------------------- diagnostics (data)
+// The run's counters, one line each (X-macro: member, run.json's diagnostics key, doc), in
+// run.json's order: the struct's members and the writer's loop come from it (ct_walkrun.c).
+#define CT_WALK_DIAG_LIST(X)                                                                   \
+  X(steps, "steps", "accepted internal steps")                                                \
+  X(shortenings, "shortenings", "rejected (shortened and redone) steps")                      \
+  X(unresolved, "unresolved", "steps accepted at dt_min although still violating")            \
+  X(kin_evals, "kin_evals", "forward-kinematics evaluations (coach and trainee)")             \
+  X(loop_iterations, "loop_iterations", "baseline iterations (mode loop)")                    \
+  X(loop_nonconverged, "loop_nonconverged", "baseline frames that did not converge")          \
+  X(singular_steps, "singular_steps", "steps whose chain Jacobian was damped or rank-deficient") \
+  X(numeric_errors, "numeric_errors", "steps where the solver reported a non-finite value")    \
+  X(limit_rows, "limit_rows", "joint-limit rows of the accepted steps (both legs)")           \
+  X(geometry_rows, "geometry_rows", "collision rows of the accepted steps (both legs)")        \
+  X(clearance_rows, "clearance_rows", "swing clearance rows of the accepted steps (both legs)") \
+  X(limit_rejections, "limit_rejections",                                                     \
+    "attempts rejected by a leg joint beyond its range alone (the points on the floor), "     \
+    "including those accepted at dt_min")                                                     \
+  X(hop_rejections, "hop_rejections",                                                         \
+    "attempts rejected by a held point above its goal alone (verify goal)")
+
+#define CT_WALK_DIAG_MEMBER_(member, key, doc) long member;
 typedef struct ct_walk_diag_ {
-  long steps;                 // accepted internal steps
-  long shortenings;           // rejected (shortened and redone) steps
-  long unresolved;            // steps accepted at dt_min although still violating
-  long kin_evals;             // forward-kinematics evaluations (coach and trainee)
-  long loop_iterations;       // baseline iterations (mode loop)
-  long loop_nonconverged;     // baseline frames that did not converge
+  CT_WALK_DIAG_LIST(CT_WALK_DIAG_MEMBER_)
   long transitions[2][2];     // [leg][0: DIRECT->INVERSE, 1: INVERSE->DIRECT]
-  long singular_steps;        // steps whose chain Jacobian was damped or rank-deficient
-  long numeric_errors;        // steps where the solver reported a non-finite value
-  long limit_rows;            // joint-limit rows of the accepted steps (both legs)
   double hold_hop_max;        // m, the largest height above its goal of a leg's driving point
                               // at the end of an accepted step whose floor row held it (f = 1,
                               // the point within tol of its goal at the step's start): the
-                              // first-order step's overshoot (0 when never held)
-  long hop_rejections;        // attempts rejected by a held point above its goal alone
-                              // (verify goal)
-  long limit_rejections;      // attempts rejected by a leg joint beyond its range alone (the
-                              // points on the floor), including those accepted at dt_min
+                              // first-order step's overshoot (0 when never held); a metric
   long plant_steps[2];        // [leg] accepted steps with the plant rows (weight > 0)
   long plant_holds[2];        // [leg] plants started, and changes of the held point
   long flat_steps[2];         // [leg] accepted steps that also held the other end of the sole
-  long geometry_rows;         // collision rows of the accepted steps (both legs)
-  long clearance_rows;        // swing clearance rows of the accepted steps (both legs)
 } ct_walk_diag;
+#undef CT_WALK_DIAG_MEMBER_
 
 // ---------------------------------------------------------------- per-leg state
 // The hold of the other end of a flat sole (docs/contact.md, "The whole foot").
