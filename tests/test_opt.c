@@ -165,6 +165,13 @@ static void test_lists(void) {
     ct_cfg_obj root;
     int same = 1;
     CT_CHECK(ct_opt_defaults(lists[i].t, lists[i].n, copy) == 0);
+    // an int, a bool or an enum choice is read and written through an int
+    for (int k = 0; k < lists[i].n; k++) {
+      ct_opt_type ty = lists[i].t[k].type;
+      if (ty == CT_OPT_INT || ty == CT_OPT_BOOL || ty == CT_OPT_CHOICE)
+        CT_CHECK(lists[i].t[k].size == sizeof(int));
+      if (ty == CT_OPT_NUM || ty == CT_OPT_DEG) CT_CHECK(lists[i].t[k].size == sizeof(double));
+    }
     CT_CHECK(ct_opt_check(lists[i].t, lists[i].n, lists[i].dflt, lists[i].name, err,
                           (int)sizeof(err)));
     ct_opt_write(out, lists[i].t, lists[i].n, lists[i].dflt);

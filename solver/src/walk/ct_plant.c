@@ -12,8 +12,8 @@
 #include "ct/math/ct_transition.h"
 #include "ct_plant_int.h"
 
-const char* const ct_root_mode_names[] = {"fixed", "follow", NULL};
-const char* const ct_root_ground_names[] = {"float", "contact", NULL};
+const char* const ct_root_mode_names[] = {CT_ROOT_MODE_LIST(CT_ENUM_NAME) NULL};
+const char* const ct_root_ground_names[] = {CT_ROOT_GROUND_LIST(CT_ENUM_NAME) NULL};
 
 #define PLANT_ROW_(...) CT_OPT_ROW(ct_plant_def, __VA_ARGS__)
 const ct_opt ct_plant_switch_options[] = {CT_PLANT_SWITCH_OPTIONS(PLANT_ROW_)};

@@ -11,7 +11,7 @@
 #include <stdlib.h>
 #include <string.h>
 
-const char* const ct_terrain_kind_names[] = {"flat", "ramp", "steps", "bumps", NULL};
+const char* const ct_terrain_kind_names[] = {CT_TERRAIN_KIND_LIST(CT_ENUM_NAME) NULL};
 
 #define BASE_DEPTH 0.5   // m, the prisms' base below floor_z (MuJoCo's hfield size[3]): a deep
                          // base puts their centres low, which MuJoCo's MPR needs for depths

@@ -12,17 +12,16 @@
 #include "ct/base/ct_clock.h"
 #include "ct_walk_int.h"
 
-const char* const ct_walk_mode_names[] = {"coach",        "loop",       "none", "symmetric",
-                                          "dissymmetric", "separating", NULL};
-const char* const ct_walk_strict_names[] = {"limit", "coach", NULL};
-const char* const ct_walk_points_names[] = {"paper", "corners", NULL};
-const char* const ct_walk_contact_xy_names[] = {"free", "follow", NULL};
-const char* const ct_walk_driving_names[] = {"lowest", "predicted", NULL};
-const char* const ct_walk_contacts_names[] = {"one", "all", NULL};
-const char* const ct_walk_geometry_names[] = {"off", "collision", NULL};
-const char* const ct_walk_verify_names[] = {"violation", "goal", NULL};
-const char* const ct_walk_goal_time_names[] = {"step_end", "step_start", NULL};
-const char* const ct_walk_leave_names[] = {"f_zero", "f_below_one", NULL};
+const char* const ct_walk_mode_names[] = {CT_WALK_MODE_LIST(CT_ENUM_NAME) NULL};
+const char* const ct_walk_points_names[] = {CT_WALK_POINTS_LIST(CT_ENUM_NAME) NULL};
+const char* const ct_walk_contact_xy_names[] = {CT_CONTACT_XY_LIST(CT_ENUM_NAME) NULL};
+const char* const ct_walk_strict_names[] = {CT_STRICT_SWITCH_LIST(CT_ENUM_NAME) NULL};
+const char* const ct_walk_goal_time_names[] = {CT_GOAL_TIME_LIST(CT_ENUM_NAME) NULL};
+const char* const ct_walk_leave_names[] = {CT_LEAVE_INVERSE_LIST(CT_ENUM_NAME) NULL};
+const char* const ct_walk_driving_names[] = {CT_WALK_DRIVING_LIST(CT_ENUM_NAME) NULL};
+const char* const ct_walk_contacts_names[] = {CT_WALK_CONTACTS_LIST(CT_ENUM_NAME) NULL};
+const char* const ct_walk_geometry_names[] = {CT_WALK_GEOMETRY_LIST(CT_ENUM_NAME) NULL};
+const char* const ct_walk_verify_names[] = {CT_WALK_VERIFY_LIST(CT_ENUM_NAME) NULL};
 const char* const ct_walk_svd_names[] = {"jacobi", "lapack", NULL};
 
 #define WALK_ROW_(...) CT_OPT_ROW(ct_walk_def, __VA_ARGS__)

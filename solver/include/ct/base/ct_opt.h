@@ -60,6 +60,12 @@ typedef struct ct_opt_ {
 #define CT_OPT_DOC_ROW(key, def, unit, doc) {key, CT_OPT_DOC, 0, 0, def, 0, 0, NULL, unit, doc},
 #define CT_OPT_COUNT(table) ((int)(sizeof(table) / sizeof((table)[0])))
 
+// Enums declared once with their names: #define CT_FOO_LIST(X) X(CT_FOO_A, "a") X(CT_FOO_B, "b")
+// gives the enum (typedef enum { CT_FOO_LIST(CT_ENUM_ID) } ct_foo;, values from 0 in order)
+// and its NULL-terminated names ({CT_FOO_LIST(CT_ENUM_NAME) NULL}), the choices of an option.
+#define CT_ENUM_ID(id, name) id,
+#define CT_ENUM_NAME(id, name) name,
+
 // Set every member of base that the table gives a default (def != NULL). Returns 0, or -1 when
 // a default does not parse as its type (a bug of the list, caught by the tests).
 int ct_opt_defaults(const ct_opt* t, int n, void* base);

@@ -46,22 +46,26 @@
 
 #define CT_PLANT_MAX 1024  // plants kept per foot (later ones are ignored, counted)
 
-typedef enum ct_root_mode_ {
-  CT_ROOT_FIXED = 0,  // the pelvis is the coach's (the paper)
-  CT_ROOT_FOLLOW = 1  // the coach's pelvis height is raised by the root offset o(t)
-} ct_root_mode;
+// CT_ROOT_FIXED ("fixed"): the pelvis is the coach's (the paper)
+// CT_ROOT_FOLLOW ("follow"): the coach's pelvis height is raised by the root offset o(t)
+#define CT_ROOT_MODE_LIST(X) \
+  X(CT_ROOT_FIXED, "fixed") \
+  X(CT_ROOT_FOLLOW, "follow")
+typedef enum ct_root_mode_ { CT_ROOT_MODE_LIST(CT_ENUM_ID) } ct_root_mode;
 
 // Names as in the config ("fixed", "follow"), NULL-terminated.
 extern const char* const ct_root_mode_names[];
 
 // What the root offset puts on the ground under a planted foot.
-typedef enum ct_root_ground_ {
-  CT_ROOT_GROUND_FLOAT = 0,   // the coach's float only: a floating foot is lowered onto the
-                              // ground, a sinking one left to the legs (the first release)
-  CT_ROOT_GROUND_CONTACT = 1  // the coach's lowest point, floating or sinking: a sinking
-                              // stance foot is raised onto the ground, so that its lift-off is
-                              // the coach's rather than a toe dragged along the floor
-} ct_root_ground;
+// CT_ROOT_GROUND_FLOAT ("float"): the coach's float only: a floating foot is lowered onto the
+// ground, a sinking one left to the legs (the first release)
+// CT_ROOT_GROUND_CONTACT ("contact"): the coach's lowest point, floating or sinking: a sinking
+// stance foot is raised onto the ground, so that its lift-off is the coach's rather than a toe
+// dragged along the floor
+#define CT_ROOT_GROUND_LIST(X) \
+  X(CT_ROOT_GROUND_FLOAT, "float") \
+  X(CT_ROOT_GROUND_CONTACT, "contact")
+typedef enum ct_root_ground_ { CT_ROOT_GROUND_LIST(CT_ENUM_ID) } ct_root_ground;
 
 // Names as in the config ("float", "contact"), NULL-terminated.
 extern const char* const ct_root_ground_names[];

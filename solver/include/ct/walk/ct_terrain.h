@@ -24,12 +24,16 @@
 #include "ct/base/ct_status.h"
 #include "ct/kin/ct_constraint.h"
 
-typedef enum ct_terrain_kind_ {
-  CT_TERRAIN_FLAT = 0,    // the plane alone: no heightfield, the model is the flat walker
-  CT_TERRAIN_RAMP = 1,    // up at angle_deg over ramp_length, a plateau, down as steeply
-  CT_TERRAIN_STEPS = 2,   // step_count steps of step_height up, a landing, as many down
-  CT_TERRAIN_BUMPS = 3    // seeded random bumps of heights in [0, amplitude]
-} ct_terrain_kind;
+// CT_TERRAIN_FLAT ("flat"): the plane alone: no heightfield, the model is the flat walker
+// CT_TERRAIN_RAMP ("ramp"): up at angle_deg over ramp_length, a plateau, down as steeply
+// CT_TERRAIN_STEPS ("steps"): step_count steps of step_height up, a landing, as many down
+// CT_TERRAIN_BUMPS ("bumps"): seeded random bumps of heights in [0, amplitude]
+#define CT_TERRAIN_KIND_LIST(X) \
+  X(CT_TERRAIN_FLAT, "flat") \
+  X(CT_TERRAIN_RAMP, "ramp") \
+  X(CT_TERRAIN_STEPS, "steps") \
+  X(CT_TERRAIN_BUMPS, "bumps")
+typedef enum ct_terrain_kind_ { CT_TERRAIN_KIND_LIST(CT_ENUM_ID) } ct_terrain_kind;
 
 // Names of the kinds in enum order ("flat", "ramp", "steps", "bumps"), NULL-terminated.
 extern const char* const ct_terrain_kind_names[];

@@ -38,16 +38,21 @@
 #include "ct/walk/ct_plant.h"
 #include "ct/walk/ct_walker.h"
 
-typedef enum ct_walk_mode_ {
-  CT_WALK_COACH = 0,         // no correction: the trainee is the coach
-  CT_WALK_LOOP = 1,          // the Fig. 1a baseline: each frame's coach pose corrected by
-                             // iterations
-  CT_WALK_NONE = 2,          // zero-thickness zone: strict switch (magnetic shoes)
-  CT_WALK_SYMMETRIC = 3,     // the zone at heel strike and at toe-off (mattress)
-  CT_WALK_DISSYMMETRIC = 4,  // the paper's automaton
-  CT_WALK_SEPARATING = 5     // beyond the paper: the strict switch that holds the point while
-                             // its free motion goes into the floor (see below)
-} ct_walk_mode;
+// CT_WALK_COACH ("coach"): no correction: the trainee is the coach
+// CT_WALK_LOOP ("loop"): the Fig. 1a baseline: each frame's coach pose corrected by iterations
+// CT_WALK_NONE ("none"): zero-thickness zone: strict switch (magnetic shoes)
+// CT_WALK_SYMMETRIC ("symmetric"): the zone at heel strike and at toe-off (mattress)
+// CT_WALK_DISSYMMETRIC ("dissymmetric"): the paper's automaton
+// CT_WALK_SEPARATING ("separating"): beyond the paper: the strict switch that holds the point
+// while its free motion goes into the floor (see below)
+#define CT_WALK_MODE_LIST(X) \
+  X(CT_WALK_COACH, "coach") \
+  X(CT_WALK_LOOP, "loop") \
+  X(CT_WALK_NONE, "none") \
+  X(CT_WALK_SYMMETRIC, "symmetric") \
+  X(CT_WALK_DISSYMMETRIC, "dissymmetric") \
+  X(CT_WALK_SEPARATING, "separating")
+typedef enum ct_walk_mode_ { CT_WALK_MODE_LIST(CT_ENUM_ID) } ct_walk_mode;
 
 // Name of a mode ("coach", "loop", "none", "symmetric", "dissymmetric", "separating");
 // NULL-terminated list.
@@ -65,56 +70,64 @@ extern const char* const ct_walk_mode_names[];
 enum { CT_LEG_DIRECT = 0, CT_LEG_INVERSE = 1 };
 
 // The candidate points of a foot that may drive its correction.
-typedef enum ct_walk_points_ {
-  CT_POINTS_PAPER = 0,    // the paper's four (Fig. 6): heel, foot_base, toe_base, toe_tip
-  CT_POINTS_CORNERS = 1   // the four, then the 8 vertices of the foot box and of the toe box:
-                          // the "most demanding vertex" of the paper's ideal solution
-} ct_walk_points;
+// CT_POINTS_PAPER ("paper"): the paper's four (Fig. 6): heel, foot_base, toe_base, toe_tip
+// CT_POINTS_CORNERS ("corners"): the four, then the 8 vertices of the foot box and of the toe
+// box: the "most demanding vertex" of the paper's ideal solution
+#define CT_WALK_POINTS_LIST(X) \
+  X(CT_POINTS_PAPER, "paper") \
+  X(CT_POINTS_CORNERS, "corners")
+typedef enum ct_walk_points_ { CT_WALK_POINTS_LIST(CT_ENUM_ID) } ct_walk_points;
 
 #define CT_WALK_MAX_POINTS 20
 
 // How the driving point moves horizontally under the floor correction (docs/contact.md,
 // "Why the correction adds skate"). Beyond the paper: its floor row constrains the height only.
-typedef enum ct_contact_xy_ {
-  CT_CONTACT_XY_FREE = 0,     // the paper's floor row alone: the minimum-norm correction of the
-                              // height moves the point horizontally as the chain's Jacobian
-                              // couples them (J_xy J_z+ e)
-  CT_CONTACT_XY_FOLLOW = 1    // two rows beside it with f = 0, J_xy dtheta = J_xy dz: the point
-                              // moves horizontally exactly as the secondary task moves it, the
-                              // correction is vertical (f = 0 everywhere gives dz: continuous)
-} ct_contact_xy;
+// CT_CONTACT_XY_FREE ("free"): the paper's floor row alone: the minimum-norm correction of the
+// height moves the point horizontally as the chain's Jacobian couples them (J_xy J_z+ e)
+// CT_CONTACT_XY_FOLLOW ("follow"): two rows beside it with f = 0, J_xy dtheta = J_xy dz: the
+// point moves horizontally exactly as the secondary task moves it, the correction is vertical (f
+// = 0 everywhere gives dz: continuous)
+#define CT_CONTACT_XY_LIST(X) \
+  X(CT_CONTACT_XY_FREE, "free") \
+  X(CT_CONTACT_XY_FOLLOW, "follow")
+typedef enum ct_contact_xy_ { CT_CONTACT_XY_LIST(CT_ENUM_ID) } ct_contact_xy;
 
 // What the strict switch (a zero-thickness zone: mode none, and the DIRECT state of the
 // dissymmetric automaton) does with a trainee on the floor (docs/transition.md, "Readings").
-typedef enum ct_strict_switch_ {
-  CT_STRICT_LIMIT = 0,      // the limit of the transition function as the zone thins: a
-                            // trainee above TI + tol is released (ctu_ineq_def.coach_hold = 0)
-  CT_STRICT_COACH = 1       // held (f = 1, goal TI) while the COACH is on or below TI: the
-                            // classic switch of the earlier walking studies (coach_hold = 1)
-} ct_strict_switch;
+// CT_STRICT_LIMIT ("limit"): the limit of the transition function as the zone thins: a trainee
+// above TI + tol is released (ctu_ineq_def.coach_hold = 0)
+// CT_STRICT_COACH ("coach"): held (f = 1, goal TI) while the COACH is on or below TI: the
+// classic switch of the earlier walking studies (coach_hold = 1)
+#define CT_STRICT_SWITCH_LIST(X) \
+  X(CT_STRICT_LIMIT, "limit") \
+  X(CT_STRICT_COACH, "coach")
+typedef enum ct_strict_switch_ { CT_STRICT_SWITCH_LIST(CT_ENUM_ID) } ct_strict_switch;
 
 // Which COACH sets the trainee's goal in a step from t to t + h, a reading the paper leaves
 // open (docs/transition.md, "Readings of the paper"). The goal is TI + Tg (TD - TI) with Tg
 // from the coach's value xc; the trainee's value xt is always that of the previous corrected
 // configuration (time t), and dz always holds the coach's increment from t to t + h.
-typedef enum ct_goal_time_ {
-  CT_GOAL_STEP_END = 0,    // xc of the coach at t + h: the goal "integrate[s] the current COACH
-                           // configuration" (section 2); the coach's motion over the step is
-                           // in both dx and dz
-  CT_GOAL_STEP_START = 1   // xc of the coach at t: "the constraints are applied to the previous
-                           // corrected configuration" (section 2), the nominal task is "the
-                           // TRAINEE deviation" (section 5, step 2) and the coach's motion over
-                           // the step reaches the trainee only through dz (step 3)
-} ct_goal_time;
+// CT_GOAL_STEP_END ("step_end"): xc of the coach at t + h: the goal "integrate[s] the current
+// COACH configuration" (section 2); the coach's motion over the step is in both dx and dz
+// CT_GOAL_STEP_START ("step_start"): xc of the coach at t: "the constraints are applied to the
+// previous corrected configuration" (section 2), the nominal task is "the TRAINEE deviation"
+// (section 5, step 2) and the coach's motion over the step reaches the trainee only through dz
+// (step 3)
+#define CT_GOAL_TIME_LIST(X) \
+  X(CT_GOAL_STEP_END, "step_end") \
+  X(CT_GOAL_STEP_START, "step_start")
+typedef enum ct_goal_time_ { CT_GOAL_TIME_LIST(CT_ENUM_ID) } ct_goal_time;
 
 // What ends a leg's INVERSE state in the dissymmetric automaton (mode dissymmetric), a reading
 // of the missing Fig. 5: "evaluates the next Kinematic method with respect to the current one
 // and to the current transition function value" (section 5).
-typedef enum ct_leave_inverse_ {
-  CT_LEAVE_F_ZERO = 0,     // this step's f is 0: the trainee has left the zone (above TD)
-  CT_LEAVE_F_BELOW_ONE = 1 // this step's f is below 1: the strict constraint no longer holds
-                           // the leg (it has started to leave the floor)
-} ct_leave_inverse;
+// CT_LEAVE_F_ZERO ("f_zero"): this step's f is 0: the trainee has left the zone (above TD)
+// CT_LEAVE_F_BELOW_ONE ("f_below_one"): this step's f is below 1: the strict constraint no
+// longer holds the leg (it has started to leave the floor)
+#define CT_LEAVE_INVERSE_LIST(X) \
+  X(CT_LEAVE_F_ZERO, "f_zero") \
+  X(CT_LEAVE_F_BELOW_ONE, "f_below_one")
+typedef enum ct_leave_inverse_ { CT_LEAVE_INVERSE_LIST(CT_ENUM_ID) } ct_leave_inverse;
 
 // The trace of every accepted internal step (caller-owned, optional): the artifact measures
 // are taken on it rather than on the output frames alone (docs/metrics.md).
@@ -130,46 +143,52 @@ typedef struct ct_walk_trace_ {
 // Which candidate drives a leg's correction in a step, a reading of the paper's "most
 // demanding vertex" (section 5: "An ideal solution would be to detect the most demanding
 // vertex on a polyhedral approximation of the TRAINEE foot").
-typedef enum ct_walk_driving_ {
-  CT_DRIVING_LOWEST = 0,    // the lowest at the step's start (the paper's four points, Fig. 6)
-  CT_DRIVING_PREDICTED = 1  // the lowest at the step's end under the secondary task's motion,
-                            // x + J dz: on a foot that rolls, the corner that is going down
-} ct_walk_driving;
+// CT_DRIVING_LOWEST ("lowest"): the lowest at the step's start (the paper's four points, Fig. 6)
+// CT_DRIVING_PREDICTED ("predicted"): the lowest at the step's end under the secondary task's
+// motion, x + J dz: on a foot that rolls, the corner that is going down
+#define CT_WALK_DRIVING_LIST(X) \
+  X(CT_DRIVING_LOWEST, "lowest") \
+  X(CT_DRIVING_PREDICTED, "predicted")
+typedef enum ct_walk_driving_ { CT_WALK_DRIVING_LIST(CT_ENUM_ID) } ct_walk_driving;
 
 // Which candidates of a leg have floor rows in a step (beyond the paper, which has one).
-typedef enum ct_walk_contacts_ {
-  CT_CONTACTS_ONE = 0,      // the driving point alone (the paper)
-  CT_CONTACTS_ALL = 1       // the driving point, and every other candidate in contact (at or
-                            // below TI + CT_WALK_CONTACT_BAND, the lowest CT_WALK_MAX_CONTACTS
-                            // - 1 of them) as rows of the vectorial solution with the same
-                            // zone: a flat foot is held on its corners together instead of
-                            // one at a time (one corner pushed up, the next pushed down)
-} ct_walk_contacts;
+// CT_CONTACTS_ONE ("one"): the driving point alone (the paper)
+// CT_CONTACTS_ALL ("all"): the driving point, and every other candidate in contact (at or below
+// TI + CT_WALK_CONTACT_BAND, the lowest CT_WALK_MAX_CONTACTS - 1 of them) as rows of the
+// vectorial solution with the same zone: a flat foot is held on its corners together instead of
+// one at a time (one corner pushed up, the next pushed down)
+#define CT_WALK_CONTACTS_LIST(X) \
+  X(CT_CONTACTS_ONE, "one") \
+  X(CT_CONTACTS_ALL, "all")
+typedef enum ct_walk_contacts_ { CT_WALK_CONTACTS_LIST(CT_ENUM_ID) } ct_walk_contacts;
 
 // Rows from MuJoCo's own collision of the soles with the ground (beyond the paper, which
 // restricts "the most demanding vertex on a polyhedral approximation of the TRAINEE foot" to
 // four points as too costly).
-typedef enum ct_walk_geometry_ {
-  CT_GEOMETRY_OFF = 0,        // the candidate points only
-  CT_GEOMETRY_COLLISION = 1   // per leg and attempt, the deepest penetrating contact of each
-                              // sole geom (foot box, toe box) with the floor or the terrain,
-                              // as mj_collision finds it on the trainee, is a row: the sole's
-                              // point there kept on the ground's tangent plane along its normal
-                              // (a step's edge under the sole, its riser against the toes)
-} ct_walk_geometry;
+// CT_GEOMETRY_OFF ("off"): the candidate points only
+// CT_GEOMETRY_COLLISION ("collision"): per leg and attempt, the deepest penetrating contact of
+// each sole geom (foot box, toe box) with the floor or the terrain, as mj_collision finds it on
+// the trainee, is a row: the sole's point there kept on the ground's tangent plane along its
+// normal (a step's edge under the sole, its riser against the toes)
+#define CT_WALK_GEOMETRY_LIST(X) \
+  X(CT_GEOMETRY_OFF, "off") \
+  X(CT_GEOMETRY_COLLISION, "collision")
+typedef enum ct_walk_geometry_ { CT_WALK_GEOMETRY_LIST(CT_ENUM_ID) } ct_walk_geometry;
 
 #define CT_WALK_CONTACT_BAND 1e-3   // m
 #define CT_WALK_MAX_CONTACTS 6
 
 // What the verification of step 5 checks of a held point (a reading: the paper's step 5 checks
 // that the constraints are met, "the feet never go through the floor").
-typedef enum ct_walk_verify_ {
-  CT_VERIFY_VIOLATION = 0,  // only that no candidate is below the floor by more than tol (the
-                            // paper's inequality: a held point above its goal is accepted)
-  CT_VERIFY_GOAL = 1        // also that a driving point its floor row held (f = 1) ends within
-                            // tol above its goal: the first-order step's overshoot (a held foot
-                            // that hops off the floor) is shortened away too
-} ct_walk_verify;
+// CT_VERIFY_VIOLATION ("violation"): only that no candidate is below the floor by more than tol
+// (the paper's inequality: a held point above its goal is accepted)
+// CT_VERIFY_GOAL ("goal"): also that a driving point its floor row held (f = 1) ends within tol
+// above its goal: the first-order step's overshoot (a held foot that hops off the floor) is
+// shortened away too
+#define CT_WALK_VERIFY_LIST(X) \
+  X(CT_VERIFY_VIOLATION, "violation") \
+  X(CT_VERIFY_GOAL, "goal")
+typedef enum ct_walk_verify_ { CT_WALK_VERIFY_LIST(CT_ENUM_ID) } ct_walk_verify;
 
 // ---------------------------------------------------------------- definition
 typedef struct ct_walk_def_ {
