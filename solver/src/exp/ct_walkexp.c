@@ -53,27 +53,48 @@ const int ct_walkexp_noptions = CT_OPT_COUNT(ct_walkexp_options);
 const ct_opt ct_walkexp_coach_options[] = {
     EXP_ROW_(source, CHOICE, "source", NULL, 0, 0, ct_coach_source_names, "",
              "the walking model, the normative curves, a motion-capture clip (docs/coach-bvh.md)"
-             " or a blend of two periodic sources (docs/coach-blend.md)")
-    EXP_ROW_(boulic.speed, NUM, "speed", NULL, -1e9, 1e9, NULL, "m/s",
-             "walking speed (Boulic: V / (0.491 H) in (0, 3]; gait data: v* in [0.172, 0.694])")
-    EXP_ROW_(boulic.hip_gain, NUM, "hip_gain", NULL, 0, 2, NULL, "",
-             "personification: the hip's amplitude (docs/coach-boulic.md)")
-    EXP_ROW_(boulic.knee_gain, NUM, "knee_gain", NULL, 0, 2, NULL, "",
-             "personification: the knee's amplitude")
-    EXP_ROW_(boulic.ankle_gain, NUM, "ankle_gain", NULL, 0, 2, NULL, "",
-             "personification: the ankle's amplitude")
-    EXP_ROW_(boulic.step_gain, NUM, "step_gain", NULL, 0.5, 2, NULL, "",
-             "Boulic only: step length at the same speed")
-    EXP_ROW_(gait_csv, STR, "data", NULL, 0, 0, NULL, "", "the gait data source (a CSV file)")
-    CT_OPT_DOC_ROW("bvh", NULL, "", "string: a BVH clip of any humanoid layout, its skeleton found by "
-                   "shape (ct bvh-info; docs/coach-bvh.md); default the shared CMU clip 131_01")
-    CT_OPT_DOC_ROW("bvh_start", "auto", "s", "number or \"auto\": the clip time of the run's t = 0, or \"auto\": the "
-                   "first frame after a reference pose")
-    CT_OPT_DOC_ROW("bvh_map", "{}", "", "object: joints named per role, overriding the shape; a bad "
-                   "name fails at $.coach.bvh_map.<role>")
-    CT_OPT_DOC_ROW("blend", NULL, "", "object: for source blend, a and b (each source boulic or gaitdata, "
-                   "speed, gains, step_gain), t0, t1 s (docs/coach-blend.md)")};
+             " or a blend of two periodic sources (docs/coach-blend.md)")};
 const int ct_walkexp_coach_noptions = CT_OPT_COUNT(ct_walkexp_coach_options);
+// the speed and the personification of a periodic source: the coach's, and each blended
+// source's (step_gain, the last, is Boulic's only)
+#define GAIN_ROW_(...) CT_OPT_ROW(ct_boulic_def, __VA_ARGS__)
+const ct_opt ct_walkexp_gain_options[] = {
+    GAIN_ROW_(speed, NUM, "speed", NULL, -1e9, 1e9, NULL, "m/s",
+              "walking speed (Boulic: V / (0.491 H) in (0, 3]; gait data: v* in [0.172, 0.694])")
+    GAIN_ROW_(hip_gain, NUM, "hip_gain", NULL, 0, 2, NULL, "",
+              "personification: the hip's amplitude (docs/coach-boulic.md)")
+    GAIN_ROW_(knee_gain, NUM, "knee_gain", NULL, 0, 2, NULL, "",
+              "personification: the knee's amplitude")
+    GAIN_ROW_(ankle_gain, NUM, "ankle_gain", NULL, 0, 2, NULL, "",
+              "personification: the ankle's amplitude")
+    GAIN_ROW_(step_gain, NUM, "step_gain", NULL, 0.5, 2, NULL, "",
+              "Boulic only: step length at the same speed")};
+const int ct_walkexp_gain_noptions = CT_OPT_COUNT(ct_walkexp_gain_options);
+#undef GAIN_ROW_
+const ct_opt ct_walkexp_coach_tail_options[] = {
+    EXP_ROW_(gait_csv, STR, "data", NULL, 0, 0, NULL, "", "the gait data source (a CSV file)")
+    CT_OPT_DOC_ROW("bvh", NULL, "", "string: a BVH clip of any humanoid layout, its skeleton "
+                   "found by shape (ct bvh-info; docs/coach-bvh.md); default the shared CMU clip "
+                   "131_01")
+    CT_OPT_DOC_ROW("bvh_start", "auto", "s", "number or \"auto\": the clip time of the run's "
+                   "t = 0, or \"auto\": the first frame after a reference pose")
+    CT_OPT_DOC_ROW("bvh_map", "{}", "", "object: joints named per role, overriding the shape; a "
+                   "bad name fails at $.coach.bvh_map.<role>")
+    CT_OPT_DOC_ROW("blend", NULL, "", "object: for source blend, the two sources and the "
+                   "transition (coach.blend.*; docs/coach-blend.md)")};
+const int ct_walkexp_coach_tail_noptions = CT_OPT_COUNT(ct_walkexp_coach_tail_options);
+// coach.blend (source blend) and its sources a and b (each: source, then the gains)
+const ct_opt ct_walkexp_blend_options[] = {
+    CT_OPT_DOC_ROW("a", NULL, "", "object: the source A (weight 0): source and gains")
+    CT_OPT_DOC_ROW("b", NULL, "", "object: the source B (weight 1)")
+    CT_OPT_ROW(ct_blend_def, t0, NUM, "t0", NULL, 0, 3600, NULL, "s",
+               "start of the transition from A to B (docs/coach-blend.md)")
+    CT_OPT_ROW(ct_blend_def, t1, NUM, "t1", NULL, 0, 3600, NULL, "s", "its end, after t0")};
+const int ct_walkexp_blend_noptions = CT_OPT_COUNT(ct_walkexp_blend_options);
+const ct_opt ct_walkexp_blend_source_options[] = {
+    CT_OPT_ROW(ct_blend_source_def, kind, CHOICE, "source", NULL, 0, 0, ct_blend_kind_names, "",
+               "boulic or gaitdata; then the gains of coach (step_gain for boulic only)")};
+const int ct_walkexp_blend_source_noptions = CT_OPT_COUNT(ct_walkexp_blend_source_options);
 const ct_opt ct_walkexp_output_options[] = {
     EXP_ROW_(trajectory, BOOL, "trajectory", NULL, 0, 0, NULL, "", "also write trajectory.csv")};
 const int ct_walkexp_output_noptions = CT_OPT_COUNT(ct_walkexp_output_options);
@@ -108,17 +129,6 @@ ct_walkexp_def ct_default_walkexp_def(void) {
 
 // ---------------------------------------------------------------- reading a config
 
-// the speed and personification gains of a coach object (shared by the coach and by each
-// source of a blend); the speed's range is checked by the source itself
-static void read_coach_gains(ct_cfg* c, ct_cfg_obj* o, double* speed, double* hip, double* knee,
-                             double* ankle, double* step_gain) {
-  ct_cfg_number(c, o, "speed", speed, -1e9, 1e9);
-  ct_cfg_number(c, o, "hip_gain", hip, 0, 2);
-  ct_cfg_number(c, o, "knee_gain", knee, 0, 2);
-  ct_cfg_number(c, o, "ankle_gain", ankle, 0, 2);
-  ct_cfg_number(c, o, "step_gain", step_gain, 0.5, 2);
-}
-
 // coach.blend (source "blend"): the two sources and the transition times, strictly
 static void read_blend(ct_cfg* c, ct_cfg_obj* coach, int src, const ct_walker_def* walker,
                        ct_blend_def* bd) {
@@ -132,27 +142,24 @@ static void read_blend(ct_cfg* c, ct_cfg_obj* coach, int src, const ct_walker_de
   }
   for (int i = 0; i < 2; i++) {
     ct_blend_source_def* sd = &bd->src[i];
-    int kind = (int)sd->kind;
-    double speed = sd->kind == CT_BLEND_BOULIC ? sd->boulic.speed : sd->gaitdata.speed;
-    double hip = sd->boulic.hip_gain, knee = sd->boulic.knee_gain;
-    double ankle = sd->boulic.ankle_gain;
+    if (sd->kind != CT_BLEND_BOULIC) sd->boulic.speed = sd->gaitdata.speed;
     ct_cfg_object(c, &blend, i == 0 ? "a" : "b", &so);
-    ct_cfg_choice(c, &so, "source", ct_blend_kind_names, &kind);
-    read_coach_gains(c, &so, &speed, &hip, &knee, &ankle, &sd->boulic.step_gain);
-    if (!c->failed && kind == CT_BLEND_GAITDATA && so.node &&
+    ct_opt_read(c, &so, ct_walkexp_blend_source_options, ct_walkexp_blend_source_noptions, sd);
+    ct_opt_read(c, &so, ct_walkexp_gain_options, ct_walkexp_gain_noptions, &sd->boulic);
+    if (!c->failed && sd->kind == CT_BLEND_GAITDATA && so.node &&
         cJSON_GetObjectItemCaseSensitive(so.node, "step_gain"))
       ct_cfg_error(c, so.path, "step_gain applies to source \"boulic\" only");
     ct_cfg_finish(c, &so);
-    sd->kind = (ct_blend_kind)kind;
-    sd->boulic.speed = sd->gaitdata.speed = speed;
-    sd->boulic.hip_gain = sd->gaitdata.hip_gain = hip;
-    sd->boulic.knee_gain = sd->gaitdata.knee_gain = knee;
-    sd->boulic.ankle_gain = sd->gaitdata.ankle_gain = ankle;
+    sd->gaitdata.speed = sd->boulic.speed;
+    sd->gaitdata.hip_gain = sd->boulic.hip_gain;
+    sd->gaitdata.knee_gain = sd->boulic.knee_gain;
+    sd->gaitdata.ankle_gain = sd->boulic.ankle_gain;
     sd->boulic.height = walker->height;
     sd->gaitdata.leg_length = CT_WALKER_F_LEG * walker->height;
   }
-  ct_cfg_number(c, &blend, "t0", &bd->t0, 0, 3600);
-  ct_cfg_number(c, &blend, "t1", &bd->t1, 0, 3600);
+  ct_opt_read(c, &blend, ct_walkexp_blend_options, ct_walkexp_blend_noptions, bd);
+  ct_cfg_accept(&blend, "a");
+  ct_cfg_accept(&blend, "b");
   ct_cfg_finish(c, &blend);
   if (!c->failed && src == CT_COACH_BLEND && ct_blend_check(bd, err, (int)sizeof(err)) != CT_OK) {
     // the check's message starts with the field's path inside the blend ("b.speed: ...")
@@ -211,6 +218,8 @@ static void read_coach(ct_cfg* c, ct_cfg_obj* root, ct_walkexp_def* def) {
   ct_cfg_obj coach;
   ct_cfg_object(c, root, "coach", &coach);
   ct_opt_read(c, &coach, ct_walkexp_coach_options, ct_walkexp_coach_noptions, def);
+  ct_opt_read(c, &coach, ct_walkexp_gain_options, ct_walkexp_gain_noptions, &def->boulic);
+  ct_opt_read(c, &coach, ct_walkexp_coach_tail_options, ct_walkexp_coach_tail_noptions, def);
   ct_walkexp_read_bvh(c, &coach, def);
   read_blend(c, &coach, (int)def->source, &def->walker, &def->blend);
   ct_cfg_finish(c, &coach);
@@ -339,6 +348,8 @@ int ct_walkexp_read(ct_cfg* c, ct_cfg_obj* root, ct_walkexp_def* def) {
 static void coach_json(cJSON* cfg, const ct_walkexp_def* d) {
   cJSON* coach = cJSON_AddObjectToObject(cfg, "coach");
   ct_opt_write(coach, ct_walkexp_coach_options, ct_walkexp_coach_noptions, d);
+  ct_opt_write(coach, ct_walkexp_gain_options, ct_walkexp_gain_noptions, &d->boulic);
+  ct_opt_write(coach, ct_walkexp_coach_tail_options, ct_walkexp_coach_tail_noptions, d);
   ct_walkexp_bvh_json(coach, d);
   if (d->source == CT_COACH_BLEND) {
     // only for this source, so the other sources' records are unchanged
@@ -346,16 +357,12 @@ static void coach_json(cJSON* cfg, const ct_walkexp_def* d) {
     for (int i = 0; i < 2; i++) {
       const ct_blend_source_def* sd = &d->blend.src[i];
       cJSON* so = cJSON_AddObjectToObject(blend, i == 0 ? "a" : "b");
-      cJSON_AddStringToObject(so, "source", ct_blend_kind_names[sd->kind]);
-      cJSON_AddNumberToObject(so, "speed", sd->boulic.speed);
-      cJSON_AddNumberToObject(so, "hip_gain", sd->boulic.hip_gain);
-      cJSON_AddNumberToObject(so, "knee_gain", sd->boulic.knee_gain);
-      cJSON_AddNumberToObject(so, "ankle_gain", sd->boulic.ankle_gain);
-      if (sd->kind == CT_BLEND_BOULIC)
-        cJSON_AddNumberToObject(so, "step_gain", sd->boulic.step_gain);
+      ct_opt_write(so, ct_walkexp_blend_source_options, ct_walkexp_blend_source_noptions, sd);
+      // step_gain (the last gain) only for a Boulic source
+      ct_opt_write(so, ct_walkexp_gain_options,
+                   ct_walkexp_gain_noptions - (sd->kind == CT_BLEND_BOULIC ? 0 : 1), &sd->boulic);
     }
-    cJSON_AddNumberToObject(blend, "t0", d->blend.t0);
-    cJSON_AddNumberToObject(blend, "t1", d->blend.t1);
+    ct_opt_write(blend, ct_walkexp_blend_options, ct_walkexp_blend_noptions, &d->blend);
   }
 }
 

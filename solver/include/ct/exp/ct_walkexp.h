@@ -79,8 +79,16 @@ typedef struct ct_walkexp_def_ {
 // ct_plant_switch_options, ct_plant_options, ct_terrain_options, ct_metrics_options).
 extern const ct_opt ct_walkexp_options[];
 extern const int ct_walkexp_noptions;
-extern const ct_opt ct_walkexp_coach_options[];
+extern const ct_opt ct_walkexp_coach_options[];         // coach: source (ct_walkexp_def)
 extern const int ct_walkexp_coach_noptions;
+extern const ct_opt ct_walkexp_gain_options[];          // coach and blend sources: speed and
+extern const int ct_walkexp_gain_noptions;              // gains (ct_boulic_def), step_gain last
+extern const ct_opt ct_walkexp_coach_tail_options[];    // coach: data, bvh keys, blend
+extern const int ct_walkexp_coach_tail_noptions;
+extern const ct_opt ct_walkexp_blend_options[];         // coach.blend: a, b, t0, t1 (ct_blend_def)
+extern const int ct_walkexp_blend_noptions;
+extern const ct_opt ct_walkexp_blend_source_options[];  // coach.blend.a, b: source
+extern const int ct_walkexp_blend_source_noptions;      // (ct_blend_source_def), then the gains
 extern const ct_opt ct_walkexp_output_options[];
 extern const int ct_walkexp_output_noptions;
 
