@@ -5,6 +5,7 @@
 // table of keys, scripts/options_docs).
 #include "ct/exp/ct_walkexp.h"
 
+#include <stdio.h>
 #include <string.h>
 
 #include "ct/exp/ct_glassexp.h"
@@ -79,8 +80,11 @@ static cJSON* objects_json(const schema_list* lists, int n) {
     cJSON* row;
     cJSON_ArrayForEach(row, rows) {
       cJSON* d = cJSON_GetObjectItemCaseSensitive(row, "default");
-      if (cJSON_IsString(d) && !strncmp(d->valuestring, CT_SOURCE_DIR "/", src))
-        cJSON_SetValuestring(d, d->valuestring + src);
+      if (cJSON_IsString(d) && !strncmp(d->valuestring, CT_SOURCE_DIR "/", src)) {
+        char rel[1024];   // a copy: the new value must not overlap the old one
+        snprintf(rel, sizeof(rel), "%s", d->valuestring + src);
+        cJSON_SetValuestring(d, rel);
+      }
     }
     if (!arr) {
       cJSON_AddItemToObject(all, lists[i].object, rows);
