@@ -181,15 +181,14 @@ static void test_names(void) {
   CT_CHECK(!strcmp(ct_coach_source_names[CT_COACH_BLEND], "blend"));
   CT_CHECK(ct_coach_source_names[CT_COACH_NSOURCES] == NULL);
   // each reading's default is the value the effective config records
-  for (const ct_walkexp_reading* r = ct_walkexp_readings; r->key; r++, n++) {
-    const char* key = strchr(r->key, '.') + 1;
-    const cJSON* v = cJSON_GetObjectItem(cJSON_GetObjectItem(eff, "correction"), key);
-    CT_CHECK(!strncmp(r->key, "correction.", 11));
-    CT_CHECK(cJSON_IsString(v) && !strcmp(v->valuestring, r->names[r->value(&wd)]));
+  for (const ct_opt* r; (r = ct_walkexp_reading_opt(n)) != NULL; n++) {
+    const cJSON* v = cJSON_GetObjectItem(cJSON_GetObjectItem(eff, "correction"), r->key);
+    int value = *(const int*)((const char*)&wd + r->offset);
+    CT_CHECK(r->type == CT_OPT_CHOICE && !strcmp(r->key, ct_walkexp_reading_keys[n]));
+    CT_CHECK(cJSON_IsString(v) && !strcmp(v->valuestring, r->choices[value]));
+    if (n == 0) CT_CHECK(!strcmp(r->choices[value], "step_start"));
   }
-  CT_CHECK(n == 4);
-  CT_CHECK(!strcmp(ct_walkexp_readings[0].names[ct_walkexp_readings[0].value(&wd)],
-                   "step_start"));
+  CT_CHECK(n == 4 && ct_walkexp_reading_opt(4) == NULL);
   cJSON_Delete(eff);
 }
 

@@ -23,17 +23,16 @@
 const char* const ct_coach_source_names[] = {CT_COACH_SOURCE_LIST(CT_COACH_SOURCE_NAME_) NULL};
 #undef CT_COACH_SOURCE_NAME_
 
-static int goal_time_of(const ct_walk_def* w) { return (int)w->goal_time; }
-static int strict_of(const ct_walk_def* w) { return (int)w->strict; }
-static int leave_of(const ct_walk_def* w) { return (int)w->leave_inverse; }
-static int verify_of(const ct_walk_def* w) { return (int)w->verify; }
+const char* const ct_walkexp_reading_keys[] = {"goal_time", "strict_switch", "leave_inverse",
+                                               "verify", NULL};
 
-const ct_walkexp_reading ct_walkexp_readings[] = {
-    {"correction.goal_time", ct_walk_goal_time_names, goal_time_of},
-    {"correction.strict_switch", ct_walk_strict_names, strict_of},
-    {"correction.leave_inverse", ct_walk_leave_names, leave_of},
-    {"correction.verify", ct_walk_verify_names, verify_of},
-    {NULL, NULL, NULL}};
+const ct_opt* ct_walkexp_reading_opt(int i) {
+  for (int j = 0; j <= i; j++)
+    if (i < 0 || !ct_walkexp_reading_keys[j]) return NULL;
+  for (int k = 0; k < ct_walk_noptions; k++)
+    if (!strcmp(ct_walk_options[k].key, ct_walkexp_reading_keys[i])) return &ct_walk_options[k];
+  return NULL;
+}
 
 // ---------------------------------------------------------------- the options
 // The run config's own keys, the coach's and the output's (ct_opt.h); the other objects' are

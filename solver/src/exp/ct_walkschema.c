@@ -49,15 +49,18 @@ static cJSON* metrics_json(void) {
 static cJSON* readings_json(void) {
   const ct_walk_def wd = ct_default_walk_def();
   cJSON* all = cJSON_CreateObject();
-  for (const ct_walkexp_reading* r = ct_walkexp_readings; r->key; r++) {
-    int def = r->value(&wd);
+  const ct_opt* r;
+  for (int i = 0; (r = ct_walkexp_reading_opt(i)) != NULL; i++) {
+    int def = *(const int*)((const char*)&wd + r->offset);
+    char key[64];
     cJSON* o = cJSON_CreateObject();
     cJSON* values = cJSON_AddArrayToObject(o, "values");
-    cJSON_AddItemToArray(values, cJSON_CreateString(r->names[def]));
-    for (int i = 0; r->names[i]; i++)
-      if (i != def) cJSON_AddItemToArray(values, cJSON_CreateString(r->names[i]));
-    cJSON_AddStringToObject(o, "default", r->names[def]);
-    cJSON_AddItemToObject(all, r->key, o);
+    cJSON_AddItemToArray(values, cJSON_CreateString(r->choices[def]));
+    for (int k = 0; r->choices[k]; k++)
+      if (k != def) cJSON_AddItemToArray(values, cJSON_CreateString(r->choices[k]));
+    cJSON_AddStringToObject(o, "default", r->choices[def]);
+    snprintf(key, sizeof(key), "correction.%s", r->key);
+    cJSON_AddItemToObject(all, key, o);
   }
   return all;
 }

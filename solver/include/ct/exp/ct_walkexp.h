@@ -38,16 +38,13 @@ typedef enum ct_coach_source_ {
 // Names of the coach sources in enum order, NULL-terminated.
 extern const char* const ct_coach_source_names[];
 
-// The readings of the paper that the config chooses (README, docs/transition.md): the three
-// keys of `correction` whose values are names of an enum of ct_walk_def.
-typedef struct ct_walkexp_reading_ {
-  const char* key;                        // "correction.goal_time", ...
-  const char* const* names;               // its values in enum order, NULL-terminated
-  int (*value)(const ct_walk_def* walk);  // the value (enum index) of a definition
-} ct_walkexp_reading;
+// The readings of the paper that the config chooses (README, docs/transition.md): keys of
+// `correction`, in the order the figures show them, NULL-terminated; each is a row of
+// ct_walk_options (its names, its default), found by ct_walkexp_reading_opt.
+extern const char* const ct_walkexp_reading_keys[];
 
-// goal_time, strict_switch, leave_inverse; ends with a NULL key.
-extern const ct_walkexp_reading ct_walkexp_readings[];
+// The option row of reading i of ct_walkexp_reading_keys (NULL past the end).
+const ct_opt* ct_walkexp_reading_opt(int i);
 
 typedef struct ct_walkexp_def_ {
   double duration;           // s of output; default 10, a BVH coach's whole clip after its
