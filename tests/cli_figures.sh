@@ -196,7 +196,7 @@ for f in artifacts fig1_correction_loop fig5_automaton; do
   [ -s "$T/one/figures/$f.png" ] || fail "one-setting sweep: $f.png missing"
 done
 ls "$T"/one/figures/sweep_*.png > /dev/null 2>&1 && fail "one-setting sweep: maps were drawn"
-grep -qF "Not made: the sweep does not vary both coach.speed and correction.thickness" \
+grep -qF "Not made: the sweep does not vary two numeric keys with two values or more" \
   "$T/one/report.md" || fail "one-setting sweep: the report does not say why there are no maps"
 [ -z "$(find "$T/one/figure-data" -mindepth 1 -type d)" ] || fail "one-setting sweep: replayed"
 check_report "$T/one" > /dev/null || fail "one-setting report links"
@@ -387,6 +387,31 @@ p="$T/clips/figures/clips.png"
   || fail "clips.png missing or not a PNG"
 grep -qF "](figures/clips.png)" "$T/clips/report.md" || fail "report.md does not embed clips.png"
 grep -qF "2 clips." "$T/clips/report.md" || fail "clips.png's caption does not count the clips"
+
+# any metric over any swept key (--plot), and the maps over keys other than speed and zone
+printf '%s\n' '{"name": "legs", "base": {"experiment": "walk", "duration": 1.0},' \
+  ' "sweep": {"walker.leg_scale": [1.0, 1.05], "correction.thickness": [0, 0.02],' \
+  ' "correction.mode": ["none", "symmetric"]}}' > "$T/legs.json"
+"$CT" sweep "$T/legs.json" -o "$T/legs" -j 2 -q || fail "legs sweep"
+figures "$T/legs" --plot joint_rms_deg --x correction.thickness --by walker.leg_scale > "$T/plot.out" \
+  || fail "--plot line: exit $?"
+p="$T/legs/figures/plot_joint_rms_deg_correction.thickness_by_walker.leg_scale.png"
+[ -s "$p" ] && [ "$(head -c 8 "$p" | od -An -tx1 | tr -d ' \n')" = "89504e470d0a1a0a" ] \
+  || fail "--plot line: no PNG ($(cat "$T/plot.out"))"
+figures "$T/legs" --plot penetration_max_mm --x correction.thickness --y walker.leg_scale \
+  > /dev/null || fail "--plot map: exit $?"
+[ -s "$T/legs/figures/plot_penetration_max_mm_correction.thickness_walker.leg_scale.png" ] \
+  || fail "--plot map: no PNG"
+figures "$T/legs" --plot no_such_metric --x correction.thickness 2> "$T/plot.err" \
+  && fail "--plot with an unknown metric passed"
+grep -qF "not a metric of \`ct schema\`; the metrics: penetration_max_mm" "$T/plot.err" \
+  || fail "--plot unknown metric: $(cat "$T/plot.err")"
+figures "$T/legs" --plot joint_rms_deg --x walker.legscale 2> "$T/plot.err" \
+  && fail "--plot with an unknown key passed"
+grep -qF "its keys: walker.leg_scale, correction.thickness, correction.mode" "$T/plot.err" \
+  || fail "--plot unknown key: $(cat "$T/plot.err")"
+figures "$T/legs" --only maps --quiet > /dev/null || fail "maps of the legs sweep"
+[ -s "$T/legs/figures/sweep_penetration.png" ] || fail "no maps over leg_scale x thickness"
 
 # the step figure: three steps (one a frame), two modes, both verifications, 1 s each
 printf '%s\n' '{"name": "steps3", "base": {"experiment": "walk", "duration": 1.0,' \

@@ -8,13 +8,14 @@ from . import (artifacts as artifacts_mod, clips as clips_mod, common, contact a
                maps as maps_mod,
                paper_transition,
                paper_walk, readings as readings_mod, report, schema as schema_mod,
-               stepsize as stepsize_mod, sweep as sweep_mod)
+               plot as plot_mod, stepsize as stepsize_mod, sweep as sweep_mod)
 from .artifacts import artifacts, readings_closeups
 from .clips import clips
 from .contact import contact
 from .common import REPO
 from .maps import MAPS, sweep_maps
 from .paper_transition import fig2, fig3, fig4
+from .plot import PlotError, plot
 from .paper_walk import fig1, fig5, fig6_drawn, fig6_render
 from .readings import readings_fig
 from .stepsize import step_size
@@ -33,7 +34,7 @@ FILES = {  # the files of each figure in RESULTS_DIR/figures/
 # the modules that name metrics, readings or modes: each lists them (METRICS, READINGS, MODES)
 # for the schema check
 MODULES = (common, sweep_mod, paper_walk, paper_transition, readings_mod, artifacts_mod,
-           maps_mod, report, contact_mod, clips_mod, stepsize_mod)
+           maps_mod, report, contact_mod, clips_mod, stepsize_mod, plot_mod)
 
 
 def find_ct(opt):
@@ -78,7 +79,18 @@ def parse_args():
                     help="print only where the figures and the report are: no summary table, "
                          "and the figures this sweep cannot give counted, not listed (the "
                          "report says why)")
+    ap.add_argument("--plot", metavar="METRIC",
+                    help="draw only this metric of `ct schema` over the swept key --x (a line "
+                         "plot), --x and --y (a map), one line or panel per value of --by, into "
+                         "figures/plot_*.png; no report")
+    ap.add_argument("--x", metavar="KEY", help="--plot: the swept key along x")
+    ap.add_argument("--y", metavar="KEY", help="--plot: a second swept key (a map)")
+    ap.add_argument("--by", metavar="KEY", help="--plot: one line (or panel) per value of it")
     args = ap.parse_args()
+    if (args.x or args.y or args.by) and not args.plot:
+        ap.error("--x, --y and --by go with --plot METRIC")
+    if args.plot and not args.x:
+        ap.error("--plot needs --x KEY")
     args.names = FIGURES
     if args.only:
         args.names = [x for x in args.only.split(",") if x]
@@ -98,6 +110,16 @@ def main():
     sch = schema_mod.load(ct, args.schema)
     check_schema(sch)
     sw = Sweep(results, files, ct, sch, args.select, [])
+    if args.plot:   # one plot, no report
+        os.makedirs(os.path.join(results, "figures"), exist_ok=True)
+        try:
+            path, cap = plot(sw, os.path.join(results, "figures"), args.plot, args.x, args.y,
+                             args.by)
+        except PlotError as e:
+            print("figures: %s" % e, file=sys.stderr)
+            sys.exit(2)
+        print("figures: %s\n%s" % (path, cap))
+        return
     head, rows = table(sw.runs)
     if not args.quiet:
         print(text_table(head, rows))

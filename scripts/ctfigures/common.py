@@ -107,3 +107,16 @@ def metric_value(m, key):
     if c is not None and c in m and not m[c]:
         return float("nan")
     return float(v)
+
+
+def annotate_cells(ax, im, grid, fontsize=6):
+    """each finite value of a map's grid (rows = y) written in its cell, black on a light colour
+    and white on a dark one"""
+    import numpy as np
+    for yi, row in enumerate(grid):
+        for xi, v in enumerate(row):
+            if np.isfinite(v):
+                rgba = im.cmap(im.norm(v))
+                lum = 0.299 * rgba[0] + 0.587 * rgba[1] + 0.114 * rgba[2]
+                ax.text(xi + 0.5, yi + 0.5, cell(v), ha="center", va="center",
+                        fontsize=fontsize, color="k" if lum > 0.5 else "w")

@@ -1,5 +1,6 @@
-"""The sweep maps: speed x zone-thickness maps of the measures, one panel per mode (the modes in
-the schema's order), into sweep_penetration.png, sweep_liftoff.png, sweep_touchdown.png and
+"""The sweep maps: maps of the measures over two swept keys (speed x zone thickness when the
+sweep varies both, else its first two numeric keys), one panel per mode (the modes in the
+schema's order), into sweep_penetration.png, sweep_liftoff.png, sweep_touchdown.png and
 sweep_fidelity.png."""
 import math
 import os
@@ -9,7 +10,8 @@ import numpy as np
 import matplotlib.pyplot as plt
 from matplotlib.colors import LogNorm
 
-from .common import MODE_TITLES, cell, fmt, fnum, metric_value, nanrange, same, save_fig
+from .common import (MODE_TITLES, annotate_cells, fmt, fnum, metric_value, nanrange, same,
+                     save_fig)
 
 # the maps: file, title, [(metric, label with unit, colour map, centre or None)]
 MAPS = [
@@ -32,18 +34,35 @@ MAPS = [
 METRICS = tuple(row[0] for _, _, rows in MAPS for row in rows)  # checked against the schema
 
 
+# how the map axes show a swept key: (label, the value shown)
+AXES = {"coach.speed": ("coach speed (m/s)", fnum),
+        "correction.thickness": ("zone thickness (mm)", lambda v: fnum(1e3 * v))}
+
+
+def map_keys(sw):
+    """the two swept keys of the maps: coach.speed and correction.thickness when the sweep varies
+    both, else its first two numeric keys with two values or more (the mode aside); or None"""
+    def numeric(k):
+        vals = sw.values.get(k, [])
+        return len(vals) >= 2 and all(isinstance(v, (int, float)) and not isinstance(v, bool)
+                                      for v in vals)
+    if numeric("coach.speed") and numeric("correction.thickness"):
+        return "coach.speed", "correction.thickness"
+    keys = [k for k in sw.keys if k != "correction.mode" and numeric(k)]
+    return (keys[0], keys[1]) if len(keys) >= 2 else None
+
+
 def sweep_maps(sw, out):
-    """speed x thickness maps of the MAPS metrics, one panel per mode: [(path, caption)] or a
-    reason to skip"""
-    ks, kt = "coach.speed", "correction.thickness"
-    if ks not in sw.values or kt not in sw.values:
-        return [], ("the sweep does not vary both %s and %s (its keys: %s)"
-                    % (ks, kt, ", ".join(sw.keys) or "none"))
+    """maps of the MAPS metrics over two swept keys (map_keys), one panel per mode:
+    [(path, caption)] or a reason to skip"""
+    keys = map_keys(sw)
+    if not keys:
+        return [], ("the sweep does not vary two numeric keys with two values or more (its "
+                    "keys: %s)" % (", ".join(sw.keys) or "none"))
+    ks, kt = keys
+    (ylabel, yshow), (xlabel, xshow) = (AXES.get(k, (k, fnum)) for k in (ks, kt))
     speeds = sorted(sw.values[ks])
     thick = sorted(sw.values[kt])
-    if len(speeds) < 2 or len(thick) < 2:
-        return [], ("the sweep has %d speed(s) and %d thickness(es); the maps need at least two "
-                    "of each" % (len(speeds), len(thick)))
     others = {k: v for k, v in sw.ref.items() if k not in (ks, kt)}
     modes = [m for m in sw.schema.modes if any(sw.mode(r) == m for r in sw.walk)]
     grid = {}
@@ -90,21 +109,14 @@ def sweep_maps(sw, out):
                 a = axs[i][j]
                 im = a.pcolormesh(np.arange(len(thick) + 1), np.arange(len(speeds) + 1),
                                   vals[j], cmap=cmap, norm=norm, shading="flat")
-                for yi in range(len(speeds)):
-                    for xi in range(len(thick)):
-                        v = vals[j][yi][xi]
-                        if np.isfinite(v):
-                            rgba = im.cmap(im.norm(v))
-                            lum = 0.299 * rgba[0] + 0.587 * rgba[1] + 0.114 * rgba[2]
-                            a.text(xi + 0.5, yi + 0.5, cell(v), ha="center", va="center",
-                                   fontsize=5.5, color="k" if lum > 0.5 else "w")
+                annotate_cells(a, im, vals[j], fontsize=5.5)
                 a.set_xticks(np.arange(len(thick)) + 0.5)
-                a.set_xticklabels([fnum(1e3 * w) for w in thick], fontsize=7)
+                a.set_xticklabels([xshow(w) for w in thick], fontsize=7)
                 a.set_yticks(np.arange(len(speeds)) + 0.5)
-                a.set_yticklabels([fnum(v) for v in speeds], fontsize=7)
-                a.set_xlabel("zone thickness (mm)", fontsize=8)
+                a.set_yticklabels([yshow(v) for v in speeds], fontsize=7)
+                a.set_xlabel(xlabel, fontsize=8)
                 if j == 0:
-                    a.set_ylabel("coach speed (m/s)", fontsize=8)
+                    a.set_ylabel(ylabel, fontsize=8)
                 a.set_title("%s\n%s" % (MODE_TITLES.get(m, m), label), fontsize=7.5)
             cb = fig.colorbar(im, ax=list(axs[i]), shrink=0.9, pad=0.01, label=label,
                               extend=extend)
@@ -113,18 +125,18 @@ def sweep_maps(sw, out):
                 cb.ax.minorticks_off()
                 cb.set_ticks(ticks)
                 cb.set_ticklabels(["%.2g" % v for v in ticks])
-        fig.suptitle(textwrap.fill("%s: speed x zone thickness, one panel per mode%s" % (
-            title, (" (%s)" % ", ".join("%s = %s" % (k, fmt(v)) for k, v in others.items()))
+        fig.suptitle(textwrap.fill("%s: %s x %s, one panel per mode%s" % (
+            title, ks, kt, (" (%s)" % ", ".join("%s = %s" % (k, fmt(v)) for k, v in others.items()))
             if others else ""), int(9.5 * fig.get_figwidth())), fontsize=10)
         path = save_fig(fig, os.path.join(out, fname))
-        cap = ("%s for every speed (rows, m/s) and zone thickness (columns, mm) of the sweep, "
+        cap = ("%s for every %s (rows) and %s (columns) of the sweep, "
                "one panel per mode, the value in each cell, one colour scale per row spanning "
                "the corrected modes%s; ratios on a log scale, white at 1 (as the coach), "
                "signed delays white at 0; a blank cell: no such event in the run (its count "
                "is 0). %s. (coach and loop do not use the zone, and none and separating "
                "always use a zero-thickness zone, so their panels repeat along the thickness; "
                "separating is the project's variant, beyond the paper.)"
-               % (title, (" (the coach's values beyond it, for %s, take the end colour)"
+               % (title, ylabel, xlabel, (" (the coach's values beyond it, for %s, take the end colour)"
                           % ", ".join(beyond)) if beyond else "",
                   "; ".join("%s from %s to %s" % (k, fnum(lo), fnum(hi))
                             if np.isfinite(lo) else "%s: no event" % k
