@@ -19,7 +19,7 @@ CT_RUN_SKIP_SETUP=1 ./scripts/run "$T/tiny.json" "$T/out" > "$T/quiet.txt" 2>&1 
 n=$(wc -l < "$T/quiet.txt")
 [ "$n" -le 12 ] || fail "quiet: $n lines: $(cat "$T/quiet.txt")"
 grep -qF "| mode |" "$T/quiet.txt" || fail "quiet: no modes' table"
-grep -qF "scripts/run: the report is $T/out/report.md" "$T/quiet.txt" || fail "quiet: no report line"
+grep -qF "scripts/run: the report is $T/out/report.html" "$T/quiet.txt" || fail "quiet: no report line"
 grep -qF "figures: not made:" "$T/quiet.txt" && fail "quiet: the figures not made were listed"
 grep -qF "not made for this sweep" "$T/quiet.txt" || fail "quiet: the figures not made not counted"
 grep -qF " run " "$T/out/run.log" || fail "the log lacks the figures' run table"

@@ -19,6 +19,7 @@ from .plot import PlotError, plot
 from .paper_walk import fig1, fig5, fig6_drawn, fig6_render
 from .readings import readings_fig
 from .stepsize import step_size
+from .html import write_html
 from .report import markdown, table, text_table, write_report
 from .sweep import Sweep, load_results
 
@@ -183,6 +184,13 @@ def main():
             errors.append("sweep maps")
 
     rep_path = write_report(sw, md, items, maps, why, only, bool(args.only), render_note)
+    html_path, html_why = (None, "the sweep has no walking runs") if not walk else (None, None)
+    if walk:
+        try:
+            html_path, html_why = write_html(sw, head, rows, items, maps)
+        except Exception as e:  # the page must not lose the figures and report.md
+            html_path, html_why = None, "failed: %s: %s" % (type(e).__name__, e)
+            errors.append("report.html")
     made = [p for _, p, _ in items if p] + [p for p, _ in maps]
     missing = [(title, cap) for title, path, cap in items if not path]
     if args.quiet:
@@ -196,5 +204,9 @@ def main():
             print("figures: not made: %s: %s" % (title, cap), file=sys.stderr)
         if why:
             print("figures: no sweep maps: %s" % why, file=sys.stderr)
+    if html_path:
+        print("figures: report.html: %s" % html_path)
+    elif html_why:
+        print("figures: no report.html: %s" % html_why, file=sys.stderr)
     if errors:
         sys.exit("figures: %d figure(s) failed: %s" % (len(errors), "; ".join(errors)))

@@ -1,0 +1,80 @@
+#!/usr/bin/env bash
+# cli_report_html.sh BUILD_DIR: report.html opened in a real browser (Debian's headless
+# Chromium): every replay loaded both skeletons with its run's frame count, no error reported,
+# the slider moves the pose (the page's #selftest), a screenshot shows the trainee drawn; no
+# http(s) source in the page or its scripts; a sweep over other keys gets its plot menus.
+set -uo pipefail
+CT="$(cd "$1" && pwd)/ct"
+cd "$(dirname "$0")/.."
+T=$(mktemp -d)
+trap 'rm -rf "$T"' EXIT
+fails=0
+fail() { echo "FAIL: $*" >&2; fails=$((fails + 1)); }
+command -v chromium > /dev/null || { echo "cli_report_html: FAIL: no chromium (scripts/deps installs it)" >&2; exit 1; }
+browser() {   # browser ARGS... URL: headless Chromium, software WebGL, no profile left behind
+  timeout 180 chromium --headless --no-sandbox --disable-gpu --use-gl=swiftshader \
+    --enable-unsafe-swiftshader --user-data-dir="$T/profile" --virtual-time-budget=20000 "$@" \
+    2> "$T/browser.err"
+}
+
+printf '%s\n' '{"name": "page", "base": {"experiment": "walk", "duration": 1.0,' \
+  ' "walker": {"leg_scale": 1.05}, "output": {"trajectory": true}},' \
+  ' "sweep": {"walker.leg_scale": [1.0, 1.05], "correction.mode": ["none", "dissymmetric"]}}' \
+  > "$T/page.json"
+"$CT" sweep "$T/page.json" -o "$T/page" -j 2 -q > /dev/null || fail "sweep"
+./scripts/figures "$T/page" --ct "$CT" --render never --quiet > "$T/fig.out" 2>&1 \
+  || fail "figures: $(tail -3 "$T/fig.out")"
+page="$T/page/report.html"
+[ -s "$page" ] || fail "no report.html ($(cat "$T/fig.out"))"
+for f in three.min.js BVHLoader.js OrbitControls.js plotly.min.js; do
+  [ -s "$T/page/report_assets/$f" ] || fail "report_assets/$f missing"
+done
+# nothing fetched at view time: no http(s) source or link in the page, no http(s) source in its
+# scripts (plotly.js's strings hold attribution links, <a href>, which load nothing)
+grep -EHn "(src|href)=[\"']?https?://" "$page" && fail "an http(s) source or link in the page"
+grep -EHn "src=[\"']?https?://|url\([\"']?https?://" "$T"/page/report_assets/*.js \
+  && fail "an http(s) source in the page's scripts"
+grep -EHn "(import[^;]*from|fetch\(|XMLHttpRequest\(\)\.open\()[^;]*[\"']https?://" "$page" \
+  "$T"/page/report_assets/*.js && fail "an http(s) import or fetch"
+
+browser --dump-dom "file://$page#selftest" > "$T/dom.html" || fail "chromium --dump-dom: $(tail -3 "$T/browser.err")"
+./scripts/python - "$T/dom.html" "$T/page/metrics.json" <<'PY' || fail "the page's state"
+import html, json, re, sys
+dom = open(sys.argv[1]).read()
+m = re.search(r'<pre id="ct-state"[^>]*>(.*?)</pre>', dom, re.S)
+assert m, "no ct-state in the page"
+st = json.loads(html.unescape(m.group(1)))
+assert st["ready"], st
+assert st["errors"] == [], st["errors"]
+runs = json.load(open(sys.argv[2]))["runs"]
+frames = {r["id"]: r["metrics"]["frames"] for r in runs}
+assert len(st["runs"]) == 2, st["runs"]   # one replay per mode, at the reference leg scale
+for r in st["runs"]:
+    assert r["trainee_frames"] == r["coach_frames"] == r["frames"] == frames[r["id"]], r
+assert st["frames_loaded"] == sum(2 * r["frames"] for r in st["runs"]), st
+assert st["slider_changes_pose"], st
+print("cli_report_html: %d replays, %d frames loaded, the slider moves the pose"
+      % (len(st["runs"]), st["frames_loaded"]))
+PY
+browser --window-size=1300,1000 --screenshot="$T/shot.png" "file://$page#selftest" \
+  || fail "chromium --screenshot: $(tail -3 "$T/browser.err")"
+./scripts/python - "$T/shot.png" <<'PY' || fail "the screenshot shows no trainee"
+import sys
+import numpy as np
+import matplotlib.image as mpimg
+img = mpimg.imread(sys.argv[1])[:, :, :3]
+# the trainee's blue (0x2255cc) and the view's background differ: count the blue pixels
+blue = (np.abs(img[:, :, 0] - 0x22 / 255) < 0.12) & (np.abs(img[:, :, 1] - 0x55 / 255) < 0.12) \
+    & (img[:, :, 2] > 0.55)
+assert blue.sum() > 300, "%d blue pixels" % blue.sum()
+assert img.std() > 0.05, "a blank screenshot (std %.3f)" % img.std()
+print("cli_report_html: the screenshot holds %d pixels of the trainee" % blue.sum())
+PY
+# the plots know the sweep's own keys
+grep -qF '"keys": ["walker.leg_scale", "correction.mode"]' "$page" || fail "the plot menus lack the sweep's keys"
+
+if [ $fails -ne 0 ]; then
+  echo "cli_report_html: $fails failure(s)" >&2
+  exit 1
+fi
+echo "cli_report_html: ok"
