@@ -70,6 +70,21 @@ assert blue.sum() > 300, "%d blue pixels" % blue.sum()
 assert img.std() > 0.05, "a blank screenshot (std %.3f)" % img.std()
 print("cli_report_html: the screenshot holds %d pixels of the trainee" % blue.sum())
 PY
+# on a terrain the ground under the feet is drawn (trajectory.csv's ground along the path)
+printf '%s\n' '{"name": "steps", "base": {"experiment": "walk", "duration": 1.5,' \
+  ' "terrain": {"kind": "steps", "x_start": 0.5, "step_height": 0.05}, "output": {"trajectory": true}},' \
+  ' "sweep": {"correction.mode": ["coach", "none"]}}' > "$T/steps.json"
+"$CT" sweep "$T/steps.json" -o "$T/steps" -j 2 -q > /dev/null || fail "terrain sweep"
+./scripts/figures "$T/steps" --ct "$CT" --render never --quiet --only artifacts > /dev/null 2>&1 \
+  || fail "figures of the terrain sweep"
+browser --dump-dom "file://$T/steps/report.html#selftest" > "$T/dom2.html" || fail "chromium (terrain)"
+./scripts/python - "$T/dom2.html" <<'PY' || fail "the terrain page's state"
+import html, json, re, sys
+st = json.loads(html.unescape(re.search(r'<pre id="ct-state"[^>]*>(.*?)</pre>',
+                                        open(sys.argv[1]).read(), re.S).group(1)))
+assert st["ready"] and st["errors"] == [], st
+assert len(st["runs"]) == 2 and all(r["ground_samples"] > 10 for r in st["runs"]), st["runs"]
+PY
 # the plots know the sweep's own keys
 grep -qF '"keys": ["walker.leg_scale", "correction.mode"]' "$page" || fail "the plot menus lack the sweep's keys"
 

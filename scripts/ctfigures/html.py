@@ -14,7 +14,7 @@ import os
 import shutil
 import subprocess
 
-from .common import MODE_TITLES, POINTS, same, write_text
+from .common import MODE_TITLES, POINTS, getpath, same, write_text
 from .events import Events, contact_height
 from .report import table
 
@@ -78,14 +78,28 @@ def _replay(sw, mode):
     h = contact_height(sw.schema, run)
     points, events = {}, []
     for s, side in (("r", "right"), ("l", "left")):
+        # on a terrain the points' heights are above the ground (docs/terrain.md): the ground
+        # under the foot is added back to draw them
+        terrain = getpath(run, "config.terrain.kind", "flat") != "flat"
         points[s] = {"x": [[round(float(v), 5) for v in tr.c["%s_%s_x_t" % (s, p)]]
                            for p in POINTS],
                      "z": [[round(float(v), 5) for v in tr.c["%s_%s_z_t" % (s, p)]]
-                           for p in POINTS]}
+                           for p in POINTS],
+                     "ground": [round(float(v), 5) for v in tr.c["%s_ground" % s]]
+                     if terrain else []}
         ev = Events(tr, s, "t", h, sw.schema.events)
         events += [{"frame": int(k), "kind": "touchdown", "side": side} for k in ev.touchdowns]
         events += [{"frame": int(k), "kind": "lift-off", "side": side} for k in ev.liftoffs]
-    return {"id": run["id"], "mode": mode, "title": MODE_TITLES.get(mode, mode),
+    # on a terrain: the ground under the feet along the path (trajectory.csv's ground under
+    # each foot's foot_base), drawn as a strip; the flat floor needs none
+    ground = []
+    if getpath(run, "config.terrain.kind", "flat") != "flat":
+        pairs = sorted(set((round(float(x), 3), round(float(g), 4))
+                           for s in ("r", "l")
+                           for x, g in zip(tr.c["%s_foot_base_x_t" % s], tr.c["%s_ground" % s])))
+        step = max(1, len(pairs) // 600)
+        ground = [list(p) for p in pairs[::step]]
+    return {"id": run["id"], "mode": mode, "title": MODE_TITLES.get(mode, mode), "ground": ground,
             "frames": tr.n, "fps": round(1.0 / tr.dt, 6), "contact_height": h,
             "trainee_bvh": bvh[0], "coach_bvh": bvh[1], "points": points,
             "events": sorted(events, key=lambda e: e["frame"])}, None
@@ -163,7 +177,8 @@ figcaption { font-size: 13px; color: #333; max-width: 1100px; }
 <div id="controls"><select id="run"></select>
 <button id="play">play</button> speed <select id="speed"><option>0.1</option>
 <option>0.25</option><option>0.5</option><option selected>1</option><option>2</option></select>
-frame <input id="frame" type="range" min="0" max="0" value="0" style="width:520px">
+frame <input id="frame" type="range" min="0" max="0" value="0" list="ticks"
+style="width:520px"><datalist id="ticks"></datalist>
 <span id="time"></span></div>
 <div id="events"></div>
 <div id="view"></div>

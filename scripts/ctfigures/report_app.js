@@ -101,7 +101,12 @@
 
   function load(i) {
     var rp = data.replays[i];
-    if (cur) { cur.trainee.dispose(); cur.coach.dispose(); cur.points.forEach(function (p) { scene.remove(p.mesh); }); }
+    if (cur) {
+      cur.trainee.dispose();
+      cur.coach.dispose();
+      cur.points.forEach(function (p) { scene.remove(p.mesh); });
+      if (cur.strip) scene.remove(cur.strip);
+    }
     var trainee = new Body(rp.trainee_bvh, 0x2255cc, 1.0);
     var coach = new Body(rp.coach_bvh, 0x888888, 0.35);
     var points = [];
@@ -110,13 +115,35 @@
       for (var k = 0; k < rp.points[s].x.length; k++) {
         var mesh = new THREE.Mesh(new THREE.SphereGeometry(0.018, 8, 6), pointMat.off);
         scene.add(mesh);
-        points.push({mesh: mesh, x: rp.points[s].x[k], z: rp.points[s].z[k], foot: foot});
+        points.push({mesh: mesh, x: rp.points[s].x[k], z: rp.points[s].z[k], foot: foot,
+                     ground: rp.points[s].ground});
       }
     });
-    cur = {rp: rp, trainee: trainee, coach: coach, points: points};
+    // a terrain: the ground under the feet along the path, a strip 1.2 m wide
+    var strip = null;
+    if (rp.ground && rp.ground.length > 1) {
+      var pos = [], idx = [];
+      rp.ground.forEach(function (g, i) {
+        pos.push(-0.6, g[1], g[0], 0.6, g[1], g[0]);
+        if (i > 0) idx.push(2 * i - 2, 2 * i - 1, 2 * i, 2 * i - 1, 2 * i + 1, 2 * i);
+      });
+      var geo = new THREE.BufferGeometry();
+      geo.setAttribute("position", new THREE.Float32BufferAttribute(pos, 3));
+      geo.setIndex(idx);
+      geo.computeVertexNormals();
+      strip = new THREE.Mesh(geo, new THREE.MeshLambertMaterial({color: 0xb08a5a, side: THREE.DoubleSide}));
+      scene.add(strip);
+    }
+    cur = {rp: rp, trainee: trainee, coach: coach, points: points, strip: strip};
     slider.max = String(rp.frames - 1);
-    var ev = document.getElementById("events");
+    var ev = document.getElementById("events"), ticks = document.getElementById("ticks");
     ev.innerHTML = "";
+    ticks.innerHTML = "";
+    rp.events.forEach(function (e) {   // the events marked on the slider too
+      var o = document.createElement("option");
+      o.value = String(e.frame);
+      ticks.appendChild(o);
+    });
     rp.events.forEach(function (e) {
       var b = document.createElement("button");
       b.textContent = e.side + " " + e.kind + " " + (e.frame / rp.fps).toFixed(2) + " s";
@@ -127,7 +154,7 @@
     state.runs.forEach(function (r) { if (r.id === rp.id) found = true; });
     if (!found) {
       state.runs.push({id: rp.id, mode: rp.mode, frames: rp.frames, trainee_frames: trainee.frames,
-                       coach_frames: coach.frames});
+                       coach_frames: coach.frames, ground_samples: rp.ground.length});
       state.frames_loaded += trainee.frames + coach.frames;
     }
     // seen from the walker's right (file axes: X left, Y up, Z forward), a little ahead
@@ -145,7 +172,7 @@
     cur.points.forEach(function (p) {
       if (p.foot) p.foot.getWorldPosition(fp);
       // file axes: X = the walker's y (from the foot), Y = its z, Z = its x
-      p.mesh.position.set(fp.x, p.z[frame], p.x[frame]);
+      p.mesh.position.set(fp.x, p.z[frame] + (p.ground.length ? p.ground[frame] : 0), p.x[frame]);
       p.mesh.material = p.z[frame] <= cur.rp.contact_height ? pointMat.on : pointMat.off;
     });
     // the camera follows the trainee's pelvis, keeping the user's orbit around it
