@@ -17,6 +17,9 @@ class PlotError(Exception):
 
 
 def _check(sw, metric, keys):
+    if not sw.walk:
+        raise PlotError("--plot: the sweep has no walking runs (the metrics of `ct schema` are "
+                        "the walk experiment's)")
     if metric not in sw.schema.metric_keys:
         raise PlotError("--plot %s: not a metric of `ct schema`; the metrics: %s"
                         % (metric, ", ".join(sw.schema.metric_keys)))
