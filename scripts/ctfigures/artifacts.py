@@ -7,10 +7,11 @@ import os
 import numpy as np
 import matplotlib.pyplot as plt
 
-from .common import MODE_TITLES, fmt, fnum, getpath, save_fig
+from .common import MODE_TITLES, fmt, fnum, save_fig
 from .events import band_bottom, band_top, coach_centres, contact_height, crossings, \
     zone_in_effect
 from .readings import READING_MODES, claims, reading_label, reading_of, value_rank
+from .stepsize import step_of
 
 LIFTOFF_WIN = (0.1, 0.06)  # the close-ups' windows, s before and after the coach's crossing
 TOUCHDOWN_WIN = (0.1, 0.04)
@@ -118,11 +119,9 @@ def artifacts(sw, out):
     slow = min(modes, key=lambda m: sw.reference(m)["metrics"]["touchdown_slowdown_ratio"])
     snap = max(modes, key=lambda m: sw.reference(m)["metrics"]["liftoff_snap_ratio"])
     h = contact_height(sch, refrun)
-    rc = refrun["config"]
     verdict = claims(*(sw.reference(m)["metrics"] if sw.reference(m) else None
                        for m in ("none", "symmetric", "dissymmetric")),
-                     step_ms=1e3 * min(getpath(rc, "correction.dt_max", 0.005),
-                                       1.0 / getpath(rc, "fps", 100)))
+                     step_ms=1e3 * step_of(refrun))
     cap = ("The paper's two artifacts, close up. The right foot's lowest point (of heel, "
            "foot_base, toe_base, toe_tip) of the coach (dashed, grey) and the trainee (blue), "
            "one marker per frame, from %s s before to %s s after the coach's lowest point comes "

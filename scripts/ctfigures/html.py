@@ -76,11 +76,11 @@ def _replay(sw, mode):
     if bvh is None:
         return None, why
     h = contact_height(sw.schema, run)
+    # on a terrain the points' heights are above the ground (docs/terrain.md)
+    terrain = getpath(run, "config.terrain.kind", "flat") != "flat"
     points, events = {}, []
     for s, side in (("r", "right"), ("l", "left")):
-        # on a terrain the points' heights are above the ground (docs/terrain.md): the ground
-        # under the foot is added back to draw them
-        terrain = getpath(run, "config.terrain.kind", "flat") != "flat"
+        # the ground under the foot is added back to draw them on a terrain
         points[s] = {"x": [[round(float(v), 5) for v in tr.c["%s_%s_x_t" % (s, p)]]
                            for p in POINTS],
                      "z": [[round(float(v), 5) for v in tr.c["%s_%s_z_t" % (s, p)]]
@@ -93,7 +93,7 @@ def _replay(sw, mode):
     # on a terrain: the ground under the feet along the path (trajectory.csv's ground under
     # each foot's foot_base), drawn as a strip; the flat floor needs none
     ground = []
-    if getpath(run, "config.terrain.kind", "flat") != "flat":
+    if terrain:
         pairs = sorted(set((round(float(x), 3), round(float(g), 4))
                            for s in ("r", "l")
                            for x, g in zip(tr.c["%s_foot_base_x_t" % s], tr.c["%s_ground" % s])))

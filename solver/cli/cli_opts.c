@@ -90,7 +90,6 @@ int ct_cli_parse(const char* cmd, const ct_cli_opt* opts, int n, int max_pos,
     }
     if (out->ngiven >= CT_CLI_MAX_GIVEN) return ct_cli_usage_error(cmd, "too many options");
     out->value[k] = opts[k].arg ? v : "";
-    out->count[k]++;
     out->given_opt[out->ngiven] = k;
     out->given_val[out->ngiven++] = out->value[k];
   }

@@ -21,7 +21,6 @@ typedef struct ct_cli_opt_ {
 typedef struct ct_cli_args_ {
   const char* value[CT_CLI_MAX_OPTS];  // option i's argument (the last one given), or "" for a
                                        // flag; NULL when absent
-  int count[CT_CLI_MAX_OPTS];          // how many times option i was given
   const char* pos[CT_CLI_MAX_POS];     // the positional arguments, in order
   int npos;
   int given_opt[CT_CLI_MAX_GIVEN];     // every option given, in order (a repeatable option's
