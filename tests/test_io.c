@@ -197,6 +197,69 @@ static void test_read_mkdir(const char* dir) {
   CT_CHECK(strstr(err, "invalid directory name") != NULL);
 }
 
+// reading what is not a file, reading with a bound, and the output directory's check
+static void test_read_odd(const char* dir) {
+  char path[512], err[1024], longdir[5000];
+  size_t len = 99;
+  int n;
+  // a directory: fopen and ftell once gave LONG_MAX, and the message was never written
+  err[0] = 0;
+  CT_CHECK(ct_read_file(dir, &len, err, (int)sizeof(err)) == NULL);
+  CT_CHECK(strstr(err, ": cannot read: is a directory") != NULL && strncmp(err, dir, strlen(dir)) == 0);
+  // a bound: a larger file is refused by its size, a smaller one read
+  snprintf(path, sizeof(path), "%s/ten.txt", dir);
+  write_file(path, "0123456789");
+  err[0] = 0;
+  CT_CHECK(ct_read_file_max(path, 9, "a config", &len, err, (int)sizeof(err)) == NULL);
+  CT_CHECK(strstr(err, "ten.txt: 10 bytes, more than a config can be (9 bytes)") != NULL);
+  {
+    char* t = ct_read_file_max(path, 10, "a config", &len, err, (int)sizeof(err));
+    CT_CHECK(t != NULL && len == 10 && !strcmp(t, "0123456789"));
+    free(t);
+  }
+  // a pipe has no size: read to its end
+  {
+    FILE* fp = popen("printf 'from a pipe'", "r");
+    char fdpath[64];
+    char* t;
+    CT_CHECK(fp != NULL);
+    if (fp) {
+      snprintf(fdpath, sizeof(fdpath), "/dev/fd/%d", fileno(fp));
+      t = ct_read_file(fdpath, &len, err, (int)sizeof(err));
+      CT_CHECK(t != NULL && len == 11 && !strcmp(t, "from a pipe"));
+      free(t);
+      pclose(fp);
+    }
+  }
+  // the output directory: nothing is created by the check
+  snprintf(path, sizeof(path), "%s/new/deeper", dir);
+  CT_CHECK(ct_outdir_check(path, 100, err, (int)sizeof(err)) == CT_OK);
+  {
+    struct stat st;
+    snprintf(path, sizeof(path), "%s/new", dir);
+    CT_CHECK(stat(path, &st) != 0);
+  }
+  CT_CHECK(ct_outdir_check(dir, 100, err, (int)sizeof(err)) == CT_OK);
+  snprintf(path, sizeof(path), "%s/ten.txt", dir);
+  err[0] = 0;
+  CT_CHECK(ct_outdir_check(path, 100, err, (int)sizeof(err)) == CT_ERR_IO);
+  CT_CHECK(strstr(err, "ten.txt: cannot write into it: ") && strstr(err, "ten.txt is not a directory"));
+  snprintf(path, sizeof(path), "%s/ten.txt/a/b", dir);
+  err[0] = 0;
+  CT_CHECK(ct_outdir_check(path, 100, err, (int)sizeof(err)) == CT_ERR_IO);
+  CT_CHECK(strstr(err, "ten.txt/a/b: cannot write into it: ") && strstr(err, "ten.txt is not a directory"));
+  CT_CHECK(ct_outdir_check("relative/name", 100, err, (int)sizeof(err)) == CT_OK);
+  // a name that leaves no room for the files under it (4060 + 100 > 4095)
+  n = snprintf(longdir, sizeof(longdir), "%s/", dir);
+  for (; n < 4060; n++) longdir[n] = n % 100 ? 'd' : '/';  // components of 99 characters
+  longdir[n] = 0;
+  err[0] = 0;
+  CT_CHECK(ct_outdir_check(longdir, 100, err, (int)sizeof(err)) == CT_ERR_IO);
+  CT_CHECK(strstr(err, "the output directory's name has 4060 characters; the files under it need 100 more") != NULL);
+  longdir[3900] = 0;
+  CT_CHECK(ct_outdir_check(longdir, 100, err, (int)sizeof(err)) == CT_OK);
+}
+
 int main(void) {
   char tmpl[] = "/tmp/ct_test_io_XXXXXX", cmd[600];
   char* dir = mkdtemp(tmpl);
@@ -206,6 +269,7 @@ int main(void) {
     test_write_shared(dir);  // first: it squats the names of a fresh process's counter
     test_write_errors(dir);
     test_read_mkdir(dir);
+    test_read_odd(dir);
     snprintf(cmd, sizeof(cmd), "rm -rf '%s'", dir);
     CT_CHECK(system(cmd) == 0);
   }

@@ -97,6 +97,74 @@ static void test_write(const char* dir) {
   }
 }
 
+// a key given twice in one object is an error at its JSON path (readers disagree on which one
+// holds: cJSON the first, Python and jq the last); the same key in two objects is not
+static void test_duplicates(const char* dir) {
+  char big[4096], path[512], err[512];
+  int n;
+  cJSON* json;
+  CT_CHECK(fails_with(dir, "dup.json", "{\"duration\": 1.0, \"duration\": 2.0}",
+                      "dup.json: $.duration: key given twice in the same object"));
+  CT_CHECK(fails_with(dir, "dup2.json", "{\"coach\": {\"bvh_map\": {\"pelvis\": \"a\", \"x\": 1, "
+                      "\"pelvis\": \"b\"}}}", "dup2.json: $.coach.bvh_map.pelvis: key given twice"));
+  CT_CHECK(fails_with(dir, "dup3.json", "{\"runs\": [{}, {\"a\": 1, \"a\": 1}]}",
+                      "dup3.json: $.runs[1].a: key given twice"));
+  CT_CHECK(fails_with(dir, "dup4.json", "{\"a b\": 1, \"a b\": 2}", "dup4.json: $[\"a b\"]: key given"));
+  // a large object (sorted, not pairwise): the first key that repeats an earlier one, in order
+  n = snprintf(big, sizeof(big), "{");
+  for (int i = 0; i < 200; i++) n += snprintf(big + n, sizeof(big) - (size_t)n, "\"k%d\": %d, ", i, i);
+  snprintf(big + n, sizeof(big) - (size_t)n, "\"k150\": 0, \"k20\": 0}");
+  CT_CHECK(n < (int)sizeof(big) - 40);
+  CT_CHECK(fails_with(dir, "dup5.json", big, "dup5.json: $.k150: key given twice"));
+  // the same key in sibling and nested objects is fine
+  put(dir, "nodup.json", "{\"a\": {\"a\": 1}, \"b\": {\"a\": 2}, \"c\": [{\"a\": 1}, {\"a\": 2}]}", 57,
+      path, sizeof(path));
+  json = ct_json_load(path, NULL, err, (int)sizeof(err));
+  CT_CHECK(json != NULL);
+  cJSON_Delete(json);
+}
+
+// nesting past cJSON's limit is said as such; a byte order mark is skipped; a directory named
+static void test_odd_texts(const char* dir) {
+  static char deep[5000];
+  char path[512], err[512];
+  cJSON* json;
+  int n = 0;
+  for (int i = 0; i < 1500; i++) deep[n++] = '[';
+  for (int i = 0; i < 1500; i++) deep[n++] = ']';
+  deep[n] = 0;
+  CT_CHECK(fails_with(dir, "deep.json", deep, "deep.json: arrays and objects nested 1500 deep, "
+                      "deeper than the 1000 levels JSON is read to"));
+  // brackets inside strings are not nesting: an ordinary syntax error
+  CT_CHECK(fails_with(dir, "strs.json", "{\"a\": \"[[[[[[\" x}", "strs.json: line 1, column 16: invalid JSON"));
+  put(dir, "bom.json", "\xEF\xBB\xBF{\"a\": 1}", 11, path, sizeof(path));
+  json = ct_json_load(path, NULL, err, (int)sizeof(err));
+  CT_CHECK(json != NULL && cJSON_GetObjectItem(json, "a") && cJSON_GetObjectItem(json, "a")->valueint == 1);
+  cJSON_Delete(json);
+  err[0] = 0;
+  CT_CHECK(ct_json_load(dir, NULL, err, (int)sizeof(err)) == NULL);
+  CT_CHECK(strstr(err, ": cannot read: is a directory") != NULL);
+  // a config larger than a config can be: refused before it is parsed
+  snprintf(path, sizeof(path), "%s/big.json", dir);
+  {
+    FILE* fp = fopen(path, "w");
+    CT_CHECK(fp != NULL);
+    if (fp) {
+      fputs("{\"a\": [", fp);
+      for (size_t i = 0; i < CT_JSON_CONFIG_MAX_BYTES / 2; i++) fputs("0,", fp);
+      fputs("0]}", fp);
+      fclose(fp);
+    }
+  }
+  err[0] = 0;
+  CT_CHECK(ct_json_load_config(path, NULL, err, (int)sizeof(err)) == NULL);
+  // 7 + 2 x 2097152 + 3 bytes
+  CT_CHECK(strstr(err, "big.json: 4194314 bytes, more than a config can be (4194304 bytes)") != NULL);
+  json = ct_json_load(path, NULL, err, (int)sizeof(err));  // no bound: read
+  CT_CHECK(json != NULL && cJSON_GetArraySize(cJSON_GetObjectItem(json, "a")) == 2097153);
+  cJSON_Delete(json);
+}
+
 int main(void) {
   char tmpl[] = "/tmp/ct_test_json_XXXXXX", cmd[600];
   char* dir = mkdtemp(tmpl);
@@ -104,6 +172,8 @@ int main(void) {
   if (dir) {
     test_load(dir);
     test_write(dir);
+    test_duplicates(dir);
+    test_odd_texts(dir);
     snprintf(cmd, sizeof(cmd), "rm -rf '%s'", dir);
     CT_CHECK(system(cmd) == 0);
   }

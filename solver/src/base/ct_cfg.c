@@ -5,6 +5,7 @@
 #include <math.h>
 #include <stdarg.h>
 #include <stdio.h>
+#include <stdlib.h>
 #include <string.h>
 
 void ct_cfg_begin(ct_cfg* c, const char* file, char* err, int err_sz) {
@@ -25,6 +26,15 @@ int ct_cfg_error(ct_cfg* c, const char* path, const char* fmt, ...) {
   if (c->err && c->err_sz > 0) snprintf(c->err, (size_t)c->err_sz, "%s: %s: %s", c->file, path, msg);
   c->failed = 1;
   return 0;
+}
+
+// v in the fewest significant digits that read back to it (3600.0001, not 3600)
+static const char* num_text(double v, char* buf, size_t sz) {
+  for (int prec = 6; prec <= 17; prec++) {
+    snprintf(buf, sz, "%.*g", prec, v);
+    if (strtod(buf, NULL) == v) break;
+  }
+  return buf;
 }
 
 static void obj_init(ct_cfg_obj* o, const cJSON* node, const char* path) {
@@ -80,8 +90,11 @@ int ct_cfg_number(ct_cfg* c, ct_cfg_obj* o, const char* key, double* out, double
   if (!it) return 1;
   child_path(path, sizeof(path), o, key);
   if (!cJSON_IsNumber(it)) return ct_cfg_error(c, path, "expected a number");
-  if (!isfinite(it->valuedouble) || it->valuedouble < lo || it->valuedouble > hi)
-    return ct_cfg_error(c, path, "%g is out of range [%g, %g]", it->valuedouble, lo, hi);
+  if (!isfinite(it->valuedouble) || it->valuedouble < lo || it->valuedouble > hi) {
+    char v[32], a[32], b[32];
+    return ct_cfg_error(c, path, "%s is out of range [%s, %s]", num_text(it->valuedouble, v, 32),
+                        num_text(lo, a, 32), num_text(hi, b, 32));
+  }
   *out = it->valuedouble;
   return 1;
 }
@@ -94,8 +107,11 @@ int ct_cfg_int(ct_cfg* c, ct_cfg_obj* o, const char* key, int* out, int lo, int 
   child_path(path, sizeof(path), o, key);
   if (!cJSON_IsNumber(it) || it->valuedouble != floor(it->valuedouble))
     return ct_cfg_error(c, path, "expected an integer");
-  if (it->valuedouble < lo || it->valuedouble > hi)
-    return ct_cfg_error(c, path, "%g is out of range [%d, %d]", it->valuedouble, lo, hi);
+  if (it->valuedouble < lo || it->valuedouble > hi) {
+    char v[32];
+    return ct_cfg_error(c, path, "%s is out of range [%d, %d]", num_text(it->valuedouble, v, 32),
+                        lo, hi);
+  }
   *out = (int)it->valuedouble;
   return 1;
 }

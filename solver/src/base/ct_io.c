@@ -96,30 +96,76 @@ ct_status ct_write_atomic_shared(const char* path, const char* data, size_t len,
   return write_atomic(path, data, len, 1, err, err_sz);
 }
 
-char* ct_read_file(const char* path, size_t* len, char* err, int err_sz) {
-  FILE* fp = fopen(path, "rb");
+char* ct_read_file_max(const char* path, size_t max_bytes, const char* what, size_t* len,
+                       char* err, int err_sz) {
+  struct stat st;
   char* buf = NULL;
-  long sz;
-  if (!fp) {
+  size_t n = 0, cap = 0;
+  int fd = open(path, O_RDONLY);
+  if (len) *len = 0;
+  if (fd < 0) {
     snprintf(err, (size_t)err_sz, "%s: cannot open: %s", path, strerror(errno));
     return NULL;
   }
-  if (fseek(fp, 0, SEEK_END) != 0 || (sz = ftell(fp)) < 0 || fseek(fp, 0, SEEK_SET) != 0) {
-    snprintf(err, (size_t)err_sz, "%s: cannot read", path);
-    fclose(fp);
+  // a directory opens, but its size is meaningless and reading it fails: say what it is
+  if (fstat(fd, &st) != 0) {
+    snprintf(err, (size_t)err_sz, "%s: cannot read: %s", path, strerror(errno));
+    close(fd);
     return NULL;
   }
-  buf = (char*)malloc((size_t)sz + 1);
-  if (!buf || fread(buf, 1, (size_t)sz, fp) != (size_t)sz) {
-    snprintf(err, (size_t)err_sz, "%s: cannot read", path);
-    free(buf);
-    fclose(fp);
+  if (S_ISDIR(st.st_mode)) {
+    snprintf(err, (size_t)err_sz, "%s: cannot read: is a directory", path);
+    close(fd);
     return NULL;
   }
-  fclose(fp);
-  buf[sz] = 0;
-  if (len) *len = (size_t)sz;
+  if (max_bytes > 0 && S_ISREG(st.st_mode) && (unsigned long long)st.st_size > max_bytes) {
+    snprintf(err, (size_t)err_sz, "%s: %lld bytes, more than %s can be (%zu bytes)", path,
+             (long long)st.st_size, what ? what : "the file", max_bytes);
+    close(fd);
+    return NULL;
+  }
+  // read to the end (a pipe has no size): the buffer grows as bytes arrive
+  for (;;) {
+    ssize_t got;
+    if (n + 1 >= cap) {
+      size_t want = cap ? 2 * cap : (S_ISREG(st.st_mode) ? (size_t)st.st_size + 2 : 65536);
+      char* grown;
+      if (want < n + 2) want = n + 2;
+      if (!(grown = (char*)realloc(buf, want))) {
+        snprintf(err, (size_t)err_sz, "%s: cannot read: out of memory for %zu bytes", path, want);
+        free(buf);
+        close(fd);
+        return NULL;
+      }
+      buf = grown;
+      cap = want;
+    }
+    got = read(fd, buf + n, cap - 1 - n);
+    if (got < 0 && errno == EINTR) continue;
+    if (got < 0) {
+      snprintf(err, (size_t)err_sz, "%s: cannot read: %s", path, strerror(errno));
+      free(buf);
+      close(fd);
+      return NULL;
+    }
+    if (got == 0) break;
+    n += (size_t)got;
+    if (max_bytes > 0 && n > max_bytes) {
+      snprintf(err, (size_t)err_sz, "%s: more than %s can be (%zu bytes)", path,
+               what ? what : "the file", max_bytes);
+      free(buf);
+      close(fd);
+      return NULL;
+    }
+  }
+  close(fd);
+  buf[n] = 0;
+  if (len) *len = n;
   return buf;
+}
+
+char* ct_read_file(const char* path, size_t* len, char* err, int err_sz) {
+  return ct_read_file_max(path, 0, NULL, len, err, err_sz);
 }
 
 ct_status ct_mkdir_p(const char* path, char* err, int err_sz) {
@@ -142,4 +188,51 @@ ct_status ct_mkdir_p(const char* path, char* err, int err_sz) {
     }
   }
   return CT_OK;
+}
+
+ct_status ct_outdir_check(const char* dir, size_t reserve, char* err, int err_sz) {
+  char tmp[CT_PATH_MAX];
+  size_t n = strlen(dir);
+  struct stat st;
+  if (n == 0) {
+    snprintf(err, (size_t)err_sz, "the output directory is an empty name");
+    return CT_ERR_IO;
+  }
+  if (n + reserve >= CT_PATH_MAX) {
+    snprintf(err, (size_t)err_sz,
+             "%.200s...: the output directory's name has %zu characters; the files under it need "
+             "%zu more, past the %d a path can have",
+             dir, n, reserve, CT_PATH_MAX - 1);
+    return CT_ERR_IO;
+  }
+  memcpy(tmp, dir, n + 1);
+  // the directory itself, or the nearest part of its path that exists, where it will be made
+  for (;;) {
+    char* slash;
+    if (stat(tmp, &st) == 0) {
+      if (!S_ISDIR(st.st_mode)) {
+        snprintf(err, (size_t)err_sz, "%s: cannot write into it: %s is not a directory", dir, tmp);
+        return CT_ERR_IO;
+      }
+      if (access(tmp, W_OK | X_OK) != 0) {
+        snprintf(err, (size_t)err_sz, "%s: cannot write into it: %s: %s", dir, tmp,
+                 strerror(errno));
+        return CT_ERR_IO;
+      }
+      return CT_OK;
+    }
+    if (errno != ENOENT && errno != ENOTDIR) {  // ENOTDIR: a file above, found further up
+      snprintf(err, (size_t)err_sz, "%s: cannot write into it: %s: %s", dir, tmp, strerror(errno));
+      return CT_ERR_IO;
+    }
+    while (n > 1 && tmp[n - 1] == '/') tmp[--n] = 0;
+    if (!(slash = strrchr(tmp, '/'))) {
+      snprintf(tmp, sizeof(tmp), ".");
+    } else if (slash == tmp) {
+      tmp[1] = 0;
+    } else {
+      *slash = 0;
+    }
+    n = strlen(tmp);
+  }
 }

@@ -30,8 +30,24 @@ ct_status ct_atomic_tmp(const char* path, char* tmp, size_t tmp_sz, char* err, i
 ct_status ct_atomic_commit(const char* tmp, const char* path, char* err, int err_sz);
 
 // ---------------------------------------------------------------- reading, directories
-// Read a whole file into a new NUL-terminated buffer (caller frees). err names the file.
+// Read a whole file into a new NUL-terminated buffer (caller frees); *len (when not NULL)
+// receives its size. NULL on failure, with err naming the file and the reason (cannot open,
+// is a directory, out of memory, a read error): every failure writes its text.
 char* ct_read_file(const char* path, size_t* len, char* err, int err_sz);
+// The same, refusing a file of more than max_bytes (0: no bound) before it is read, what
+// naming the kind of file in the message ("a config": "x.json: 41943040 bytes, more than a
+// config can be (4194304 bytes)"). A pipe is read up to the bound.
+char* ct_read_file_max(const char* path, size_t max_bytes, const char* what, size_t* len,
+                       char* err, int err_sz);
+
+// The longest path the project builds, NUL included (Linux's PATH_MAX).
+#define CT_PATH_MAX 4096
+
+// Check, before any work, that results can be written under dir: its name leaves room for
+// reserve more characters (the files under it, their temporary suffixes) within CT_PATH_MAX,
+// and dir is a writable directory, or the nearest part of its path that exists is (mkdir -p
+// will make the rest). Nothing is created. err names dir and what is wrong.
+ct_status ct_outdir_check(const char* dir, size_t reserve, char* err, int err_sz);
 
 // Create a directory and its parents (like mkdir -p). err names the directory.
 ct_status ct_mkdir_p(const char* path, char* err, int err_sz);

@@ -19,9 +19,21 @@
 // that cannot be read is named with the reason (ct_read_file). When text is not NULL, *text
 // receives the raw file content (caller frees with free()), NULL on failure.
 cJSON* ct_json_load(const char* path, char** text, char* err, int err_sz);
+// The same, refusing a file of more than max_bytes (0: no bound) before it is parsed, what
+// naming the kind of file (ct_read_file_max).
+cJSON* ct_json_load_max(const char* path, size_t max_bytes, const char* what, char** text,
+                        char* err, int err_sz);
+// A config a user writes (a run's, a sweep's): at most CT_JSON_CONFIG_MAX_BYTES, so that a
+// huge file is refused before cJSON builds its tree (about 80 bytes a number, 40 times the
+// text). The project's largest config is a few kB.
+#define CT_JSON_CONFIG_MAX_BYTES ((size_t)4 << 20)
+cJSON* ct_json_load_config(const char* path, char** text, char* err, int err_sz);
 
 // The same from the len bytes of text in memory (name is used in messages): a NUL byte among
-// them is an error, as in a file. text needs no terminating NUL.
+// them is an error, as in a file. text needs no terminating NUL. A leading UTF-8 byte order
+// mark is skipped. A key given twice in one object is an error naming its JSON path
+// ("x.json: $.coach.duration: key given twice in the same object"): readers disagree on which
+// one holds. Nesting deeper than cJSON's limit (1000) is said as such.
 cJSON* ct_json_parse(const char* text, size_t len, const char* name, char* err, int err_sz);
 
 // Write json formatted (cJSON_Print) and newline-terminated to path atomically: with

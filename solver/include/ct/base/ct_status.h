@@ -23,6 +23,11 @@ typedef enum ct_status_ {
   CT_STATUS_COUNT
 } ct_status;
 
+// Bytes of an error message buffer that holds any message whole: a path of PATH_MAX (4096),
+// a second one, and the reason. The commands' top-level buffers are this size, so that the
+// reason at the end of a message about a long path is never cut.
+#define CT_ERR_MSG_SZ 10240
+
 // Human-readable message of a status code (never NULL).
 const char* ct_strerror(ct_status s);
 
