@@ -145,6 +145,11 @@ static void test_corrupt_files(void) {
       {20, NULL, 20, "truncated motion: 1 of 2 frames"},
       {20, "1 1 0 0 0 90 0 0 0\n1 1 0 0 0 0 0 0 0", 21, "more frame rows than Frames: 2"},
       {1, "HIERARCH", 1, "expected 'HIERARCHY'"},
+      // a frame time outside [1e-5, 60] s: a frame count over any span overflowed below 2.3e-10
+      {18, "Frame Time: 1e-10", 18, "Frame Time: 1e-10 s is out of range [1e-05, 60] s"},
+      {18, "Frame Time: 9.99e-6", 18, "Frame Time: 9.99e-06 s is out of range"},
+      {18, "Frame Time: 60.001", 18, "it is the time between two frames, not a frame rate"},
+      {18, "Frame Time: 1e300", 18, "Frame Time: 1e+300 s is out of range"},
   };
   const int n = (int)(sizeof(cases) / sizeof(cases[0]));
   for (int i = 0; i < n; i++) {
@@ -166,6 +171,48 @@ static void test_corrupt_files(void) {
     ct_bvh b;
     CT_CHECK(ct_bvh_load(&b, "/nonexistent/x.bvh", err, sizeof(err)) == CT_ERR_IO);
     CT_CHECK(strstr(err, "/nonexistent/x.bvh") != NULL);
+  }
+}
+
+// the same clip in other encodings: a UTF-8 byte order mark, CR LF and CR-only line ends; and
+// the frame time's bounds themselves, which are read
+static void test_encodings(void) {
+  char lf[1024], other[1100], err[512] = "";
+  ct_bvh a, b;
+  int n = 0;
+  for (int i = 0; i < 20; i++) n += snprintf(lf + n, sizeof(lf) - (size_t)n, "%s\n", tmpl[i]);
+  CT_CHECK(ct_bvh_parse(&a, lf, "lf.bvh", err, sizeof(err)) == CT_OK);
+  for (int k = 0; k < 3; k++) {
+    int m = 0;
+    if (k == 0) m = snprintf(other, sizeof(other), "\xEF\xBB\xBF%s", lf);
+    for (int i = 0; k > 0 && i < 20; i++)
+      m += snprintf(other + m, sizeof(other) - (size_t)m, "%s%s", tmpl[i], k == 1 ? "\r\n" : "\r");
+    CT_CHECK(m < (int)sizeof(other));
+    err[0] = 0;
+    CT_CHECK(ct_bvh_parse(&b, other, "other.bvh", err, sizeof(err)) == CT_OK);
+    if (!b.data) {
+      fprintf(stderr, "encoding %d: %s\n", k, err);
+      continue;
+    }
+    CT_CHECK(b.njoint == a.njoint && b.nframe == a.nframe && b.nchannel == a.nchannel);
+    CT_CHECK(!memcmp(b.data, a.data, sizeof(double) * (size_t)(a.nframe * a.nchannel)));
+    ct_bvh_free(&b);
+  }
+  // an error in a CR-only file still names its line
+  snprintf(other, sizeof(other), "HIERARCHY\rROOT Hips\r{\r  OFFSET 0 0 x\r");
+  CT_CHECK(ct_bvh_parse(&b, other, "cr.bvh", err, sizeof(err)) != CT_OK);
+  CT_CHECK(strstr(err, "cr.bvh:4: OFFSET of joint 'Hips': 'x' is not a number") != NULL);
+  ct_bvh_free(&a);
+  {  // the bounds are inside the range
+    char path[256];
+    snprintf(path, sizeof(path), "/tmp/test_bvh_%ld_ft.bvh", (long)getpid());
+    write_case(path, 18, "Frame Time: 1e-5");
+    CT_CHECK(ct_bvh_load(&b, path, err, sizeof(err)) == CT_OK && b.frame_time == 1e-5);
+    ct_bvh_free(&b);
+    write_case(path, 18, "Frame Time: 60");
+    CT_CHECK(ct_bvh_load(&b, path, err, sizeof(err)) == CT_OK && b.frame_time == 60);
+    ct_bvh_free(&b);
+    remove(path);
   }
 }
 
@@ -464,6 +511,7 @@ int main(void) {
   test_small_file();
   test_corrupt_files();
   test_fuzz_findings();
+  test_encodings();
   test_cmu_file();
   test_retarget();
   test_walk_run();

@@ -2,6 +2,7 @@
 #include "ct/motion/ct_bvh.h"
 
 #include "ct/base/ct_clock.h"
+#include "ct/base/ct_io.h"
 #include "ct/math/ct_mat3.h"
 
 #include <errno.h>
@@ -308,11 +309,39 @@ static void position_semantics(ct_bvh* b) {
   }
 }
 
+// text with a leading UTF-8 byte order mark dropped and each lone CR (classic Mac OS line ends)
+// made a LF, so that the reader sees lines; NULL when out of memory
+static char* normalised(const char* text) {
+  size_t n;
+  char* t;
+  if (!strncmp(text, "\xEF\xBB\xBF", 3)) text += 3;
+  n = strlen(text);
+  if (!(t = (char*)malloc(n + 1))) return NULL;
+  for (size_t i = 0; i <= n; i++) t[i] = (text[i] == '\r' && text[i + 1] != '\n') ? '\n' : text[i];
+  return t;
+}
+
+static ct_status parse(ct_bvh* b, const char* text, const char* name, char* err, int err_sz);
+
 ct_status ct_bvh_parse(ct_bvh* b, const char* text, const char* name, char* err, int err_sz) {
+  char* t;
+  ct_status s;
+  if (!b || !text) return CT_ERR_ARG;
+  if (!(t = normalised(text))) {
+    memset(b, 0, sizeof(*b));
+    snprintf(err, (size_t)err_sz, "%s: out of memory for %zu bytes", name ? name : "bvh",
+             strlen(text) + 1);
+    return CT_ERR_NOMEM;
+  }
+  s = parse(b, t, name, err, err_sz);
+  free(t);
+  return s;
+}
+
+static ct_status parse(ct_bvh* b, const char* text, const char* name, char* err, int err_sz) {
   reader r;
   ct_status s;
   double v;
-  if (!b || !text) return CT_ERR_ARG;
   memset(b, 0, sizeof(*b));
   memset(&r, 0, sizeof(r));
   r.s = text;
@@ -379,6 +408,13 @@ ct_status ct_bvh_parse(ct_bvh* b, const char* text, const char* name, char* err,
     s = fail(&r, r.tok_line, "Frame Time: '%s' is not a positive number", r.tok);
     goto end;
   }
+  if (v < CT_BVH_FRAME_TIME_MIN || v > CT_BVH_FRAME_TIME_MAX) {
+    s = fail(&r, r.tok_line, "Frame Time: %.9g s is out of range [%g, %g] s (%g fps to a frame a "
+             "minute)%s", v, CT_BVH_FRAME_TIME_MIN, CT_BVH_FRAME_TIME_MAX,
+             1 / CT_BVH_FRAME_TIME_MIN,
+             v > CT_BVH_FRAME_TIME_MAX ? "; it is the time between two frames, not a frame rate" : "");
+    goto end;
+  }
   b->frame_time = v;
   if (b->nchannel == 0) {
     s = fail(&r, r.tok_line, "the hierarchy has no channels");
@@ -400,34 +436,13 @@ end:
 }
 
 ct_status ct_bvh_load(ct_bvh* b, const char* path, char* err, int err_sz) {
-  FILE* fp;
   char* text;
-  long n;
+  size_t n;
   ct_status s;
   if (!b || !path) return CT_ERR_ARG;
   memset(b, 0, sizeof(*b));
-  if (!(fp = fopen(path, "rb"))) {
-    snprintf(err, (size_t)err_sz, "%s: cannot open: %s", path, strerror(errno));
-    return CT_ERR_IO;
-  }
-  if (fseek(fp, 0, SEEK_END) != 0 || (n = ftell(fp)) < 0 || fseek(fp, 0, SEEK_SET) != 0) {
-    fclose(fp);
-    snprintf(err, (size_t)err_sz, "%s: cannot read", path);
-    return CT_ERR_IO;
-  }
-  if (!(text = (char*)malloc((size_t)n + 1))) {
-    fclose(fp);
-    return CT_ERR_NOMEM;
-  }
-  if (fread(text, 1, (size_t)n, fp) != (size_t)n) {
-    fclose(fp);
-    free(text);
-    snprintf(err, (size_t)err_sz, "%s: cannot read", path);
-    return CT_ERR_IO;
-  }
-  fclose(fp);
-  text[n] = 0;
-  if (memchr(text, 0, (size_t)n)) {
+  if (!(text = ct_read_file(path, &n, err, err_sz))) return CT_ERR_IO;
+  if (memchr(text, 0, n)) {
     free(text);
     snprintf(err, (size_t)err_sz, "%s: binary data (a NUL byte) in a text format", path);
     return CT_ERR_CONFIG;

@@ -94,7 +94,9 @@ static int cmp_double(const void* a, const void* c) {
 
 ct_status ct_bvhskel_ref_frames(ct_bvhskel* sk, const ct_bvh* b) {
   int js[CT_BVHROLE_N], n = moving_joints(sk, js), np = b->nframe - 1, k = 0, shape;
-  int kmax = (int)ceil(REF_MAX_S / b->frame_time);
+  // frames in REF_MAX_S, at most the clip's (a frame time of a clip made in memory is not
+  // bounded by the reader's check)
+  int kmax = b->frame_time > REF_MAX_S / b->nframe ? (int)ceil(REF_MAX_S / b->frame_time) : b->nframe;
   double(*R)[9] = malloc(sizeof(double[9]) * (size_t)b->njoint);
   double(*p)[3] = malloc(sizeof(double[3]) * (size_t)b->njoint);
   double med[REF_PAIRS], v0, arm, fast;

@@ -1,3 +1,4 @@
+#define _POSIX_C_SOURCE 200809L  // fileno, fstat
 // ct_gaitdata.c: the normative gait-data coach (ct_gaitdata.h, docs/coach-gaitdata.md).
 #include "ct/motion/ct_gaitdata.h"
 
@@ -9,6 +10,7 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <sys/stat.h>
 
 #define GD_DEG2RAD (CT_PI / 180.0)
 #define GD_LINE_MAX 2048     // longest accepted CSV line, characters
@@ -242,6 +244,14 @@ ct_status ct_gaitdata_load(ct_gaitdata_table* table, const char* csv_path, char*
     gd_err(err, err_sz, "%s: cannot open: %s", csv_path, strerror(errno));
     return CT_ERR_IO;
   }
+  {  // a directory opens; reading it fails, which would read as a line's read error
+    struct stat fs;
+    if (fstat(fileno(f), &fs) == 0 && S_ISDIR(fs.st_mode)) {
+      gd_err(err, err_sz, "%s: cannot read: is a directory", csv_path);
+      fclose(f);
+      return CT_ERR_IO;
+    }
+  }
 
   // line by line: comments, the header, then the rows
   while (fgets(line, sizeof(line), f)) {
@@ -275,7 +285,7 @@ ct_status ct_gaitdata_load(ct_gaitdata_table* table, const char* csv_path, char*
     if (st != CT_OK) break;
   }
   if (st == CT_OK && ferror(f)) {
-    gd_err(err, err_sz, "%s:%d: read error", csv_path, lineno);
+    gd_err(err, err_sz, "%s:%d: cannot read: %s", csv_path, lineno + 1, strerror(errno));
     st = CT_ERR_IO;
   }
   fclose(f);

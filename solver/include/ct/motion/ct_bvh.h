@@ -13,6 +13,10 @@
 
 #define CT_BVH_MAX_JOINTS 512   // joints (ROOT and JOINT, End Sites not counted)
 #define CT_BVH_NAME_MAX 64      // bytes of a joint name, NUL included
+// the Frame Time a file may give, s: 100 kHz to a frame a minute (real captures: 1/30 to
+// 1/1000 s); outside it every count of frames over a span of time would overflow or vanish
+#define CT_BVH_FRAME_TIME_MIN 1e-5
+#define CT_BVH_FRAME_TIME_MAX 60.0
 
 // ---------------------------------------------------------------- the file
 
@@ -47,8 +51,10 @@ typedef struct ct_bvh_ {
 
 // Read a BVH file. Every error names the file and the line (and the joint or channel where
 // it applies): unknown keyword, bad channel, unbalanced braces, non-number, missing Frames or
-// Frame Time, a row with the wrong number of values, truncated motion. b is zeroed first;
-// on success free it with ct_bvh_free.
+// Frame Time (or one outside [CT_BVH_FRAME_TIME_MIN, CT_BVH_FRAME_TIME_MAX]), a row with the
+// wrong number of values, truncated motion; a path that is not a readable file (a directory)
+// is named with the reason. A leading UTF-8 byte order mark is skipped, and lines may end in
+// LF, CR LF or CR alone. b is zeroed first; on success free it with ct_bvh_free.
 ct_status ct_bvh_load(ct_bvh* b, const char* path, char* err, int err_sz);
 
 // The same from text in memory (name is used in messages).
