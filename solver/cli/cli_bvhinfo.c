@@ -72,7 +72,7 @@ static void print_text(const ct_bvhskel* sk, const ct_bvh* b) {
 int ct_cli_bvhinfo(int argc, char** argv) {
   const char* path;
   int json, rc = 0;
-  char err[2048];
+  char err[CT_ERR_MSG_SZ];
   ct_bvhskel_def def = ct_default_bvhskel_def();
   ct_bvh* b;
   ct_bvhskel sk;

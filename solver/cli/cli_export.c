@@ -39,7 +39,7 @@ static int usage_error(const char* msg) { return ct_cli_usage_error("export", ms
 int ct_cli_export(int argc, char** argv) {
   const char *run, *out, *structure;
   int quiet, st;
-  char err[8192];
+  char err[CT_ERR_MSG_SZ];
   ct_export_info info;
   ct_cli_args a;
   ct_status s;

@@ -48,7 +48,7 @@ static int is_sweep_config(const char* path, const cJSON* config) {
 int ct_cli_run(int argc, char** argv) {
   const char* config_path;
   const char* outdir;
-  char err[1024];
+  char err[CT_ERR_MSG_SZ];
   cJSON* config;
   ct_run_opts opts_run = ct_default_run_opts();
   ct_cli_args a;
@@ -62,7 +62,7 @@ int ct_cli_run(int argc, char** argv) {
   if (!outdir || !outdir[0]) return ct_cli_usage_error("run", "no output directory (-o DIR)");
 
   // read, check everything, then run
-  config = ct_json_load(config_path, NULL, err, (int)sizeof(err));
+  config = ct_json_load_config(config_path, NULL, err, (int)sizeof(err));
   if (!config) {
     fprintf(stderr, "ct run: %s\n", err);
     return 1;

@@ -119,6 +119,10 @@ static ct_status read_config(const cJSON* config, const ct_run_opts* opts,
   ct_cfg_begin(&c, opts->source, err, err_sz);
   if (!ct_cfg_root(&c, config, &root)) return CT_ERR_CONFIG;
   ct_cfg_choice(&c, &root, "experiment", names, &kind);
+  {  // $.name, every experiment's free label: a string, read here once (not kept)
+    char label[CT_RUN_NAME_MAX];
+    ct_cfg_string(&c, &root, "name", label, (int)sizeof(label));
+  }
   if (c.failed) return CT_ERR_CONFIG;
   *exp = table[kind];
   if (!(*def = calloc(1, (*exp)->def_size ? (*exp)->def_size : 1))) {
@@ -259,6 +263,11 @@ ct_status ct_run_experiment(const cJSON* config, const ct_run_opts* opts, const 
   ct_run_opts o = opts ? *opts : ct_default_run_opts();
   ct_status s = read_config(config, &o, &exp, &def, err, err_sz);
   if (s != CT_OK) return s;
+  // where the results go, checked before the run, not after it
+  if ((s = ct_outdir_check(outdir, CT_RUN_FILE_RESERVE, err, err_sz)) != CT_OK) {
+    free(def);
+    return s;
+  }
   // the model hashed before the run: the text the run is about to compile
   if ((s = model_hash(exp, def, &prov, err, err_sz)) == CT_OK)
     s = exp->run(def, outdir, o.quiet, &out, err, err_sz);

@@ -205,6 +205,24 @@ static void check_coach(ct_cfg* c, const ct_walkexp_def* def) {
   ct_cfg_error(c, path, "%s", err);
 }
 
+// $.coach.data: the gait data table must load, when the coach (or a blended source) reads it,
+// so that a bad file is a config error naming the config and the key, not a failed run
+static void check_gaitdata_file(ct_cfg* c, const ct_walkexp_def* def) {
+  char err[1024];
+  ct_gaitdata_table* table;
+  int needs = def->source == CT_COACH_GAITDATA ||
+              (def->source == CT_COACH_BLEND && (def->blend.src[0].kind == CT_BLEND_GAITDATA ||
+                                                 def->blend.src[1].kind == CT_BLEND_GAITDATA));
+  if (c->failed || !needs) return;
+  if (!(table = (ct_gaitdata_table*)calloc(1, sizeof(*table)))) {
+    ct_cfg_error(c, "$.coach.data", "out of memory");
+    return;
+  }
+  if (ct_gaitdata_load(table, def->gait_csv, err, (int)sizeof(err)) != CT_OK)
+    ct_cfg_error(c, "$.coach.data", "%s", err);
+  free(table);
+}
+
 // $.walker: the structure
 static void read_walker(ct_cfg* c, ct_cfg_obj* root, ct_walker_def* w) {
   ct_cfg_obj walker;
@@ -327,7 +345,7 @@ static int read_duration(ct_cfg* c, ct_cfg_obj* root, ct_walkexp_def* def) {
       ct_cfg_error(c, "$.duration", "'%s' is neither a number of s nor \"clip\"", d->valuestring);
     return 1;
   }
-  ct_cfg_number(c, root, "duration", &def->duration, 1e-3, 3600);
+  ct_cfg_number(c, root, "duration", &def->duration, 1e-3, CT_WALKEXP_DURATION_MAX);
   return !d;
 }
 
@@ -345,6 +363,7 @@ int ct_walkexp_read(ct_cfg* c, ct_cfg_obj* root, ct_walkexp_def* def) {
     ct_cfg_error(c, "$.duration", "\"clip\" needs coach.source \"bvh\" (source is \"%s\")",
                  ct_coach_source_names[def->source]);
   ct_walkexp_check_bvh(c, def, clip);
+  check_gaitdata_file(c, def);
   read_correction(c, root, &def->walk, &def->plant);
   read_terrain(c, root, &def->terrain);
   if (!c->failed && def->model[0] && def->terrain.kind != CT_TERRAIN_FLAT)

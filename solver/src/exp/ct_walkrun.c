@@ -577,10 +577,12 @@ ct_status ct_walkexp_run(const ct_walkexp_def* def, const char* outdir, int quie
   ct_status s;
   memset(&r, 0, sizeof(r));
   r.def = def;
-  r.nframes = (int)llround(def->duration * def->fps);
   *metrics_out = *diag_out = NULL;
+  // in double first: a definition made in code is not bounded by the config's check
+  r.nframes = def->duration * def->fps < 1e9 ? (int)llround(def->duration * def->fps) : -1;
   if (r.nframes < 2) {
-    snprintf(err, (size_t)err_sz, "duration x fps gives %d frames (need at least 2)", r.nframes);
+    snprintf(err, (size_t)err_sz, "$.duration: %g s at %g fps is not 2 to 1e9 frames",
+             def->duration, def->fps);
     return CT_ERR_RANGE;
   }
   if ((s = load_models(&r, err, err_sz)) == CT_OK && (s = coach_init(&r, err, err_sz)) == CT_OK &&
@@ -591,9 +593,7 @@ ct_status ct_walkexp_run(const ct_walkexp_def* def, const char* outdir, int quie
       s = ct_judge_write_csv(&r.judge, r.dyn_path, err, err_sz);
   }
   if (s != CT_OK) {
-    cJSON_Delete(*metrics_out);
-    cJSON_Delete(*diag_out);
-    *metrics_out = *diag_out = NULL;
+    cJSON_Delete(*metrics_out), cJSON_Delete(*diag_out), *metrics_out = *diag_out = NULL;
   }
   walkrun_free(&r);
   return s;

@@ -57,6 +57,10 @@ int ct_run_provenance_read(const cJSON* run, ct_run_provenance* prov);
 
 // ---------------------------------------------------------------- the table of experiments
 #define CT_RUN_MAX_EXPERIMENTS 16   // built-in and registered experiments
+// characters a run's files add to its directory's name: "/trajectory.csv" and the longest
+// temporary suffix of the shared writer (".tmp.<host>.<pid>.<n>", ct_io.h)
+#define CT_RUN_FILE_RESERVE 160
+#define CT_RUN_NAME_MAX 256         // bytes of a config's "name" (its free label), NUL included
 
 // What an experiment run gives back (each object owned by the caller once set).
 typedef struct ct_run_output_ {

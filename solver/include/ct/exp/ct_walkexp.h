@@ -21,6 +21,9 @@
 #include "ct/valid/ct_judge.h"
 #include "ct/walk/ct_walkmetrics.h"
 
+// the longest run, s: a number given as $.duration, or a clip's length with "clip"
+#define CT_WALKEXP_DURATION_MAX 3600.0
+
 // The coach sources, (id, name of coach.source): the enum and the names come from this list,
 // the run's coach-source table (ct_walkrun.c) has one entry per id.
 #define CT_COACH_SOURCE_LIST(X)      \
