@@ -1,12 +1,14 @@
 // test_sweep.c: sweep configs, the product, run ids, validation messages and execution
 // with resume (ct_sweep.h), on the selftest experiment.
 #define _POSIX_C_SOURCE 200809L
+#include <signal.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 #include <unistd.h>
 
 #include "ct/base/ct_io.h"
+#include "ct/exp/ct_run.h"
 #include "ct/sweep/ct_sweep.h"
 #include "ct_test.h"
 
@@ -181,6 +183,48 @@ static void test_validation(void) {
                  "t.json: $.base.q: unknown key");
   expect_invalid("{\"base\": {\"experiment\": \"selftest\", \"b\": true}}",
                  "t.json: $.base.b: expected a number");
+}
+
+// an experiment whose config check crashes on "a": 2 (a defect of the check, as a frame time
+// of 1e-10 once was): the isolated check names the run instead of taking the sweep down
+static int crash_read(ct_cfg* c, ct_cfg_obj* root, void* def) {
+  double a = 0;
+  (void)def;
+  ct_cfg_number(c, root, "a", &a, -10, 10);
+  if (a == 2) raise(SIGSEGV);
+  return !c->failed;
+}
+
+static ct_status crash_run(const void* def, const char* outdir, int quiet, ct_run_output* out,
+                           char* err, int err_sz) {
+  (void)def, (void)outdir, (void)quiet, (void)out;
+  snprintf(err, (size_t)err_sz, "not run");
+  return CT_ERR_ARG;
+}
+
+static void test_validation_isolated(void) {
+  static const ct_experiment crash = {"crash_check", 1, crash_read, crash_run, NULL, NULL};
+  char err[CT_ERR_MSG_SZ];
+  ct_sweep sw;
+  CT_CHECK(ct_run_register_experiment(&crash) == CT_OK);
+  CT_CHECK(parse_text(&sw, "{\"base\": {\"experiment\": \"crash_check\"}, \"sweep\": {\"a\": [1, 2, 3]}}",
+                      err, (int)sizeof(err)) == CT_OK);
+  err[0] = 0;
+  CT_CHECK(ct_sweep_validate_isolated(&sw, err, (int)sizeof(err)) == CT_ERR_CONFIG);
+  CT_CHECK(strstr(err, "t.json: checking the config of run 0001-a=2 ended the checker with signal 11") != NULL);
+  if (!strstr(err, "signal 11")) fprintf(stderr, "  got '%s'\n", err);
+  ct_sweep_free(&sw);
+  // the isolated check gives the in-process check's answers: a good sweep, a bad value
+  CT_CHECK(parse_text(&sw, "{\"base\": {\"experiment\": \"selftest\"}, \"sweep\": {\"a\": [1, 2]}}",
+                      err, (int)sizeof(err)) == CT_OK);
+  CT_CHECK(ct_sweep_validate_isolated(&sw, err, (int)sizeof(err)) == CT_OK);
+  ct_sweep_free(&sw);
+  CT_CHECK(parse_text(&sw, "{\"base\": {\"experiment\": \"selftest\"}, \"sweep\": {\"a\": [1, \"x\"]}}",
+                      err, (int)sizeof(err)) == CT_OK);
+  err[0] = 0;
+  CT_CHECK(ct_sweep_validate_isolated(&sw, err, (int)sizeof(err)) == CT_ERR_CONFIG);
+  CT_CHECK(strstr(err, "t.json: $.sweep.a[1]: expected a number") != NULL);
+  ct_sweep_free(&sw);
 }
 
 // ---------------------------------------------------------------- JSON files
@@ -397,6 +441,7 @@ int main(void) {
   test_product();
   test_structure_errors();
   test_validation();
+  test_validation_isolated();
   if (dir) {
     test_json_load(dir);
     test_execute(dir);

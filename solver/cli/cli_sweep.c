@@ -228,7 +228,7 @@ static int dry_run(const ct_sweep* sw, const ct_sweep_exec_opts* opts) {
 
 // --merge: the results of a sweep whose runs are all finished in outdir
 static int merge_results(const ct_sweep* sw, const char* outdir) {
-  char err[2048];
+  char err[CT_ERR_MSG_SZ];
   int nmissing = 0;
   ct_status st = ct_sweep_merge(sw, outdir, NULL, 0, &nmissing, err, (int)sizeof(err));
   if (st != CT_OK) {
@@ -276,7 +276,7 @@ static void print_summary(const ct_sweep* sw, const ct_sweep_exec_opts* opts,
 // run the sweep with progress; returns the exit status (frees sw; an interrupted sweep ends
 // the process by the signal it received)
 static int run_sweep(ct_sweep* sw, ct_sweep_exec_opts* opts, const char* outdir, int quiet) {
-  char err[2048];
+  char err[CT_ERR_MSG_SZ];
   ct_sweep_stats stats;
   progress_state prog;
   ct_status st;
@@ -313,7 +313,7 @@ static int run_sweep(ct_sweep* sw, ct_sweep_exec_opts* opts, const char* outdir,
 }
 
 int ct_cli_sweep(int argc, char** argv) {
-  char err[2048];
+  char err[CT_ERR_MSG_SZ];
   sweep_args a;
   ct_sweep sw;
   ct_sweep_exec_opts opts = ct_default_sweep_exec_opts();
@@ -321,7 +321,7 @@ int ct_cli_sweep(int argc, char** argv) {
   if (rc >= 0) return rc;
   // read and check every run before anything is written
   if (ct_sweep_load(&sw, a.config_path, err, (int)sizeof(err)) != CT_OK ||
-      ct_sweep_validate(&sw, err, (int)sizeof(err)) != CT_OK) {
+      ct_sweep_validate_isolated(&sw, err, (int)sizeof(err)) != CT_OK) {
     fprintf(stderr, "ct sweep: %s\n", err);
     ct_sweep_free(&sw);
     return 1;

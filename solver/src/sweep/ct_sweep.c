@@ -4,9 +4,13 @@
 #define _POSIX_C_SOURCE 200809L
 #include "ct/sweep/ct_sweep.h"
 
+#include <errno.h>
+#include <signal.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <sys/wait.h>
+#include <unistd.h>
 
 #include "ct/base/ct_cfg.h"
 #include "ct/exp/ct_run.h"
@@ -181,7 +185,7 @@ ct_status ct_sweep_parse(ct_sweep* sw, const cJSON* json, const char* source, ch
 ct_status ct_sweep_load(ct_sweep* sw, const char* path, char* err, int err_sz) {
   char* text = NULL;
   ct_status st;
-  cJSON* json = ct_json_load(path, &text, err, err_sz);
+  cJSON* json = ct_json_load_config(path, &text, err, err_sz);
   memset(sw, 0, sizeof(*sw));
   if (!json) return CT_ERR_CONFIG;
   st = ct_sweep_parse(sw, json, path, err, err_sz);
@@ -360,24 +364,103 @@ static void sweep_error(const ct_sweep* sw, int i, const char* msg, char* err, i
   }
 }
 
-ct_status ct_sweep_validate(const ct_sweep* sw, char* err, int err_sz) {
-  char msg[1024];
+// every run's config checked; before run i, i is written to progress (when >= 0)
+static ct_status validate_runs(const ct_sweep* sw, int progress, char* err, int err_sz) {
+  char msg[CT_ERR_MSG_SZ];
   ct_run_opts o = ct_default_run_opts();
   o.source = sw->source;
   o.quiet = 1;
   for (int i = 0; i < sw->nruns; i++) {
     ct_status st;
-    cJSON* cfg = ct_sweep_run_config(sw, i);
-    if (!cfg) {
+    cJSON* cfg;
+    if (progress >= 0 && write(progress, &i, sizeof(i)) != (ssize_t)sizeof(i)) progress = -1;
+    if (!(cfg = ct_sweep_run_config(sw, i))) {
       snprintf(err, (size_t)err_sz, "%s: out of memory", sw->source);
       return CT_ERR_NOMEM;
     }
+    msg[0] = 0;
     st = ct_run_validate(cfg, &o, msg, (int)sizeof(msg));
     cJSON_Delete(cfg);
     if (st != CT_OK) {
+      if (!msg[0]) snprintf(msg, sizeof(msg), "%s: %s", sw->source, ct_strerror(st));
       sweep_error(sw, i, msg, err, err_sz);
       return st;
     }
   }
   return CT_OK;
+}
+
+ct_status ct_sweep_validate(const ct_sweep* sw, char* err, int err_sz) {
+  return validate_runs(sw, -1, err, err_sz);
+}
+
+// the child's answer on the pipe: run indices (an int each) as it starts them, then 'R', the
+// status (an int) and the message up to the end
+ct_status ct_sweep_validate_isolated(const ct_sweep* sw, char* err, int err_sz) {
+  int fd[2], status = 0, last = -1;
+  size_t n = 0, cap = 0;
+  char* buf = NULL;
+  pid_t pid;
+  ct_status st = CT_OK;
+  if (pipe(fd) != 0) return ct_sweep_validate(sw, err, err_sz);
+  fflush(NULL);
+  if ((pid = fork()) < 0) {
+    close(fd[0]), close(fd[1]);
+    return ct_sweep_validate(sw, err, err_sz);
+  }
+  if (pid == 0) {  // the child: check, answer, leave without the parent's exit handlers
+    char msg[CT_ERR_MSG_SZ] = "";
+    int code;
+    close(fd[0]);
+    code = (int)validate_runs(sw, fd[1], msg, (int)sizeof(msg));
+    if (write(fd[1], "R", 1) == 1 && write(fd[1], &code, sizeof(code)) == (ssize_t)sizeof(code) &&
+        write(fd[1], msg, strlen(msg)) >= 0)
+      _exit(0);
+    _exit(3);
+  }
+  close(fd[1]);
+  for (;;) {  // read everything up to the end of the pipe
+    ssize_t got;
+    if (n + 4096 > cap) {
+      char* grown = (char*)realloc(buf, cap = cap ? 2 * cap : 65536);
+      if (!grown) break;
+      buf = grown;
+    }
+    got = read(fd[0], buf + n, cap - n - 1);
+    if (got < 0 && errno == EINTR) continue;
+    if (got <= 0) break;
+    n += (size_t)got;
+  }
+  close(fd[0]);
+  while (waitpid(pid, &status, 0) < 0 && errno == EINTR) {
+  }
+  {  // the indices, then the answer
+    size_t k = 0;
+    while (buf && k < n && buf[k] != 'R' && k + sizeof(int) <= n) {
+      memcpy(&last, buf + k, sizeof(int));
+      k += sizeof(int);
+    }
+    if (buf && k < n && buf[k] == 'R' && k + 1 + sizeof(int) <= n && WIFEXITED(status) &&
+        WEXITSTATUS(status) == 0) {
+      int code;
+      memcpy(&code, buf + k + 1, sizeof(int));
+      st = (ct_status)code;
+      buf[n] = 0;
+      if (st != CT_OK) snprintf(err, (size_t)err_sz, "%s", buf + k + 1 + sizeof(int));
+    } else {
+      char id[CT_SWEEP_ID_SZ] = "?";
+      if (last >= 0 && last < sw->nruns) ct_sweep_run_id(sw, last, id, (int)sizeof(id));
+      if (WIFSIGNALED(status))
+        snprintf(err, (size_t)err_sz,
+                 "%s: checking the config of run %s ended the checker with signal %d (%s): a "
+                 "defect of ct, not of the config; please report it with this sweep file",
+                 sw->source, id, WTERMSIG(status), strsignal(WTERMSIG(status)));
+      else
+        snprintf(err, (size_t)err_sz, "%s: checking the config of run %s failed (exit %d)",
+                 sw->source, id, WIFEXITED(status) ? WEXITSTATUS(status) : -1);
+      st = CT_ERR_CONFIG;
+    }
+  }
+  free(buf);
+  return st;
 }

@@ -302,6 +302,10 @@ ct_status ct_sweep_execute(const ct_sweep* sw, const ct_sweep_exec_opts* opts,
              o.nshards);
     return CT_ERR_ARG;
   }
+  // the runs' files fit under outdir: "/runs/", an id, "/" and a run's own files
+  if ((st = ct_outdir_check(outdir, 7 + CT_SWEEP_ID_SZ + CT_RUN_FILE_RESERVE, err, err_sz)) !=
+      CT_OK)
+    return st;
   x.sw = sw;
   x.opts = &o;
   x.outdir = outdir;

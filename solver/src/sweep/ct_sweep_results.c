@@ -330,6 +330,32 @@ static ct_status write_summary(const ct_sweep_ctx* x, const cJSON* runs, const c
 }
 
 // ---------------------------------------------------------------- metrics.json and summary.csv
+static const char* const stale_text[CT_SWEEP_NSTALE] = {
+    "of another program version", "of another config", "of another model"};
+
+// the result of finished run i in dir, checked again as a resume checks it: another process
+// (a second sweep under --no-lock) may have rewritten the directory since the run ended;
+// NULL with msg saying why
+static cJSON* gathered(const ct_sweep_ctx* x, int i, const char* dir, char* msg, size_t msg_sz) {
+  cJSON* run = load_quiet(dir, "run.json");
+  cJSON* req;
+  int v;
+  if (!cJSON_IsObject(run) || !cJSON_IsObject(cJSON_GetObjectItemCaseSensitive(run, "metrics"))) {
+    snprintf(msg, msg_sz, "%s/run.json: cannot read the result", dir);
+    cJSON_Delete(run);
+    return NULL;
+  }
+  req = load_quiet(dir, "request.json");
+  v = verdict_of(x, i, run, req);
+  cJSON_Delete(req);
+  if (v == CT_SWEEP_MATCH) return run;
+  snprintf(msg, msg_sz, "%s/run.json: not this sweep's result (%s): another process wrote the "
+           "directory while the sweep ran (a second sweep with --no-lock?)", dir,
+           v >= 0 && v < CT_SWEEP_NSTALE ? stale_text[v] : "unknown");
+  cJSON_Delete(run);
+  return NULL;
+}
+
 // DIR/metrics.json and DIR/summary.csv; strict: every run must have its result (a run.json
 // that cannot be read then writes nothing and returns CT_ERR_IO)
 ct_status ct_sweep_write_results(ct_sweep_ctx* x, int strict, char* err, int err_sz) {
@@ -347,18 +373,16 @@ ct_status ct_sweep_write_results(ct_sweep_ctx* x, int strict, char* err, int err
     cJSON_AddStringToObject(entry, "id", id);
     cJSON_AddItemToObject(entry, "params", ct_sweep_run_params(sw, i));
     if (x->state[i] == RUN_DONE || x->state[i] == RUN_SKIPPED || x->state[i] == RUN_OTHER_DONE) {
+      char msg[4400];
       ct_sweep_run_dir(x, i, dir, sizeof(dir));
-      result = load_quiet(dir, "run.json");
-      if (!cJSON_IsObject(result) && (strict || x->state[i] == RUN_OTHER_DONE)) {
-        snprintf(err, (size_t)err_sz, "%s/run.json: cannot read the result", dir);
-        cJSON_Delete(result);
+      result = gathered(x, i, dir, msg, sizeof(msg));
+      if (!result && (strict || x->state[i] == RUN_OTHER_DONE)) {
+        snprintf(err, (size_t)err_sz, "%s", msg);
         cJSON_Delete(entry);
         cJSON_Delete(root);
         return CT_ERR_IO;
       }
-      if (!cJSON_IsObject(result)) {
-        char msg[4300];
-        snprintf(msg, sizeof(msg), "%s/run.json: cannot read the result", dir);
+      if (!result) {
         if (x->state[i] == RUN_DONE) x->ndone--;
         if (x->state[i] == RUN_SKIPPED) x->nskipped--;
         x->nfinished--;

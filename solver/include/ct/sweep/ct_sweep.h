@@ -83,6 +83,10 @@ cJSON* ct_sweep_run_params(const ct_sweep* sw, int i);
 // "exp.json: $.base.x: ..." for the base.
 ct_status ct_sweep_validate(const ct_sweep* sw, char* err, int err_sz);
 
+// The same in a child process, so that a defect that crashes the check (a signal) is an
+// error naming the run whose config was being checked, not the end of the sweep's process.
+ct_status ct_sweep_validate_isolated(const ct_sweep* sw, char* err, int err_sz);
+
 // ---------------------------------------------------------------- execution (ct_sweep_pool.c)
 typedef enum ct_sweep_event_kind_ {
   CT_SWEEP_EV_BEGIN = 0,  // finished runs found, about to start the others
