@@ -118,7 +118,6 @@ def main():
     check_schema(sch)
     sw = Sweep(results, files, ct, sch, args.select, [])
     if args.plot:   # one plot, no report
-        os.makedirs(os.path.join(results, "figures"), exist_ok=True)
         try:
             path, cap = plot(sw, os.path.join(results, "figures"), args.plot, args.x, args.y,
                              args.by)

@@ -135,6 +135,7 @@ def plot(sw, figs, metric, x, y=None, by=None):
     if y is None:
         fig.tight_layout()
     name = "plot_%s_%s%s%s.png" % (metric, x, "_" + y if y else "", "_by_" + by if by else "")
+    os.makedirs(figs, exist_ok=True)   # only now: a request refused above writes nothing
     path = save_fig(fig, os.path.join(figs, name.replace("/", "_")))
     cap = ("A %s of %s over %s%s%s, the other swept keys at the sweep's reference values%s; a "
            "missing point or a blank cell: no run, or no such event in it." % (
