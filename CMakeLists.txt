@@ -168,3 +168,7 @@ foreach(src ${CT_CLI_TESTS})
   add_test(NAME ${name} COMMAND bash ${src} ${CMAKE_BINARY_DIR} WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
   set_tests_properties(${name} PROPERTIES TIMEOUT 600)
 endforeach()
+# the table of bad inputs (tests/bad_inputs/cases.sh, one row per case; docs/reliability.md)
+add_test(NAME bad_inputs COMMAND bash ${CMAKE_SOURCE_DIR}/tests/bad_inputs/run.sh ${CMAKE_BINARY_DIR}
+         WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
+set_tests_properties(bad_inputs PROPERTIES TIMEOUT 900)
