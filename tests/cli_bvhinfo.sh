@@ -4,8 +4,9 @@
 # research-layout fixture it names the roles' joints, the up axis, the unit and the
 # reference frames, as text and as JSON; --map names a role; a run with no key but coach.bvh
 # runs the whole clip after its reference frames and records the mapping in run.json; bad
-# input (no file, a corrupt file, no humanoid, a map naming no joint) exits 1 naming the file
-# and the role, and a run on it writes nothing; usage errors exit 2.
+# input (no file, a corrupt file, no humanoid, a map naming no joint or a joint that the roles
+# found after it are not below) exits 1 naming the file and the role, and a run on it writes
+# nothing; usage errors exit 2.
 set -u
 ct="$1/ct"
 tmp=$(mktemp -d)
@@ -81,6 +82,8 @@ bad corrupt "short.bvh:11: truncated motion: 1 of 2 frames" "$tmp/short.bvh"
 } > "$tmp/snake.bvh"
 bad snake "snake.bvh: right_thigh, left_thigh: no pair of legs" "$tmp/snake.bvh"
 bad map "bvh_map.left_knee: no joint 'Knee'" "$m/cmu_02_01_walk_mb.bvh" --map left_knee=Knee
+bad map_order "bvh_map.pelvis: the thighs 'RightUpLeg' and 'LeftUpLeg' (found by shape) are not below 'LeftFoot'" \
+  "$m/cmu_02_01_walk_mb.bvh" --map pelvis=LeftFoot
 printf '{"experiment": "walk", "duration": 0.1, "coach": {"source": "bvh", "bvh": "%s"}}\n' "$tmp/snake.bvh" > "$tmp/s.json"
 "$ct" run "$tmp/s.json" -o "$tmp/s" 2>"$tmp/s.err"
 check "run on no humanoid: exit 1, the config path and the role named" \

@@ -282,6 +282,45 @@ static void test_map(void) {
   snprintf(def.map[CT_BVHROLE_R_ANKLE], CT_BVH_NAME_MAX, "RightUpLeg");
   CT_CHECK(ct_bvhskel_find(&sk, &src, &def, err, (int)sizeof(err)) == CT_ERR_CONFIG);
   CT_CHECK(strstr(err, "bvh_map.right_ankle: 'RightUpLeg' is not below the role before it 'RightLeg'") != NULL);
+  // a named role that the found roles after it are not below: an error at that entry (the
+  // hierarchy of 02_01 says where each joint is: the thighs are children of Hips, not of a
+  // foot; RightFoot is the ankle, not above it)
+  {
+    static const char* const cases[][3] = {
+        {"pelvis", "LeftFoot", "bvh_map.pelvis: the thighs 'RightUpLeg' and 'LeftUpLeg' (found by "
+                               "shape) are not below 'LeftFoot'"},
+        {"right_knee", "RightFoot", "bvh_map.right_knee: the right_ankle 'RightFoot' (found by "
+                                    "shape) is not below 'RightFoot'"},
+        {"right_knee", "LeftFoot", "bvh_map.right_knee: the right_ankle 'LeftFoot' (found by "
+                                   "shape) is not below 'LeftFoot'"},
+        {"right_ankle", "RightToeBase", "bvh_map.right_ankle: the right_toe 'RightToeBase'"},
+        {"trunk", "LeftFoot", "bvh_map.trunk: the shoulders 'RightArm' and 'LeftArm' (found by "
+                              "shape) are not below 'LeftFoot'"},
+        {"trunk", "RightArm", "bvh_map.trunk: the shoulders 'RightArm' and 'LeftArm'"},
+        {"right_shoulder", "RightHand", "bvh_map.right_shoulder: the right_elbow 'RightForeArm'"},
+    };
+    for (size_t i = 0; i < sizeof(cases) / sizeof(cases[0]); i++) {
+      def = ct_default_bvhskel_def();
+      snprintf(def.map[ct_bvhrole_find(cases[i][0])], CT_BVH_NAME_MAX, "%s", cases[i][1]);
+      err[0] = 0;
+      CT_CHECK(ct_bvhskel_find(&sk, &src, &def, err, (int)sizeof(err)) == CT_ERR_CONFIG);
+      if (!strstr(err, cases[i][2])) {
+        fprintf(stderr, "map %s=%s: '%s' does not say '%s'\n", cases[i][0], cases[i][1], err, cases[i][2]);
+        CT_CHECK(0);
+      }
+    }
+  }
+  // names that keep the chains' order: the same as found, or a pelvis above the legs' junction
+  {
+    static const char* const good[][2] = {{"pelvis", "Hips"}, {"trunk", "Spine"}, {"trunk", "LowerBack"},
+                                          {"right_toe", "RightToeBase"}, {"left_shoulder", "LeftArm"}};
+    for (size_t i = 0; i < sizeof(good) / sizeof(good[0]); i++) {
+      def = ct_default_bvhskel_def();
+      snprintf(def.map[ct_bvhrole_find(good[i][0])], CT_BVH_NAME_MAX, "%s", good[i][1]);
+      CT_CHECK(ct_bvhskel_find(&sk, &src, &def, err, (int)sizeof(err)) == CT_OK);
+      CT_CHECK(sk.joint[ct_bvhrole_find(good[i][0])] == ct_bvh_find(&src, good[i][1]));
+    }
+  }
   // a knee named on the other leg: that leg is the right one
   def = ct_default_bvhskel_def();
   snprintf(def.map[CT_BVHROLE_R_KNEE], CT_BVH_NAME_MAX, "LeftLeg");

@@ -39,6 +39,12 @@ static void test_config_errors(void) {
       {"{\"coach\": {\"source\": \"bvh\", \"bvh_map\": {\"left_knee\": 3}}}", "$.coach.bvh_map.left_knee"},
       {"{\"coach\": {\"source\": \"bvh\", \"bvh_map\": {\"left_ankle\": \"LeftHip\"}}}",
        "$.coach.bvh_map.left_ankle: "},
+      // a named pelvis the found thighs are not below: an error at that entry, not a silent
+      // coach with its pelvis on a foot
+      {"{\"coach\": {\"source\": \"bvh\", \"bvh_map\": {\"pelvis\": \"LeftAnkle\"}}}",
+       "$.coach.bvh_map.pelvis: "},
+      {"{\"coach\": {\"source\": \"bvh\", \"bvh_map\": {\"trunk\": \"LeftAnkle\"}}}",
+       "$.coach.bvh_map.trunk: "},
       {"{\"coach\": {\"source\": \"bvh\", \"bvh\": \"" CT_SOURCE_DIR "/mujoco_models/walker.xml\"}}",
        "$.coach.bvh"},
       {"{\"duration\": \"clip\"}", "$.duration: \"clip\" needs coach.source \"bvh\""},

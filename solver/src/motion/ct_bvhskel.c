@@ -353,24 +353,66 @@ static void leg_roles(ct_sk_det* d, double share) {
   }
 }
 
-// the map's roles over the found ones; each must stay below the role before it
+// the role before role r in its chain (the pelvis before a thigh, the thigh before the knee,
+// ..., the trunk before a shoulder), -1 for the pelvis and the trunk
+static int role_before(int r) {
+  if (r == CT_BVHROLE_R_THIGH || r == CT_BVHROLE_L_THIGH) return CT_BVHROLE_PELVIS;
+  if (r > CT_BVHROLE_PELVIS && r < CT_BVHROLE_TRUNK) return r - 1;
+  if (r > CT_BVHROLE_TRUNK && (r - CT_BVHROLE_R_SHOULDER) % 3) return r - 1;
+  if (r > CT_BVHROLE_TRUNK) return CT_BVHROLE_TRUNK;
+  return -1;
+}
+
+// 1 when role r's joint is strictly below the joint of the role before it (or either is absent)
+static int below_before(const ct_sk_det* d, int r) {
+  int q = role_before(r), j = d->sk->joint[r], before = q >= 0 ? d->sk->joint[q] : -1;
+  return j < 0 || before < 0 || (j != before && ct_sk_in_subtree(&d->g, j, before));
+}
+
+// a found role that is not below a named one: the map entry that moved the role before it is
+// at fault. The pair of thighs (shoulders) below a named pelvis (trunk) in one message.
+static ct_status found_not_below(const ct_sk_det* d, int r, char* err, int err_sz) {
+  const ct_bvhskel* sk = d->sk;
+  int q = role_before(r), pair = q == CT_BVHROLE_PELVIS || q == CT_BVHROLE_TRUNK;
+  int r0 = q == CT_BVHROLE_PELVIS ? CT_BVHROLE_R_THIGH : CT_BVHROLE_R_SHOULDER;
+  int r1 = q == CT_BVHROLE_PELVIS ? CT_BVHROLE_L_THIGH : CT_BVHROLE_L_SHOULDER;
+  const char* what = q == CT_BVHROLE_PELVIS ? "thigh" : "shoulder";
+  if (pair && !sk->named[r0] && !sk->named[r1] && !below_before(d, r0) && !below_before(d, r1))
+    return failf(d->g.b, err, err_sz, CT_ERR_CONFIG,
+                 "bvh_map.%s: the %ss '%s' and '%s' (found by shape) are not below '%s': each role "
+                 "must be below the role before it; name a %s above both %ss, or name the %ss "
+                 "too", ct_bvhrole_names[q], what, jname(d, sk->joint[r0]), jname(d, sk->joint[r1]),
+                 jname(d, sk->joint[q]), ct_bvhrole_names[q], what, what);
+  return failf(d->g.b, err, err_sz, CT_ERR_CONFIG,
+               "bvh_map.%s: the %s '%s' (found by shape) is not below '%s': each role must be "
+               "below the role before it; name a %s above it, or name %s too",
+               ct_bvhrole_names[q], ct_bvhrole_names[r], jname(d, sk->joint[r]),
+               jname(d, sk->joint[q]), ct_bvhrole_names[q], ct_bvhrole_names[r]);
+}
+
+// the map's roles over the found ones; then every role, named or found, must be below the
+// role before it: a named role below the one before it (that entry is at fault), a found role
+// below a named one before it (the named one is)
 static ct_status apply_map(ct_sk_det* d, char* err, int err_sz) {
   ct_bvhskel* sk = d->sk;
   for (int r = 0; r < CT_BVHROLE_N; r++) {
-    int j = d->named[r], before = -1;
+    int j = d->named[r], q = role_before(r), before = q >= 0 ? sk->joint[q] : -1;
     if (j < 0) continue;
-    if (r == CT_BVHROLE_R_THIGH || r == CT_BVHROLE_L_THIGH) before = sk->joint[CT_BVHROLE_PELVIS];
-    else if (r > CT_BVHROLE_PELVIS && r < CT_BVHROLE_TRUNK) before = sk->joint[r - 1];
-    else if (r > CT_BVHROLE_TRUNK && (r - CT_BVHROLE_R_SHOULDER) % 3) before = sk->joint[r - 1];
-    else if (r > CT_BVHROLE_TRUNK) before = sk->joint[CT_BVHROLE_TRUNK];
     if (before >= 0 && (before == j || !ct_sk_in_subtree(&d->g, j, before)))
       return failf(d->g.b, err, err_sz, CT_ERR_CONFIG,
                    "bvh_map.%s: '%s' is not below the %s '%s'", ct_bvhrole_names[r], jname(d, j),
-                   r == CT_BVHROLE_R_THIGH || r == CT_BVHROLE_L_THIGH ? "pelvis" : "role before it",
-                   jname(d, before));
+                   q == CT_BVHROLE_PELVIS ? "pelvis" : "role before it", jname(d, before));
     sk->joint[r] = j;
     sk->named[r] = 1;
     snprintf(sk->why[r], sizeof(sk->why[r]), "named in coach.bvh_map");
+  }
+  for (int r = 0; r < CT_BVHROLE_N; r++) {
+    int q = role_before(r);
+    if (below_before(d, r)) continue;
+    if (q >= 0 && sk->named[q] && !sk->named[r]) return found_not_below(d, r, err, err_sz);
+    return failf(d->g.b, err, err_sz, CT_ERR_MODEL, "%s: '%s' is not below the %s '%s'; name "
+                 "the roles of this chain in coach.bvh_map", ct_bvhrole_names[r],
+                 jname(d, sk->joint[r]), ct_bvhrole_names[q], jname(d, sk->joint[q]));
   }
   return CT_OK;
 }
