@@ -2,11 +2,12 @@
 # cli_bvhinfo.sh BUILD_DIR: `ct bvh-info` and a BVH run of any layout from the command line
 # (docs/coach-bvh.md): it is in `ct --help` with its own --help; for every shared clip and the
 # research-layout fixture it names the roles' joints, the up axis, the unit and the
-# reference frames, as text and as JSON; --map names a role; a run with no key but coach.bvh
-# runs the whole clip after its reference frames and records the mapping in run.json; bad
-# input (no file, a corrupt file, no humanoid, a map naming no joint or a joint that the roles
-# found after it are not below) exits 1 naming the file and the role, and a run on it writes
-# nothing; usage errors exit 2.
+# reference frames, as text and as JSON, with no warning; the quadruped fixture gets its two
+# warnings (text, JSON, a run's stderr and run.json, the run going on); --map names a role; a
+# run with no key but coach.bvh runs the whole clip after its reference frames and records
+# the mapping in run.json; bad input (no file, a corrupt file, no humanoid, a map naming no
+# joint or a joint that the roles found after it are not below) exits 1 naming the file and
+# the role, and a run on it writes nothing; usage errors exit 2.
 set -u
 ct="$1/ct"
 tmp=$(mktemp -d)
@@ -47,13 +48,32 @@ r = d['roles']
 sys.exit(not (r['right_knee']['joint'] == 'rShin' and r['left_toe']['joint'] is None and
               d['unit']['guess'] == 'centimetres' and d['reference_frames'] == 5 and
               d['has_upper_body'] and not d['has_toes'] and d['up'] == '+Y'))\""
+# a humanoid gets no warning, as text or JSON; the quadruped fixture (a dog, test_bvhskel.c)
+# both, as `warning: CODE: text` lines at the end of the report on stdout, and in the JSON
+for f in "$m"/*.bvh tests/data/research_layout.bvh; do
+  "$ct" bvh-info "$f" > "$tmp/w.txt" 2>&1
+  check "$(basename "$f"): no warning line" "! grep -q 'warning' '$tmp/w.txt'"
+  "$ct" bvh-info "$f" --json > "$tmp/w.json"
+  check "$(basename "$f"): --json: warnings []" "'$py' -c \"
+import json, sys
+sys.exit(json.load(open('$tmp/w.json'))['warnings'] != [])\""
+done
+"$ct" bvh-info tests/data/quadruped.bvh > "$tmp/q.txt" 2>"$tmp/q.err"
+check "quadruped: exit 0, warned on stdout" "[ $? -eq 0 ] && [ ! -s '$tmp/q.err' ] &&
+  tail -2 '$tmp/q.txt' | head -1 | grep -q '^warning: four_legs: besides the legs' &&
+  tail -1 '$tmp/q.txt' | grep -q '^warning: spine_not_upright: from the pelvis'"
+"$ct" bvh-info tests/data/quadruped.bvh --json > "$tmp/q.json"
+check "quadruped: --json lists both warnings" "'$py' -c \"
+import json, sys
+w = json.load(open('$tmp/q.json'))['warnings']
+sys.exit(not ([e['code'] for e in w] == ['four_legs', 'spine_not_upright'] and all(e['text'] for e in w)))\""
 out=$("$ct" bvh-info "$m/cmu_02_01_walk_mb.bvh" --map left_knee=LeftLeg)
 check "--map: the role marked named" "echo \"\$out\" | grep -Eq '^  left_knee +LeftLeg +named in coach.bvh_map'"
 
 # a run with no key but coach.bvh: the whole clip after the reference frame, the mapping recorded
 printf '{"experiment": "walk", "coach": {"source": "bvh", "bvh": "%s"}, "correction": {"mode": "coach"}}\n' \
   "$(realpath "$m/cmu_07_04_slow_walk_ccrig.bvh")" > "$tmp/cc.json"
-"$ct" run "$tmp/cc.json" -o "$tmp/cc" -q
+"$ct" run "$tmp/cc.json" -o "$tmp/cc" -q 2>"$tmp/cc.err"
 check "run on the CC rig: exit 0" "[ $? -eq 0 ]"
 check "run.json records the mapping, the start and the duration" "'$py' -c \"
 import json, sys
@@ -62,6 +82,20 @@ s = r['diagnostics']['bvh_skeleton']
 sys.exit(not (s['roles']['left_thigh']['joint'] == 'CC_Base_L_Thigh' and abs(s['start_s'] - 0.016667) < 1e-9
               and r['config']['coach']['bvh_start'] == 'auto' and abs(r['config']['duration'] - 223 * 0.016667) < 1e-9
               and r['metrics']['frames'] == round(223 * 0.016667 * 100)))\""
+
+check "run on the CC rig: no warning on stderr" "! grep -q 'warning' '$tmp/cc.err'"
+
+# a run on the quadruped goes on, its warnings on stderr (even with -q) and in run.json
+printf '{"experiment": "walk", "duration": 1, "coach": {"source": "bvh", "bvh": "%s"}, "correction": {"mode": "coach"}}\n' \
+  "$(realpath tests/data/quadruped.bvh)" > "$tmp/q.json"
+"$ct" run "$tmp/q.json" -o "$tmp/q" -q 2>"$tmp/qrun.err"
+check "run on the quadruped: exit 0" "[ $? -eq 0 ]"
+check "run on the quadruped: both warnings on stderr" \
+  "grep -q '^walk: warning: .*quadruped.bvh: four_legs: ' '$tmp/qrun.err' && grep -q '^walk: warning: .*quadruped.bvh: spine_not_upright: ' '$tmp/qrun.err'"
+check "run on the quadruped: run.json lists them" "'$py' -c \"
+import json, sys
+w = json.load(open('$tmp/q/run.json'))['diagnostics']['bvh_skeleton']['warnings']
+sys.exit([e['code'] for e in w] != ['four_legs', 'spine_not_upright'])\""
 
 # bad input: exit 1, the file and the role named; a run writes nothing
 bad() {  # name, expected fragment, file [options]

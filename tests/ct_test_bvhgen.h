@@ -10,6 +10,8 @@
 // The source's motion is unchanged by construction (a dropped joint's children get position
 // channels where it moved them): only its description is, so the coach read from any layout
 // must be the source's.
+// A figure can also be written joint by joint, with a motion given by a function
+// (gen_figure_text: a quadruped, a figure leaning over), its geometry known from its table.
 #ifndef CT_TEST_BVHGEN_H
 #define CT_TEST_BVHGEN_H
 
@@ -454,6 +456,72 @@ static void gen_layout_of(const ct_bvh* b, const gen_opts* o, gen_layout* L) {
   } else {
     gen_add(b, o, L, 0, -1);
   }
+}
+
+// ---------------------------------------------------------------- figures by hand
+
+// A skeleton written joint by joint (a quadruped, a figure leaning over), with a motion given
+// by a function: the root's position and every joint's rotation about its own X, Y and Z
+// (deg, composed Rz Ry Rx: the channels "Zrotation Yrotation Xrotation"). The geometry is the
+// table's, so a test knows every length and direction without reading the clip back.
+typedef struct gen_bone_ {
+  const char* name;
+  int parent;        // index in the table, -1 the root (first)
+  double offset[3];  // file units, in the parent's frame
+  double end[3];     // the End Site (all zero: none)
+} gen_bone;
+
+// root_pos (file units) and ang[j] = {x, y, z} (deg) of every joint at frame f, time t (s)
+typedef void (*gen_pose_fn)(int f, double t, double root_pos[3], double (*ang)[3], void* user);
+
+// the figure's BVH text (malloc'd, caller frees; NULL on failure): nframe frames at fps
+static inline char* gen_figure_text(const gen_bone* bones, int n, int nframe, double fps,
+                                    gen_pose_fn pose, void* user) {
+  static ct_bvh out;
+  static double ang[CT_BVH_MAX_JOINTS][3];
+  size_t len;
+  char* text;
+  memset(&out, 0, sizeof(out));
+  snprintf(out.file, sizeof(out.file), "figure");
+  out.njoint = n;
+  for (int k = 0; k < n; k++) {
+    ct_bvh_joint* jt = &out.joint[k];
+    int nc = 0;
+    snprintf(jt->name, sizeof(jt->name), "%s", bones[k].name);
+    jt->parent = bones[k].parent;
+    jt->first = out.nchannel;
+    memcpy(jt->offset, bones[k].offset, sizeof(jt->offset));
+    memcpy(jt->end, bones[k].end, sizeof(jt->end));
+    jt->has_end = bones[k].end[0] != 0 || bones[k].end[1] != 0 || bones[k].end[2] != 0;
+    if (jt->parent < 0) {
+      jt->channel[nc++] = CT_BVH_XPOS;
+      jt->channel[nc++] = CT_BVH_YPOS;
+      jt->channel[nc++] = CT_BVH_ZPOS;
+    }
+    jt->channel[nc++] = CT_BVH_ZROT;
+    jt->channel[nc++] = CT_BVH_YROT;
+    jt->channel[nc++] = CT_BVH_XROT;
+    jt->nchannel = nc;
+    out.nchannel += nc;
+  }
+  out.nframe = nframe;
+  out.frame_time = 1.0 / fps;
+  if (!(out.data = (double*)calloc((size_t)nframe * (size_t)out.nchannel, sizeof(double)))) return NULL;
+  for (int f = 0; f < nframe; f++) {
+    double* row = out.data + (size_t)f * (size_t)out.nchannel, root[3] = {0, 0, 0};
+    memset(ang, 0, sizeof(ang));
+    pose(f, f / fps, root, ang, user);
+    for (int k = 0; k < n; k++) {
+      double* v = row + out.joint[k].first;
+      if (out.joint[k].parent < 0)
+        for (int i = 0; i < 3; i++) *v++ = root[i];
+      for (int i = 0; i < 3; i++) v[i] = ang[k][2 - i] * 3.14159265358979323846 / 180;
+    }
+  }
+  text = ct_bvh_format(&out, &len);
+  free(out.data);
+  out.data = NULL;
+  return text;
 }
 
 #endif

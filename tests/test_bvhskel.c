@@ -15,6 +15,7 @@
 //   - what is no humanoid: one leg, no root translation, legs without feet, a single chain,
 //     two pairs of legs (ambiguous, the candidates listed; resolved by the map): each refused
 //     with the role named.
+#include <cjson/cJSON.h>
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -62,6 +63,22 @@ static const clip_case clips[] = {
      "centimetres", 1},
 };
 
+// the codes of the JSON report's "warnings", joined by ","
+static void json_warnings(const ct_bvhskel* sk, const ct_bvh* b, char* out, int out_sz) {
+  cJSON* o = ct_bvhskel_json(sk, b);
+  const cJSON *list = cJSON_GetObjectItemCaseSensitive(o, "warnings"), *e;
+  int n = 0;
+  out[0] = 0;
+  CT_CHECK(cJSON_IsArray(list));
+  cJSON_ArrayForEach(e, list) {
+    const cJSON* code = cJSON_GetObjectItemCaseSensitive(e, "code");
+    const cJSON* text = cJSON_GetObjectItemCaseSensitive(e, "text");
+    CT_CHECK(cJSON_IsString(code) && cJSON_IsString(text) && text->valuestring[0]);
+    if (cJSON_IsString(code)) n += snprintf(out + n, (size_t)(out_sz - n), "%s%s", n ? "," : "", code->valuestring);
+  }
+  cJSON_Delete(o);
+}
+
 static void test_shared_clips(void) {
   static ct_bvh b;
   for (size_t i = 0; i < sizeof(clips) / sizeof(clips[0]); i++) {
@@ -90,6 +107,12 @@ static void test_shared_clips(void) {
     CT_CHECK(sk.ref_frames == c->ref_frames);
     CT_CHECK(sk.has_upper == 1 && sk.has_toe[0] == (c->roles[CT_BVHROLE_R_TOE] != NULL));
     CT_CHECK(sk.lr_agreement > 0.85);
+    {  // a humanoid: no warning, and the report's list empty
+      char codes[256];
+      json_warnings(&sk, &b, codes, (int)sizeof(codes));
+      if (sk.warnings) fprintf(stderr, "%s: warned: %s%s\n", c->file, sk.warning[0], sk.warning[1]);
+      CT_CHECK(sk.warnings == 0 && !strcmp(codes, ""));
+    }
     printf("%-32s up %s (legs %.1f deg off), %s (leg %.3g units), %d reference frame%s, L/R %.0f %%\n",
            c->file, ct_bvhskel_axis_name(sk.up_axis, sk.up_sign), sk.up_deviation / DEG,
            ct_bvhskel_units[sk.unit].name, sk.leg, sk.ref_frames, sk.ref_frames == 1 ? "" : "s",
@@ -205,6 +228,7 @@ static void test_layouts(void) {
       roles_ok &= ok;
     }
     CT_CHECK(roles_ok);
+    CT_CHECK(bc.skel.warnings == 0);
     CT_CHECK(bc.skel.up_axis == (va->o.z_up ? 2 : 1) && bc.skel.up_sign == 1);
     CT_CHECK(!strcmp(ct_bvhskel_units[bc.skel.unit].name, va->unit ? va->unit : "CMU units"));
     CT_CHECK(bc.skel.ref_frames == 0);
@@ -454,28 +478,218 @@ static void test_refusals(void) {
   ct_bvh_free(&src);
 }
 
-// tests/data/research_layout.bvh: 02_01 in the research datasets' layout (as in test_layouts),
-// for the command-line and Blender tests; CT_WRITE_FIXTURES=1 rewrites it, else it must hold
-// what the generator writes (every value within 1e-6)
-static void test_fixture(void) {
-  static ct_bvh src, fix, gen;
-  static gen_layout L;
-  const char* path = CT_SOURCE_DIR "/tests/data/research_layout.bvh";
-  const variant* va = NULL;
-  char err[2048], *text;
+// ---------------------------------------------------------------- figures that are no humanoid
+
+// A dog (Y up, walking +Z, left +X, units ~cm): the pelvis 50 high with the hind legs (hip,
+// stifle, hock, paw: 18 + 16 + 12 down to the ground), a tail behind, a horizontal spine of 40
+// to the chest 52 high with the front legs (shoulder, elbow, wrist, paw: 4 + 21 + 20 + 6 down
+// to the ground), the neck and head in front. Bones straight down at zero; the pose bends
+// them. A walk at 1 Hz: each leg swings +-20 deg about X, a quarter period after the one before
+// (left hind, left fore, right hind, right fore).
+enum { DOG_HIPS = 0, DOG_TAIL = 1, DOG_LHIP = 4, DOG_RHIP = 8, DOG_SPINE = 12, DOG_CHEST = 14,
+       DOG_LSH = 17, DOG_RSH = 21, DOG_N = 25 };
+static const gen_bone dog_bones[DOG_N] = {
+    {"Hips", -1, {0, 0, 0}, {0, 0, 0}},
+    {"Tail1", 0, {0, 2, -6}, {0, 0, 0}},
+    {"Tail2", 1, {0, -1, -10}, {0, 0, 0}},
+    {"Tail3", 2, {0, -2, -10}, {0, -2, -8}},
+    {"L_Hip", 0, {8, -3, 0}, {0, 0, 0}},
+    {"L_Stifle", 4, {0, -18, 0}, {0, 0, 0}},
+    {"L_Hock", 5, {0, -16, 0}, {0, 0, 0}},
+    {"L_HindPaw", 6, {0, -11, 3}, {0, -1, 5}},
+    {"R_Hip", 0, {-8, -3, 0}, {0, 0, 0}},
+    {"R_Stifle", 8, {0, -18, 0}, {0, 0, 0}},
+    {"R_Hock", 9, {0, -16, 0}, {0, 0, 0}},
+    {"R_HindPaw", 10, {0, -11, 3}, {0, -1, 5}},
+    {"Spine1", 0, {0, 2, 12}, {0, 0, 0}},
+    {"Spine2", 12, {0, 0, 14}, {0, 0, 0}},
+    {"Chest", 13, {0, 0, 14}, {0, 0, 0}},
+    {"Neck", 14, {0, 6, 8}, {0, 0, 0}},
+    {"Head", 15, {0, 6, 6}, {0, 0, 12}},
+    {"L_Shoulder", 14, {8, -4, 2}, {0, 0, 0}},
+    {"L_Elbow", 17, {0, -21, 0}, {0, 0, 0}},
+    {"L_Wrist", 18, {0, -20, 0}, {0, 0, 0}},
+    {"L_FrontPaw", 19, {0, -6, 2}, {0, -1, 5}},
+    {"R_Shoulder", 14, {-8, -4, 2}, {0, 0, 0}},
+    {"R_Elbow", 21, {0, -21, 0}, {0, 0, 0}},
+    {"R_Wrist", 22, {0, -20, 0}, {0, 0, 0}},
+    {"R_FrontPaw", 23, {0, -6, 2}, {0, -1, 5}},
+};
+
+typedef struct {
+  int knees_both_ways;  // 1: the stifles straight at rest, bending +-35 deg (both ways)
+} dog_opts;
+
+static void dog_pose(int f, double t, double root[3], double (*ang)[3], void* user) {
+  const dog_opts* o = (const dog_opts*)user;
+  const double w = 2 * 3.14159265358979323846;
+  const int hind[2] = {DOG_LHIP, DOG_RHIP}, fore[2] = {DOG_LSH, DOG_RSH};
+  (void)f;
+  root[0] = 0;
+  root[1] = 50;
+  root[2] = 40 * t;
+  for (int s = 0; s < 2; s++) {
+    double ph = w * (t - 0.5 * s), pf = w * (t - 0.5 * s - 0.25);
+    int h = hind[s], fr = fore[s];
+    if (o->knees_both_ways) {
+      ang[h][0] = 20 * sin(ph);
+      ang[h + 1][0] = 35 * sin(ph);
+      ang[h + 2][0] = 10 * sin(ph);
+    } else {  // the stifle bent forward (as a knee), the hock back
+      ang[h][0] = -15 + 20 * sin(ph);
+      ang[h + 1][0] = 35 + 10 * sin(ph);
+      ang[h + 2][0] = -20 + 8 * sin(ph);
+    }
+    ang[fr][0] = 20 * sin(pf);
+    ang[fr + 1][0] = o->knees_both_ways ? 35 * sin(pf) : -20 + 10 * sin(pf);  // the elbow back
+    ang[fr + 2][0] = o->knees_both_ways ? 10 * sin(pf) : 20 + 8 * sin(pf);    // the wrist forward
+  }
+  ang[DOG_TAIL][0] = 10 * sin(2 * w * t);
+}
+
+// the dog's BVH text (caller frees)
+static char* dog_text(const dog_opts* o) {
+  return gen_figure_text(dog_bones, DOG_N, 120, 60, dog_pose, (void*)o);
+}
+
+// A stick humanoid (Y up, walking +Z, left +X, cm): hips 95 high, legs 5 + 42 + 42 + 6 down
+// to the ground, a spine of 8 + 20 to the chest, the shoulders 17 to each side and 18 above
+// it, arms 29 + 26 + 9 hanging, neck and head. A walk at 1 Hz; `lean` turns the spine 90 deg
+// about X at its base, so the upper body is horizontal (bent over at the waist) while the
+// legs walk as before.
+enum { ST_HIPS = 0, ST_LHIP = 1, ST_RHIP = 5, ST_SPINE = 9, ST_LARM = 13, ST_RARM = 16, ST_N = 19 };
+static const gen_bone stick_bones[ST_N] = {
+    {"Hips", -1, {0, 0, 0}, {0, 0, 0}},
+    {"LeftUpLeg", 0, {9, -5, 0}, {0, 0, 0}},
+    {"LeftLeg", 1, {0, -42, 0}, {0, 0, 0}},
+    {"LeftFoot", 2, {0, -42, 0}, {0, 0, 0}},
+    {"LeftToe", 3, {0, -6, 12}, {0, 0, 6}},
+    {"RightUpLeg", 0, {-9, -5, 0}, {0, 0, 0}},
+    {"RightLeg", 5, {0, -42, 0}, {0, 0, 0}},
+    {"RightFoot", 6, {0, -42, 0}, {0, 0, 0}},
+    {"RightToe", 7, {0, -6, 12}, {0, 0, 6}},
+    {"Spine", 0, {0, 8, 0}, {0, 0, 0}},
+    {"Chest", 9, {0, 20, 0}, {0, 0, 0}},
+    {"Neck", 10, {0, 22, 0}, {0, 0, 0}},
+    {"Head", 11, {0, 8, 0}, {0, 18, 0}},
+    {"LeftArm", 10, {17, 18, 0}, {0, 0, 0}},
+    {"LeftForeArm", 13, {0, -29, 0}, {0, 0, 0}},
+    {"LeftHand", 14, {0, -26, 0}, {0, -9, 0}},
+    {"RightArm", 10, {-17, 18, 0}, {0, 0, 0}},
+    {"RightForeArm", 16, {0, -29, 0}, {0, 0, 0}},
+    {"RightHand", 17, {0, -26, 0}, {0, -9, 0}},
+};
+
+static void stick_pose(int f, double t, double root[3], double (*ang)[3], void* user) {
+  const int lean = *(const int*)user;
+  const double w = 2 * 3.14159265358979323846;
+  (void)f;
+  root[1] = 95;
+  root[2] = 120 * t;
+  for (int s = 0; s < 2; s++) {
+    double ph = w * (t - 0.5 * s), k = sin(ph);
+    int h = s ? ST_RHIP : ST_LHIP, a = s ? ST_RARM : ST_LARM;
+    ang[h][0] = -25 * cos(ph);              // the hip swings, the knee bends one way only
+    ang[h + 1][0] = 5 + 50 * (k > 0 ? k : 0);
+    ang[h + 2][0] = -10 * cos(ph);
+    ang[a][0] = 15 * cos(ph);               // the arm opposite to its side's leg
+    ang[a + 1][0] = -15;
+  }
+  ang[ST_SPINE][0] = lean ? 90 : 0;
+}
+
+static char* stick_text(int lean) {
+  return gen_figure_text(stick_bones, ST_N, 120, 60, stick_pose, &lean);
+}
+
+// find the skeleton of a figure's text (freed here)
+static ct_status figure_find(char* text, const char* file, ct_bvh* b, ct_bvhskel* sk, char* err,
+                             int err_sz) {
+  ct_bvhskel_def def = ct_default_bvhskel_def();
+  ct_status s = text ? ct_bvh_parse(b, text, file, err, err_sz) : CT_ERR_NOMEM;
+  free(text);
+  return s == CT_OK ? ct_bvhskel_find(sk, b, &def, err, err_sz) : s;
+}
+
+// the dog: found (its front or hind legs as the legs) with both warnings, whose texts name
+// the other pair and the shoulders' or the rest's direction; the coach still runs on it
+static void test_quadruped(void) {
+  static ct_bvh b;
+  static ct_bvhcoach bc;
+  ct_bvhskel sk;
+  ct_bvhcoach_def cd = ct_default_bvhcoach_def();
+  dog_opts o = {0};
+  char err[2048] = "", codes[256];
+  int thigh, hind;
+  CT_CHECK(figure_find(dog_text(&o), "dog.bvh", &b, &sk, err, (int)sizeof(err)) == CT_OK);
+  if (!b.data) return;
+  // the legs are one of the two pairs of the table; the warning names the other
+  thigh = sk.joint[CT_BVHROLE_R_THIGH];
+  hind = thigh == DOG_RHIP;
+  CT_CHECK(hind || thigh == DOG_RSH);
+  CT_CHECK(sk.joint[CT_BVHROLE_L_THIGH] == (hind ? DOG_LHIP : DOG_LSH));
+  CT_CHECK(sk.warnings == (1u << CT_BVHWARN_FOUR_LEGS | 1u << CT_BVHWARN_SPINE_TILTED));
+  {
+    char want[256];
+    snprintf(want, sizeof(want), "the chains through '%s' and '%s' below '%s' are as long",
+             hind ? "L_Shoulder" : "L_Hip", hind ? "R_Shoulder" : "R_Hip", hind ? "Chest" : "Hips");
+    if (!strstr(sk.warning[CT_BVHWARN_FOUR_LEGS], want)) {
+      fprintf(stderr, "dog: '%s' does not say '%s'\n", sk.warning[CT_BVHWARN_FOUR_LEGS], want);
+      CT_CHECK(0);
+    }
+  }
+  CT_CHECK(strstr(sk.warning[CT_BVHWARN_SPINE_TILTED], "deg from up (+Y, found from the legs)") != NULL);
+  json_warnings(&sk, &b, codes, (int)sizeof(codes));
+  CT_CHECK(!strcmp(codes, "four_legs,spine_not_upright"));
+  printf("dog: legs '%s' and '%s'; warning four_legs: %s\n", b.joint[thigh].name,
+         b.joint[sk.joint[CT_BVHROLE_L_THIGH]].name, sk.warning[CT_BVHWARN_FOUR_LEGS]);
+  printf("dog: warning spine_not_upright: %s\n", sk.warning[CT_BVHWARN_SPINE_TILTED]);
+  CT_CHECK(ct_bvhcoach_init(&bc, &b, &cd, err, (int)sizeof(err)) == CT_OK);  // warned, not refused
+  CT_CHECK(bc.skel.warnings == sk.warnings);
+  ct_bvh_free(&b);
+}
+
+// a humanoid walking, then bent over at the waist (spine horizontal, legs walking as before):
+// no warning, then spine_not_upright alone, at the angle of the table's geometry (the
+// shoulders' midpoint 8 + 0 up and 0 + 20 + 18 forward of the hips: atan2(38, 8)), the roles
+// unchanged
+static void test_leaning(void) {
+  static ct_bvh b;
+  ct_bvhskel up, lean;
+  char err[2048] = "", codes[256], want[128];
+  CT_CHECK(figure_find(stick_text(0), "stick.bvh", &b, &up, err, (int)sizeof(err)) == CT_OK);
+  if (!b.data) return;
+  CT_CHECK(up.warnings == 0 && up.has_upper && up.joint[CT_BVHROLE_R_KNEE] == ST_RHIP + 1);
+  json_warnings(&up, &b, codes, (int)sizeof(codes));
+  CT_CHECK(!strcmp(codes, ""));
+  ct_bvh_free(&b);
+  CT_CHECK(figure_find(stick_text(1), "lean.bvh", &b, &lean, err, (int)sizeof(err)) == CT_OK);
+  if (!b.data) return;
+  CT_CHECK(!memcmp(up.joint, lean.joint, sizeof(up.joint)));
+  CT_CHECK(lean.warnings == 1u << CT_BVHWARN_SPINE_TILTED);
+  snprintf(want, sizeof(want), "to the shoulders ('RightArm' and 'LeftArm') is %.0f deg from up",
+           atan2(38, 8) * 180 / 3.14159265358979323846);
+  if (!strstr(lean.warning[CT_BVHWARN_SPINE_TILTED], want)) {
+    fprintf(stderr, "leaning: '%s' does not say '%s'\n", lean.warning[CT_BVHWARN_SPINE_TILTED], want);
+    CT_CHECK(0);
+  }
+  json_warnings(&lean, &b, codes, (int)sizeof(codes));
+  CT_CHECK(!strcmp(codes, "spine_not_upright"));
+  printf("bent over: warning spine_not_upright: %s\n", lean.warning[CT_BVHWARN_SPINE_TILTED]);
+  ct_bvh_free(&b);
+}
+
+// a fixture of tests/data for the command-line and Blender tests: CT_WRITE_FIXTURES=1 rewrites
+// it from text, else it must hold what the generator writes (every value within 1e-6)
+static void check_fixture(const char* path, const char* text) {
+  static ct_bvh fix, gen;
+  char err[2048];
   double worst = 0;
-  for (size_t v = 0; v < sizeof(variants) / sizeof(variants[0]); v++)
-    if (!strcmp(variants[v].name, "research")) va = &variants[v];
-  CT_CHECK(va && ct_bvh_load(&src, MOCAP "cmu_02_01_walk_mb.bvh", err, (int)sizeof(err)) == CT_OK);
-  if (!va || !src.data) return;
-  gen_layout_of(&src, &va->o, &L);
-  text = gen_text(&src, &L);
   CT_CHECK(text && ct_bvh_parse(&gen, text, "generated", err, (int)sizeof(err)) == CT_OK);
   if (getenv("CT_WRITE_FIXTURES") && !strcmp(getenv("CT_WRITE_FIXTURES"), "1")) {
     CT_CHECK(text && ct_write_atomic(path, text, strlen(text), err, (int)sizeof(err)) == CT_OK);
     printf("wrote %s\n", path);
   }
-  free(text);
   if (ct_bvh_load(&fix, path, err, (int)sizeof(err)) != CT_OK) {
     fprintf(stderr, "%s\n(regenerate: CT_WRITE_FIXTURES=1 <build>/tests/test_bvhskel)\n", err);
     CT_CHECK(0);
@@ -488,6 +702,34 @@ static void test_fixture(void) {
     ct_bvh_free(&fix);
   }
   ct_bvh_free(&gen);
+}
+
+// tests/data/research_layout.bvh: 02_01 in the research datasets' layout (as in test_layouts),
+// found with no warning; tests/data/quadruped.bvh: the dog (test_quadruped)
+static void test_fixture(void) {
+  static ct_bvh src, fix;
+  static gen_layout L;
+  const char* path = CT_SOURCE_DIR "/tests/data/research_layout.bvh";
+  const variant* va = NULL;
+  dog_opts dog = {0};
+  char err[2048], *text;
+  ct_bvhskel sk;
+  ct_bvhskel_def def = ct_default_bvhskel_def();
+  for (size_t v = 0; v < sizeof(variants) / sizeof(variants[0]); v++)
+    if (!strcmp(variants[v].name, "research")) va = &variants[v];
+  CT_CHECK(va && ct_bvh_load(&src, MOCAP "cmu_02_01_walk_mb.bvh", err, (int)sizeof(err)) == CT_OK);
+  if (!va || !src.data) return;
+  gen_layout_of(&src, &va->o, &L);
+  text = gen_text(&src, &L);
+  check_fixture(path, text);
+  free(text);
+  text = dog_text(&dog);
+  check_fixture(CT_SOURCE_DIR "/tests/data/quadruped.bvh", text);
+  free(text);
+  if (ct_bvh_load(&fix, path, err, (int)sizeof(err)) == CT_OK) {
+    CT_CHECK(ct_bvhskel_find(&sk, &fix, &def, err, (int)sizeof(err)) == CT_OK && sk.warnings == 0);
+    ct_bvh_free(&fix);
+  }
   ct_bvh_free(&src);
 }
 
@@ -497,5 +739,7 @@ int main(void) {
   test_layouts();
   test_map();
   test_refusals();
+  test_quadruped();
+  test_leaning();
   return ct_test_finish("test_bvhskel");
 }

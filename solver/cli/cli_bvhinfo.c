@@ -1,5 +1,6 @@
 // ct bvh-info: what the BVH coach reads off a clip: its frames, unit, up axis, facing,
-// reference-pose frames, and the skeleton's roles with why (ct_bvhskel.h, docs/coach-bvh.md).
+// reference-pose frames, the skeleton's roles with why, and its warnings (ct_bvhskel.h,
+// docs/coach-bvh.md).
 #include <cjson/cJSON.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -24,14 +25,17 @@ static void usage(FILE* out) {
           "toe; trunk; per side shoulder, elbow, wrist) found by the hierarchy's shape, with the\n"
           "names as hints, and why; the file's up axis, where the skeleton faces, the unit\n"
           "guessed, and the leading frames that are a reference pose (T or A pose), which\n"
-          "coach.bvh_start \"auto\" skips. Algorithm: docs/coach-bvh.md.\n"
+          "coach.bvh_start \"auto\" skips. A skeleton that looks like no humanoid (four\n"
+          "legs, a spine far from upright) is still reported, with `warning: CODE: text`\n"
+          "lines at the end (stdout; --json: the list \"warnings\"). Algorithm:\n"
+          "docs/coach-bvh.md.\n"
           "\n"
           "options:\n");
   ct_cli_print_options(out, opts, NOPTS);
   fprintf(out,
           "\n"
-          "exit status: 0 found, 1 the file does not parse or holds no humanoid (the message\n"
-          "names the role and its candidates), 2 usage error\n");
+          "exit status: 0 found (with or without warnings), 1 the file does not parse or\n"
+          "holds no humanoid (the message names the role and its candidates), 2 usage error\n");
 }
 
 static int usage_error(const char* msg) { return ct_cli_usage_error("bvh-info", msg); }
@@ -67,6 +71,9 @@ static void print_text(const ct_bvhskel* sk, const ct_bvh* b) {
   for (int r = 0; r < CT_BVHROLE_N; r++)
     printf("  %-15s %-28s %s\n", ct_bvhrole_names[r],
            sk->joint[r] >= 0 ? b->joint[sk->joint[r]].name : "-", sk->why[r]);
+  // the warnings last, on stdout with the rest of the report (as --json lists them)
+  for (int w = 0; w < CT_BVHWARN_N; w++)
+    if (sk->warnings & (1u << w)) printf("warning: %s: %s\n", ct_bvhwarn_codes[w], sk->warning[w]);
 }
 
 int ct_cli_bvhinfo(int argc, char** argv) {

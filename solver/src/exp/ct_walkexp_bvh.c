@@ -1,6 +1,7 @@
 // ct_walkexp_bvh.c: the BVH coach's keys of the walk config (ct_walkexp_int.h): the clip, its
-// start ("auto": after a reference pose), the joints named per role, and the check that the
-// clip holds a humanoid and the run (docs/coach-bvh.md).
+// start ("auto": after a reference pose), the joints named per role, the check that the clip
+// holds a humanoid and the run, and the run's warnings of one that looks like none
+// (docs/coach-bvh.md).
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -89,4 +90,25 @@ void ct_walkexp_bvh_json(cJSON* coach, const ct_walkexp_def* d) {
   map = cJSON_AddObjectToObject(coach, "bvh_map");
   for (int r = 0; map && r < CT_BVHROLE_N; r++)
     if (d->bvh_map.map[r][0]) cJSON_AddStringToObject(map, ct_bvhrole_names[r], d->bvh_map.map[r]);
+}
+
+ct_status ct_walkexp_bvh_open(ct_bvh* b, ct_bvhcoach* bc, const ct_walkexp_def* def, int nframes,
+                              char* err, int err_sz) {
+  ct_bvhcoach_def bd = ct_walkexp_bvhcoach_def(def);
+  ct_status s;
+  if ((s = ct_bvh_load(b, def->bvh, err, err_sz)) != CT_OK ||
+      (s = ct_bvhcoach_init(bc, b, &bd, err, err_sz)) != CT_OK)
+    return s;
+  if ((double)(nframes - 1) / def->fps > bc->duration + 1e-9) {
+    snprintf(err, (size_t)err_sz,
+             "$.duration: %g s is longer than the BVH clip after coach.bvh_start: %g s (%s)",
+             def->duration, bc->duration, def->bvh);
+    return CT_ERR_RANGE;
+  }
+  // a skeleton that looks like no humanoid: said on stderr, quiet or not, as run.json's
+  // diagnostics.bvh_skeleton.warnings holds it; the run goes on
+  for (int w = 0; w < CT_BVHWARN_N; w++)
+    if (bc->skel.warnings & (1u << w))
+      fprintf(stderr, "walk: warning: %s: %s: %s\n", b->file, ct_bvhwarn_codes[w], bc->skel.warning[w]);
+  return CT_OK;
 }

@@ -16,6 +16,13 @@ void ct_walkexp_check_bvh(ct_cfg* c, ct_walkexp_def* def, int duration_clip);
 // the BVH keys of the effective coach object
 void ct_walkexp_bvh_json(cJSON* coach, const ct_walkexp_def* d);
 
+// a run's BVH coach (b, bc: the caller's, b zeroed): the clip loaded, the coach made
+// (ct_walkexp_bvhcoach_def), the run's nframes checked against the clip after its start
+// ($.duration), the skeleton's warnings (a quadruped, a spine far from upright) printed on
+// stderr, as run.json's diagnostics.bvh_skeleton.warnings holds them
+ct_status ct_walkexp_bvh_open(ct_bvh* b, ct_bvhcoach* bc, const ct_walkexp_def* def, int nframes,
+                              char* err, int err_sz);
+
 // run.json's diagnostics of a footskate cleanup (mode kovar2002; ct_walkdiag.c): its plants
 // (foot, interval s, ankle target m), the constrained and missed (frame, foot) pairs, the
 // largest miss and root adjustment (caller deletes)

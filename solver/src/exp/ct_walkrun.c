@@ -89,22 +89,14 @@ static ct_status gaitdata_source(coach_src* cs, const ct_walkexp_def* def, int n
   return CT_OK;
 }
 
-// the BVH clip retargeted on the nominal leg length (no personification gains); not
-// periodic: the calibration spans the whole clip at its own frame rate
+// the BVH clip retargeted on the nominal leg length (no personification gains; its skeleton's
+// warnings on stderr); not periodic: the calibration spans the whole clip at its own rate
 static ct_status bvh_source(coach_src* cs, const ct_walkexp_def* def, int nframes, char* err,
                             int err_sz) {
-  ct_bvhcoach_def bd = ct_walkexp_bvhcoach_def(def);
   ct_status s;
   if (!(cs->bvh = (ct_bvh*)calloc(1, sizeof(*cs->bvh)))) return CT_ERR_NOMEM;
-  if ((s = ct_bvh_load(cs->bvh, def->bvh, err, err_sz)) != CT_OK ||
-      (s = ct_bvhcoach_init(&cs->bvhcoach, cs->bvh, &bd, err, err_sz)) != CT_OK)
+  if ((s = ct_walkexp_bvh_open(cs->bvh, &cs->bvhcoach, def, nframes, err, err_sz)) != CT_OK)
     return s;
-  if ((double)(nframes - 1) / def->fps > cs->bvhcoach.duration + 1e-9) {
-    snprintf(err, (size_t)err_sz,
-             "$.duration: %g s is longer than the BVH clip after coach.bvh_start: %g s (%s)",
-             def->duration, cs->bvhcoach.duration, def->bvh);
-    return CT_ERR_RANGE;
-  }
   cs->pose = ct_bvhcoach_pose_fn;
   cs->src = cs->src_nominal = &cs->bvhcoach;
   cs->cycle = cs->bvhcoach.duration;

@@ -3,7 +3,8 @@
 // the body), the up axis (against the legs), the sides (the left hip on the left of where the
 // feet point), the arms (the longest pair of chains elsewhere), the roles along each chain
 // (thigh and shank: the two longest consecutive bones; the forearm: the last long bone of the
-// arm), then the map's names. The reference-pose frames and the unit: ct_bvhskel_ref.c.
+// arm), then the map's names. The reference-pose frames and the unit: ct_bvhskel_ref.c; the
+// warnings of a skeleton that looks like no humanoid: ct_bvhskel_warn.c.
 #include "ct/math/ct_mat3.h"
 #include "ct_bvhskel_int.h"
 
@@ -533,7 +534,10 @@ ct_status ct_bvhskel_find(ct_bvhskel* sk, const ct_bvh* b, const ct_bvhskel_def*
       }
     s = ct_bvhskel_ref_frames(sk, b);
   }
-  if (s == CT_OK) ct_bvhskel_finish(sk, b);
+  if (s == CT_OK) {
+    ct_bvhskel_finish(sk, b);
+    ct_sk_warnings(d);
+  }
   ct_sk_geom_free(&d->g);
   free(d);
   return s;

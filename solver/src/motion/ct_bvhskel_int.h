@@ -1,6 +1,7 @@
 // ct_bvhskel_int.h: the parts of the skeleton detection (ct_bvhskel.h) shared by its files:
 // the sampled geometry of a clip (ct_bvhskel_geom.c), the chains of sites and segments and the
-// name hints (ct_bvhskel_chain.c), the search of legs and arms (ct_bvhskel.c).
+// name hints (ct_bvhskel_chain.c), the search of legs and arms (ct_bvhskel.c), the warnings
+// (ct_bvhskel_warn.c).
 #ifndef CT_BVHSKEL_INT_H
 #define CT_BVHSKEL_INT_H
 
@@ -22,6 +23,9 @@
 #define CT_SK_BEND_DEG 15.0  // ... when some joint of the chain bends by more than this
 #define CT_SK_FOREARM 0.5       // the forearm: the last segment of the arm at least this share of
                              // its longest
+#define CT_SK_LOW 0.25          // a warning: a second pair of limbs whose tips lie within this
+                             // share of a leg above the feet (mean over the frames)
+#define CT_SK_SPINE_DEG 45.0    // a warning: the pelvis to the shoulders this far from up
 
 // the clip sampled: world positions of every point at ns frames
 typedef struct ct_sk_geom_ {
@@ -96,6 +100,10 @@ int ct_sk_before_site(const ct_sk_chain* c, int site);                     // th
 // whether it names a role (1) by the common vocabularies
 int ct_sk_name_side(const char* name);
 int ct_sk_name_role(const char* name, int role);
+
+// once the roles and the leg length are found (ct_bvhskel_warn.c): the warnings of a
+// skeleton that looks like no humanoid
+void ct_sk_warnings(ct_sk_det* d);
 
 // after the roles (ct_bvhskel_ref.c): the reference-pose frames; the unit and the facing
 ct_status ct_bvhskel_ref_frames(ct_bvhskel* sk, const ct_bvh* b);

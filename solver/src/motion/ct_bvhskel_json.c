@@ -37,7 +37,7 @@ static void add_roles(cJSON* roles, const ct_bvhskel* sk, const ct_bvh* b) {
 
 cJSON* ct_bvhskel_json(const ct_bvhskel* sk, const ct_bvh* b) {
   cJSON* o = cJSON_CreateObject();
-  cJSON *u, *roles;
+  cJSON *u, *roles, *warnings;
   if (!o) return NULL;
   cJSON_AddStringToObject(o, "file", b->file);
   cJSON_AddNumberToObject(o, "frames", b->nframe);
@@ -63,5 +63,13 @@ cJSON* ct_bvhskel_json(const ct_bvhskel* sk, const ct_bvh* b) {
   cJSON_AddBoolToObject(o, "has_toes", sk->has_toe[0] && sk->has_toe[1]);
   cJSON_AddBoolToObject(o, "has_upper_body", sk->has_upper);
   if ((roles = cJSON_AddObjectToObject(o, "roles"))) add_roles(roles, sk, b);
+  if ((warnings = cJSON_AddArrayToObject(o, "warnings")))
+    for (int w = 0; w < CT_BVHWARN_N; w++) {
+      cJSON* e;
+      if (!(sk->warnings & (1u << w)) || !(e = cJSON_CreateObject())) continue;
+      cJSON_AddStringToObject(e, "code", ct_bvhwarn_codes[w]);
+      cJSON_AddStringToObject(e, "text", sk->warning[w]);
+      cJSON_AddItemToArray(warnings, e);
+    }
   return o;
 }

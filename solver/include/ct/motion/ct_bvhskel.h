@@ -58,9 +58,31 @@ enum { CT_BVHARM_SHOULDER = 0, CT_BVHARM_ELBOW, CT_BVHARM_WRIST };
 extern const char* const ct_bvhrole_names[];
 int ct_bvhrole_find(const char* name);
 
+// ---------------------------------------------------------------- warnings
+
+// What makes a skeleton found look like no humanoid, (id, code): a second pair of leg-like
+// chains as long as the legs and reaching as low as the feet (a quadruped), the pelvis to the
+// shoulders far from the up found from the legs (a horizontal spine: a quadruped, a figure
+// lying or bent over). Warnings, not errors: the coach still runs on the roles found.
+// Thresholds and texts: docs/coach-bvh.md, "Warnings".
+#define CT_BVHWARN_LIST(X)                         \
+  X(CT_BVHWARN_FOUR_LEGS, "four_legs")             \
+  X(CT_BVHWARN_SPINE_TILTED, "spine_not_upright")
+
+typedef enum ct_bvhwarn_ {
+#define CT_BVHWARN_ENUM_(id, code) id,
+  CT_BVHWARN_LIST(CT_BVHWARN_ENUM_)
+#undef CT_BVHWARN_ENUM_
+  CT_BVHWARN_N
+} ct_bvhwarn;
+
+// The codes in enum order, NULL-terminated.
+extern const char* const ct_bvhwarn_codes[];
+
 // ---------------------------------------------------------------- detection
 
 #define CT_BVHSKEL_WHY 200   // bytes of one role's explanation
+#define CT_BVHSKEL_WARN 400  // bytes of one warning's text
 
 typedef struct ct_bvhskel_def_ {
   char map[CT_BVHROLE_N][CT_BVH_NAME_MAX];  // a joint name per role, overriding detection for
@@ -94,6 +116,8 @@ typedef struct ct_bvhskel_ {
   int unit;                    // index into ct_bvhskel_units: the file's unit as guessed
   int ref_frames;              // leading frames that are a reference pose or its settling
   char ref_why[320];          // why (or why not)
+  unsigned warnings;           // bit set: 1u << w for each warning w (ct_bvhwarn) raised
+  char warning[CT_BVHWARN_N][CT_BVHSKEL_WARN];  // the text of each raised warning, "" else
 } ct_bvhskel;
 
 // The units a file's lengths are guessed in: (name, metres per unit), NULL-terminated.
@@ -108,7 +132,9 @@ ct_bvhskel_def ct_default_bvhskel_def(void);
 
 // Find the skeleton of clip b. Errors (CT_ERR_MODEL) name the role that could not be decided
 // and list its candidates (joint names) with how to name one in coach.bvh_map; a map entry
-// that names no joint of the file is CT_ERR_CONFIG naming the role. err: "file: message".
+// that names no joint of the file, or that a role after it is not below, is CT_ERR_CONFIG
+// naming the entry ("bvh_map.ROLE: ..."). err: "file: message". A skeleton found that looks
+// like no humanoid is CT_OK with sk->warnings set.
 ct_status ct_bvhskel_find(ct_bvhskel* sk, const ct_bvh* b, const ct_bvhskel_def* def, char* err,
                           int err_sz);
 
@@ -129,8 +155,9 @@ struct cJSON;
 // What was found, as JSON (caller deletes; NULL when out of memory): the clip (frames, frame
 // time, duration, joints, channels), the unit guessed with the leg length in file units and
 // in metres, the up axis and the legs' deviation from it, the facing, the reference-pose
-// frames and why, and per role {"joint", "carrier", "why"} (joint null when absent). `ct
-// bvh-info --json` prints it and a BVH run's run.json records it (diagnostics.bvh_skeleton).
+// frames and why, per role {"joint", "carrier", "why"} (joint null when absent), and the
+// warnings as a list of {"code", "text"} (empty for a humanoid). `ct bvh-info --json` prints
+// it and a BVH run's run.json records it (diagnostics.bvh_skeleton).
 struct cJSON* ct_bvhskel_json(const ct_bvhskel* sk, const ct_bvh* b);
 
 #endif
