@@ -11,10 +11,17 @@
 //     pose the same as the source's (to 1e-5 rad where the frames are the same, 3 deg where
 //     they are resampled or cut);
 //   - the map: a role named overrides it, names the sides, a name not in the file and a role
-//     out of chain order are errors at that role;
+//     out of chain order are errors at that role, and so is a named role that the roles found
+//     after it are not below (a pelvis on a foot, a knee on the ankle, a trunk on a foot);
 //   - what is no humanoid: one leg, no root translation, legs without feet, a single chain,
 //     two pairs of legs (ambiguous, the candidates listed; resolved by the map): each refused
-//     with the role named.
+//     with the role named;
+//   - what is found but looks like no humanoid (figures written joint by joint): a dog gets
+//     the warnings four_legs and spine_not_upright (naming its other pair) and still runs, a
+//     humanoid bent over at the waist spine_not_upright alone at its geometry's angle, the
+//     same humanoid upright, every shared clip, every layout and the research fixture none;
+//     a dog whose knees bend both ways is refused by the coach saying so, with the frames
+//     bent each way counted from its pose.
 #include <cjson/cJSON.h>
 #include <math.h>
 #include <stdio.h>
@@ -649,6 +656,41 @@ static void test_quadruped(void) {
   ct_bvh_free(&b);
 }
 
+// a dog whose knees bend both ways (straight at rest, +-35 deg): the coach's refusal says so,
+// with the counts of frames each way (from the pose: 35 sin of the leg's phase beyond 20 deg)
+static void test_knees_both_ways(void) {
+  static ct_bvh b;
+  static ct_bvhcoach bc;
+  ct_bvhskel sk;
+  ct_bvhcoach_def cd = ct_default_bvhcoach_def();
+  dog_opts o = {1};
+  char err[2048] = "", want[256];
+  int knee, n[2] = {0, 0}, first = -1;
+  double lag;
+  CT_CHECK(figure_find(dog_text(&o), "dog.bvh", &b, &sk, err, (int)sizeof(err)) == CT_OK);
+  if (!b.data) return;
+  knee = sk.joint[CT_BVHROLE_R_KNEE];
+  CT_CHECK(knee == DOG_RHIP + 1 || knee == DOG_RSH + 1);
+  lag = 0.5 + (knee == DOG_RSH + 1 ? 0.25 : 0);  // the right legs' phase lags (dog_pose)
+  for (int f = 0; f < 120; f++) {
+    double a = 35 * sin(2 * 3.14159265358979323846 * (f / 60.0 - lag));
+    if (fabs(a) > 20) {
+      if (first < 0) first = a < 0;
+      n[(a < 0) != first]++;
+    }
+  }
+  CT_CHECK(ct_bvhcoach_init(&bc, &b, &cd, err, (int)sizeof(err)) == CT_ERR_MODEL);
+  snprintf(want, sizeof(want), "dog.bvh: right_knee '%s' bends both ways: of the %d frames where "
+           "it bends more than 20 deg, %d bend one way and %d the other", b.joint[knee].name,
+           n[0] + n[1], n[0], n[1]);
+  if (!strstr(err, want) || !strstr(err, "coach.bvh_map") || !strstr(err, "warning four_legs")) {
+    fprintf(stderr, "knees both ways: '%s' does not say '%s'\n", err, want);
+    CT_CHECK(0);
+  }
+  printf("refused, a dog's knees bending both ways: %s\n", err);
+  ct_bvh_free(&b);
+}
+
 // a humanoid walking, then bent over at the waist (spine horizontal, legs walking as before):
 // no warning, then spine_not_upright alone, at the angle of the table's geometry (the
 // shoulders' midpoint 8 + 0 up and 0 + 20 + 18 forward of the hips: atan2(38, 8)), the roles
@@ -740,6 +782,7 @@ int main(void) {
   test_map();
   test_refusals();
   test_quadruped();
+  test_knees_both_ways();
   test_leaning();
   return ct_test_finish("test_bvhskel");
 }

@@ -180,6 +180,8 @@ typedef struct sums_ {
   double pelvis[4], torso[4], foot[2][4], toe[2][4];  // quaternion sums
   int npelvis, ntorso, nfoot[2];
   double zt[2][3], zs[2][3], yt[2][3], ys[2][3], lt[2][3], ls[2][3];  // vectors in carriers
+  double yref[2][3];   // the knee's axis in the thigh's carrier at its first bent frame
+  int nway[2][2];      // bent frames whose axis agrees with yref (0), is opposite to it (1)
 } sums;
 
 // v (world) in the frame R, added to acc
@@ -230,6 +232,10 @@ static void accumulate(const ct_bvhcoach* bc, const calib* c, int k, const doubl
       add_local(m->ls[s], R[bc->c_shank[s]], v);
     }
     if (c->bent[s][k] && unit3(n)) {
+      double l[3];
+      ctu_mat3_mul_tv(l, R[bc->c_thigh[s]], n);
+      if (m->nway[s][0] + m->nway[s][1] == 0) memcpy(m->yref[s], l, sizeof(l));
+      m->nway[s][ctu_vec3_dot(l, m->yref[s]) < 0]++;
       add_local(m->yt[s], R[bc->c_thigh[s]], n);
       add_local(m->ys[s], R[bc->c_shank[s]], n);
     }
@@ -251,6 +257,34 @@ static int bone_frame(double C[9], const double z[3], const double y[3]) {
   double x[3];
   ctu_vec3_cross(x, y, z);
   return ct_bvhcoach_frame_from(C, x, z);
+}
+
+// why the thigh's or shank's frame of side k could not be built: a bone with no direction, a
+// knee that bends both ways (its axes cancel: no human knee, often a quadruped's leg), or a
+// straight knee whose fallback axis, the hip line, has none either
+static void knee_error(const ct_bvhcoach* bc, const sums* m, int k, char* err, int err_sz) {
+  const ct_bvh* b = bc->bvh;
+  const char* role = ct_bvhrole_names[CT_BVHROLE_LEG(k, CT_BVHLEG_KNEE)];
+  const char *hip = b->joint[bc->j_thigh[k]].name, *knee = b->joint[bc->j_knee[k]].name;
+  const char* ankle = b->joint[bc->j_ankle[k]].name;
+  if (!(ctu_vec3_norm(m->zt[k]) > 1e-12) || !(ctu_vec3_norm(m->zs[k]) > 1e-12))
+    snprintf(err, (size_t)err_sz, "%s: %s '%s': the thigh ('%s' to '%s') or the shank ('%s' to "
+             "'%s') has no direction: its two joints are at one place; name the leg's joints in "
+             "coach.bvh_map", b->file, role, knee, hip, knee, knee, ankle);
+  else if (bc->n_knee[k] > 0)
+    snprintf(err, (size_t)err_sz, "%s: %s '%s' bends both ways: of the %d frames where it bends "
+             "more than %.0f deg, %d bend one way and %d the other (about its axis in the thigh "
+             "'%s'), so the knee has no axis; a human knee bends one way only%s: if the legs found "
+             "('%s' and '%s') are not the ones to follow, name the legs' joints in coach.bvh_map "
+             "(right_thigh, right_knee, right_ankle, left_...)", b->file, role, knee,
+             m->nway[k][0] + m->nway[k][1], CT_BVHCALIB_KNEE, m->nway[k][0], m->nway[k][1], hip,
+             bc->skel.warnings & (1u << CT_BVHWARN_FOUR_LEGS)
+                 ? " (and the skeleton looks like a quadruped's: warning four_legs)" : "",
+             b->joint[bc->j_thigh[0]].name, b->joint[bc->j_thigh[1]].name);
+  else
+    snprintf(err, (size_t)err_sz, "%s: %s '%s' never bends more than %.0f deg and the hip line "
+             "at the flat frames gives the thigh and shank no axis either; name the leg's joints "
+             "in coach.bvh_map", b->file, role, knee, CT_BVHCALIB_KNEE);
 }
 
 ct_status ct_bvhcoach_calibrate(ct_bvhcoach* bc, char* err, int err_sz) {
@@ -286,8 +320,7 @@ ct_status ct_bvhcoach_calibrate(ct_bvhcoach* bc, char* err, int err_sz) {
     ctu_mat3_from_quat(bc->C_toe[k], m.toe[k]);
     if (!bone_frame(bc->C_thigh[k], m.zt[k], bc->n_knee[k] ? m.yt[k] : m.lt[k]) ||
         !bone_frame(bc->C_shank[k], m.zs[k], bc->n_knee[k] ? m.ys[k] : m.ls[k])) {
-      snprintf(err, (size_t)err_sz, "%s: joint '%s': the thigh or shank has no direction", b->file,
-               b->joint[bc->j_knee[k]].name);
+      knee_error(bc, &m, k, err, err_sz);
       s = CT_ERR_MODEL;
     }
     if (s == CT_OK && (m.nfoot[k] == 0 || m.npelvis == 0)) {
