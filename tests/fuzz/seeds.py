@@ -10,9 +10,22 @@ project's own files into OUTDIR/bvh, OUTDIR/cfg and OUTDIR/sweep:
          its product), and the JSON string literals of the config tests;
   sweep  experiments/*.json as they are, and the JSON string literals of tests/test_sweep.c.
 
-and a libFuzzer dictionary OUTDIR/<target>.dict: the BVH keywords, and for the configs every
-key and name the loaders read (the identifier-like string literals of their sources) quoted
-as in JSON, with JSON's own tokens.
+and the extremes (docs/reliability.md, "Why defect 1 was not found"): for bvh, a small
+humanoid whose skeleton is found (the clip of tests/fuzz/fuzz_files.c, 3 frames, 1.3 kB) with
+extreme Frame Times (1e-10 ... 1e300, 0, -1, subnormals, nan, inf, hex), Frames counts (1, 2,
+1e7, 2^31 - 1, 2^31) and root CHANNELS counts, and with a UTF-8 BOM, CR-only and CRLF line
+ends; for cfg and sweep, a BVH-coached walk config with "duration": "clip" and durations and
+fps at and past their bounds, the wrapped clip's Frame Time taken from the clip path
+("frame_time=1e6", tests/fuzz/fuzz_files.c), duplicate keys, 2000 levels of nesting and large
+arrays under unknown keys (each under 8 kB). The extremes are also written alone into
+OUTDIR/extremes/<target>, for a focused run (scripts/fuzz TARGET SECONDS --extremes).
+
+And a libFuzzer dictionary OUTDIR/<target>.dict (`"value"` per line, \\xNN escapes): the BVH
+keywords, line ends, a BOM and the numbers that matter (below the frame time at which
+0.5 / frame_time leaves an int, exponent tails like "e-10" that shrink any number, counts at
+2^31, subnormals, nan, inf); for the configs every key and name the loaders read (the
+identifier-like string literals of their sources) quoted as in JSON, with JSON's own tokens,
+the same numbers, "clip", "auto" and "frame_time=".
 
 Prints how many seeds each target got; exits 1 when a target got none (a test was renamed)."""
 import hashlib
@@ -93,6 +106,112 @@ def cmu_cuts():
     return out
 
 
+# the small humanoid of tests/fuzz/fuzz_files.c (hips, two legs with toes, a chest): its
+# skeleton is found, so ct_bvhcoach_init and ct_bvhskel_ref_frames run on it
+HUMANOID_LEG = (
+    " JOINT {s}Hip\n {{\n  OFFSET {x} 0 0\n  CHANNELS 3 Zrotation Yrotation Xrotation\n"
+    "  JOINT {s}Knee\n  {{\n   OFFSET 0 -4 0\n   CHANNELS 3 Zrotation Yrotation Xrotation\n"
+    "   JOINT {s}Ankle\n   {{\n    OFFSET 0 -4 0\n    CHANNELS 3 Zrotation Yrotation Xrotation\n"
+    "    JOINT {s}Toe\n    {{\n     OFFSET 0 -0.5 1.5\n     CHANNELS 3 Zrotation Yrotation Xrotation\n"
+    "     End Site\n     {{\n      OFFSET 0 0 1\n     }}\n    }}\n   }}\n  }}\n }}\n")
+ROOT_CHANNELS = "CHANNELS 6 Xposition Yposition Zposition Zrotation Yrotation Xrotation"
+
+
+def humanoid(rows=3, frame_time="0.1", frames=None, root_channels=ROOT_CHANNELS):
+    """the humanoid with `rows` frame rows (standing, then a step per row from the second),
+    its Frames: line `frames` (default: rows) and its Frame Time: line `frame_time`, as text"""
+    t = "HIERARCHY\nROOT Hips\n{\n OFFSET 0 0 0\n %s\n" % root_channels
+    t += HUMANOID_LEG.format(s="Right", x=-1) + HUMANOID_LEG.format(s="Left", x=1)
+    t += (" JOINT Chest\n {\n  OFFSET 0 3 0\n  CHANNELS 3 Zrotation Yrotation Xrotation\n"
+          "  End Site\n  {\n   OFFSET 0 2 0\n  }\n }\n}\nMOTION\n")
+    t += "Frames: %s\nFrame Time: %s\n" % (rows if frames is None else frames, frame_time)
+    for w in range(rows):
+        kr, kl = (20 + 20 * (w % 2), 40 - 20 * (w % 2)) if w else (0, 0)
+        t += "0 8 %g 0 0 0 0 0 %g 0 0 %g 0 0 0 0 0 0 0 0 %g 0 0 %g 0 0 0 0 0 0 0 0 0\n" % (
+            0.4 * w, -0.5 * kr, kr, -0.5 * kl, kl)
+    return t
+
+
+# Frame Time texts: 0.5 / t leaves an int below 2.33e-10 (the cast) and 2 x that below
+# 4.66e-10; the bounds of the fix (1e-5, 60 s); clip lengths past 3600 s; what strtod
+# refuses or reads oddly
+BVH_FRAME_TIMES = ["1e-10", "2.3e-10", "4.6e-10", "4.7e-10", "1e-9", "1e-5", "9.9e-6", "60",
+                   "60.001", "30", "1000", "1e6", "1e300", "1.7e308", "0", "-0", "-1", "1e-320",
+                   "4.9e-324", "1e-400", "nan", "inf", "-inf", "0x1p-40", "0x1p+40", "1e-10x"]
+# (Frames: text, rows)
+BVH_FRAMES = [("1", 1), ("2", 2), ("1e7", 3), ("10000000", 3), ("10000001", 3),
+              ("2147483647", 3), ("2147483648", 3), ("4294967297", 3), ("-1", 3), ("0", 0)]
+BVH_CHANNELS = ["CHANNELS 0", "CHANNELS -1", "CHANNELS 7 " + ROOT_CHANNELS[11:] + " Xrotation",
+                "CHANNELS 5 " + ROOT_CHANNELS[11:], "CHANNELS 2147483648 Xposition",
+                "CHANNELS 3 Xposition Yposition Zposition"]
+
+
+def bvh_extremes():
+    """(name, bytes): the humanoid with extreme Frame Times, Frames counts, root channel
+    counts and line ends"""
+    out = [("frame-time-%s" % ft, humanoid(frame_time=ft)) for ft in BVH_FRAME_TIMES]
+    out += [("frames-%s" % f, humanoid(rows=n, frames=f)) for f, n in BVH_FRAMES]
+    out += [("channels-%d" % k, humanoid(root_channels=c)) for k, c in enumerate(BVH_CHANNELS)]
+    t = humanoid()
+    out += [("bom", "\ufeff" + t), ("cr", t.replace("\n", "\r")), ("crlf", t.replace("\n", "\r\n")),
+            ("bom-crlf", "\ufeff" + t.replace("\n", "\r\n")), ("bom-frame-time-1e-10",
+             "\ufeff" + humanoid(frame_time="1e-10"))]
+    return out
+
+
+# a walk config coached by the wrapped clip (tests/fuzz/fuzz_files.c: a path holding
+# "frame_time=" sets its Frame Time)
+def walk_bvh(bvh="clip.bvh", **top):
+    cfg = {"experiment": "walk", "coach": {"source": "bvh", "bvh": bvh}}
+    cfg.update(top)
+    return json.dumps(cfg)
+
+
+def cfg_extremes():
+    """(name, text): configs at and past the bounds, each under 8 kB"""
+    out = []
+    for d in ["clip", 3600, 3600.0001, 3601, 1e-3, 0.000999, 0, -1, 1e300, 2.9, 3.0, 3.0000001,
+              "auto", ""]:
+        out.append(("duration-%s" % d, walk_bvh(duration=d)))
+    # (not 1e-5: 31 frames of it make a 0.3 ms "clip", below the 1 ms bound of duration, which
+    # breaks the effective-config property today; docs/reliability.md)
+    for ft in ["0.1", "1e-4", "1e-3", "0.0333", "60", "1e-10x", "nan", "0", "-1"]:
+        out.append(("clip-frame-time-%s" % ft, walk_bvh("frame_time=" + ft, duration="clip")))
+        out.append(("frame-time-%s-duration-1" % ft, walk_bvh("frame_time=" + ft, duration=1.0)))
+    out.append(("clip-frame-time-start-auto", json.dumps(
+        {"experiment": "walk", "duration": "clip",
+         "coach": {"source": "bvh", "bvh": "frame_time=0.1", "bvh_start": "auto"}})))
+    for fps in [1, 0.999, 10000, 10000.5, 0, 1e300]:
+        out.append(("fps-%s" % fps, walk_bvh(duration=1.0, fps=fps)))
+    out.append(("duplicate-duration", '{"experiment": "walk", "duration": 1.0, "duration": 2.0}'))
+    out.append(("duplicate-duration-clip", '{"experiment": "walk", "coach": {"source": "bvh", '
+                '"bvh": "clip.bvh"}, "duration": "clip", "duration": 4000}'))
+    out.append(("duplicate-experiment", '{"experiment": "walk", "experiment": "glass"}'))
+    out.append(("duplicate-coach", '{"coach": {"source": "bvh"}, "coach": {"source": "gait"}}'))
+    out.append(("nested-array-2000", '{"x": ' + "[" * 2000 + "]" * 2000 + "}"))
+    out.append(("nested-array-999", '{"x": ' + "[" * 999 + "]" * 999 + "}"))
+    out.append(("nested-object-1200", '{"a":' * 1200 + "1" + "}" * 1200))
+    out.append(("nested-unclosed-2000", "[" * 2000))
+    out.append(("big-array-unknown-key", '{"experiment": "walk", "zz": [' + ",".join(["0"] * 3000) + "]}"))
+    out.append(("big-array-numbers", '{"zz": [' + ",".join(["1e300"] * 1200) + "]}"))
+    out.append(("big-array-strings", '{"walker": {"zz": [' + ",".join(['"a"'] * 1500) + "]}}"))
+    out.append(("bom", "\ufeff" + walk_bvh(duration=1.0)))
+    return out
+
+
+def sweep_extremes():
+    """(name, text): sweeps over the extremes of cfg_extremes"""
+    base = {"experiment": "walk", "coach": {"source": "bvh", "bvh": "clip.bvh"}}
+    return [("duration-bounds", json.dumps({"base": base, "sweep": {
+                "duration": [1e-3, 3600, 3600.0001, "clip"]}})),
+            ("frame-time", json.dumps({"base": dict(base, duration="clip"), "sweep": {
+                "coach.bvh": ["frame_time=1e-5", "frame_time=0.1", "frame_time=60"]}})),
+            ("fps-bounds", json.dumps({"base": dict(base, duration=1.0), "sweep": {
+                "fps": [1, 10000, 0.5, 10001]}})),
+            ("duplicate-sweep", '{"base": {}, "sweep": {"fps": [50]}, "sweep": {"fps": [60]}}'),
+            ("nested-2000", '{"base": {"x": ' + "[" * 2000 + "]" * 2000 + '}, "sweep": {}}')]
+
+
 def set_path(cfg, key, value):
     parts = key.split(".")
     node = cfg
@@ -133,20 +252,41 @@ def write(outdir, target, name, text, seen):
     return 1
 
 
-BVH_WORDS = ["HIERARCHY", "ROOT", "JOINT", "End", "Site", "OFFSET", "CHANNELS", "MOTION",
-             "Frames:", "Frame", "Time:", "{", "}", "\n", " ", "Xposition", "Yposition",
-             "Zposition", "Xrotation", "Yrotation", "Zrotation", "0", "-1", "1e308", "nan",
-             "inf", "0x1p-1074", "9999999", "6", "0.0083333"]
-CFG_SOURCES = ["solver/src/exp/ct_walkexp.c", "solver/src/exp/ct_glassexp.c",
+# numbers that matter to the readers: the frame times below which 0.5 / t leaves an int
+# (2.33e-10, and 4.66e-10 for twice that), the bounds of frame times and durations, counts
+# at 2^31 and 2^32, subnormals and overflow (strtod's ERANGE), nan and inf in C's and JSON's
+# spellings, and exponent tails, which turn any number in place into a tiny or a huge one
+# (libFuzzer's own mutations change digits, they never add an exponent)
+NUMBER_WORDS = ["0", "-0", "1", "2", "-1", "0.1", "1e-10", "2.3e-10", "4.6e-10", "1e-9", "1e-5",
+                "60", "1000", "1e6", "1e7", "1e300", "1e308", "1.8e308", "1e-300", "1e-320",
+                "4.9e-324", "1e-400", "2147483647", "2147483648", "4294967296", "-2147483649",
+                "10000000", "9999999", "3600", "3600.0001", "1e-3", "10000", "nan", "NaN",
+                "inf", "-inf", "Infinity", "0x1p-40", "0x1p-1074", "e-10", "e-300", "e10",
+                "e300", "e-", "e+", ".", "0000000000"]
+BVH_WORDS = ["HIERARCHY", "ROOT", "JOINT", "End", "Site", "End Site", "OFFSET", "CHANNELS",
+             "MOTION", "Frames:", "Frame", "Time:", "Frame Time:", "Frames: ", "Frame Time: ",
+             "{", "}", "\n", "\r", "\r\n", "\t", " ", "\ufeff", "\x00", "Xposition",
+             "Yposition", "Zposition", "Xrotation", "Yrotation", "Zrotation", "CHANNELS 0",
+             "CHANNELS 3 ", "CHANNELS 6 ", "OFFSET 0 0 0", "0.0083333", "0.008333", "6",
+             "Hips", "LeftUpLeg", "RightUpLeg", "Spine"] + NUMBER_WORDS
+CFG_SOURCES = ["solver/src/exp/ct_walkexp.c", "solver/src/exp/ct_walkexp_bvh.c",
+               "solver/src/exp/ct_glassexp.c",
                "solver/src/exp/ct_selftest.c", "solver/src/exp/ct_run.c",
                "solver/src/walk/ct_walk.c", "solver/src/motion/ct_blend.c"]
 JSON_WORDS = ["{", "}", "[", "]", ":", ",", "true", "false", "null", "1e999", "-0", "0.5",
-              "3600", "1e-3", "\"\\u0000\""]
+              "\"\\u0000\"", "\"\\ud800\"", "\"", "\\", "{}", "[]", "[[[[[[[[", "]]]]]]]]",
+              "{\"a\":", "\"\":", "\"duration\": ", "\"duration\": \"clip\"", "\"clip\"",
+              "\"auto\"", "\"bvh\"", "\"walk\"", "\"glass\"", "\"selftest\"",
+              "\"source\": \"bvh\"", "\"frame_time=", "\"frame_time=1e-10\"",
+              "\"frame_time=1000\"", "\"bvh_start\": \"auto\"", "\ufeff", "\r", "\t",
+              ] + NUMBER_WORDS
 
 
 def dict_line(word):
-    return '"%s"\n' % "".join(c if 32 <= ord(c) < 127 and c not in '"\\' else "\\x%02x" % ord(c)
-                                for c in word)
+    """a libFuzzer dictionary line: the word's UTF-8 bytes quoted, every byte outside
+    printable ASCII and every quote and backslash as \\xNN"""
+    return '"%s"\n' % "".join(chr(b) if 32 <= b < 127 and b not in b'"\\' else "\\x%02x" % b
+                                for b in word.encode("utf-8"))
 
 
 def write_dicts(outdir):
@@ -159,8 +299,8 @@ def write_dicts(outdir):
                              '"correction.mode"', '"walker.leg_scale"']
     for target, words in (("bvh", BVH_WORDS), ("cfg", sorted(names) + JSON_WORDS),
                           ("sweep", sweep + JSON_WORDS)):
-        with open(os.path.join(outdir, target + ".dict"), "w", encoding="utf-8") as fp:
-            fp.writelines(dict_line(w) for w in words)
+        with open(os.path.join(outdir, target + ".dict"), "w", encoding="ascii") as fp:
+            fp.writelines(dict_line(w) for w in dict.fromkeys(words))
 
 
 def main():
@@ -170,8 +310,16 @@ def main():
     outdir = sys.argv[1]
     counts = {"bvh": 0, "cfg": 0, "sweep": 0}
     seen = set()
+    extremes = {"bvh": bvh_extremes(), "cfg": cfg_extremes(), "sweep": sweep_extremes()}
     for name, text in itertools.chain(bvh_cases(), cmu_cuts()):
         counts["bvh"] += write(outdir, "bvh", name, text, seen)
+    # the extremes among the seeds, and alone in OUTDIR/extremes/<target> for a focused run
+    # (scripts/fuzz TARGET SECONDS --extremes)
+    seen_x = set()
+    for target, cases in extremes.items():
+        for name, text in cases:
+            counts[target] += write(outdir, target, name, text, seen)
+            write(outdir, os.path.join("extremes", target), name, text, seen_x)
     for name, text, runs in experiment_runs():
         counts["sweep"] += write(outdir, "sweep", "exp_" + name, text, seen)
         for i, cfg in enumerate(runs):
