@@ -60,6 +60,27 @@ row bvh-not-number    1 "is not a number" 'sed "190s/^[^ ]*/x1/" "$C" > t.bvh' '
 row bvh-short-row     1 'frame 2 has 95 values, expected 96' \
   'sed "189s/ [-0-9.]* *\r*\$//" "$C" > t.bvh' 'ct bvh-info t.bvh'
 
+# ---------------------------------------------------------------- BVH: the skeleton
+# a map whose pelvis is below the found thighs: exit 0, the coach's pelvis on a foot
+row map-pelvis-foot   1 "bvh_map.pelvis: the thighs 'RightUpLeg' and 'LeftUpLeg' (found by shape) are not below 'LeftFoot'" \
+  ':' 'ct bvh-info "$C" --map pelvis=LeftFoot'
+row map-pelvis-cfg    1 'cfg.json: $.coach.bvh_map.pelvis: ' \
+  'walk_cfg "$C" "\"duration\": 1" | sed "s/\"bvh\": /\"bvh_map\": {\"pelvis\": \"LeftFoot\"}, \"bvh\": /" > cfg.json' \
+  'ct run cfg.json -o out'
+row map-no-joint      1 "bvh_map.right_ankle: no joint 'RightFootX' in the file" \
+  ':' 'ct bvh-info "$C" --map right_ankle=RightFootX'
+row map-bad-role      2 '--map needs ROLE=JOINT' ':' 'ct bvh-info "$C" --map pelvic=Hips'
+# a quadruped (four legs, a tail, a horizontal spine) was taken for a humanoid without a word
+row quadruped-info    0 'warning: four_legs: besides the legs' ':' 'ct bvh-info "$ROOT/tests/data/quadruped.bvh"'
+row quadruped-spine   0 '"code":	"spine_not_upright"' ':' 'ct bvh-info "$ROOT/tests/data/quadruped.bvh" --json'
+row quadruped-run     0 'walk: warning: ' 'walk_cfg "$ROOT/tests/data/quadruped.bvh" "\"duration\": 0.3" > cfg.json' \
+  'ct run cfg.json -o out' --leaves \
+  --check '/usr/bin/python3 -c "
+import json; r = json.load(open(\"out/run.json\"))
+w = [x[\"code\"] for x in r[\"diagnostics\"][\"bvh_skeleton\"][\"warnings\"]]
+assert w == [\"four_legs\", \"spine_not_upright\"], w"'
+row humanoid-no-warn  0 'roles:' ':' 'ct bvh-info "$C"' --check '! grep -q warning ../humanoid-no-warn.out'
+
 # ---------------------------------------------------------------- configs: JSON
 # duplicate keys: the first one won (Python and jq read the last)
 row dup-key           1 'cfg.json: $.duration: key given twice in the same object' \

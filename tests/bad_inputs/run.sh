@@ -67,10 +67,10 @@ row() {
   if [ ${#ONLY[@]} -gt 0 ] && [[ " ${ONLY[*]} " != *" $id "* ]]; then return; fi
   local d="$T/$id" rc why="" mem secs out
   mkdir -p "$d"
-  (cd "$d" && export C CT FIGURES PATH="$T/bin:$PATH" && eval "$setup") > "$d.setup" 2>&1 ||
+  (cd "$d" && export C CT FIGURES ROOT PATH="$T/bin:$PATH" && eval "$setup") > "$d.setup" 2>&1 ||
     { echo "FAIL $id: setup failed: $(head -c 300 "$d.setup")"; failed=$((failed + 1)); return; }
   listing "$d" > "$d.before"
-  (cd "$d" && PATH="$T/bin:$PATH" C="$C" FIGURES="$FIGURES" CT="$CT" \
+  (cd "$d" && PATH="$T/bin:$PATH" C="$C" FIGURES="$FIGURES" CT="$CT" ROOT="$ROOT" \
      timeout -k 5 "$TIME_LIMIT" /usr/bin/time -f '%M %e' -o "$d.time" bash -c "$cmd") \
      > "$d.out" 2>&1 < /dev/null
   rc=$?

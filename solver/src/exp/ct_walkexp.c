@@ -345,7 +345,8 @@ static int read_duration(ct_cfg* c, ct_cfg_obj* root, ct_walkexp_def* def) {
       ct_cfg_error(c, "$.duration", "'%s' is neither a number of s nor \"clip\"", d->valuestring);
     return 1;
   }
-  ct_cfg_number(c, root, "duration", &def->duration, 1e-3, CT_WALKEXP_DURATION_MAX);
+  ct_cfg_number(c, root, "duration", &def->duration, CT_WALKEXP_DURATION_MIN,
+                CT_WALKEXP_DURATION_MAX);
   return !d;
 }
 

@@ -69,12 +69,15 @@ void ct_walkexp_check_bvh(ct_cfg* c, ct_walkexp_def* def, int duration_clip) {
                  def->bvh_start, def->bvh, ct_bvh_duration(b));
   } else if (ct_bvhcoach_init(bc, b, &bd, err, (int)sizeof(err)) != CT_OK) {
     init_error(c, err);
-  } else if (duration_clip && !(bc->duration <= CT_WALKEXP_DURATION_MAX)) {
-    // the clip's length is a duration too: the same bound as a number given
+  } else if (duration_clip && !(bc->duration >= CT_WALKEXP_DURATION_MIN &&
+                                 bc->duration <= CT_WALKEXP_DURATION_MAX)) {
+    // the clip's length is a duration too: the same bounds as a number given
     ct_cfg_error(c, "$.duration",
-                 "\"clip\": the clip %s runs %.6g s after coach.bvh_start, longer than a run "
-                 "can be (%g s); give a number of s", def->bvh, bc->duration,
-                 CT_WALKEXP_DURATION_MAX);
+                 "\"clip\": the clip %s runs %.6g s after coach.bvh_start, %s than a run can be "
+                 "(%g s); give a number of s", def->bvh, bc->duration,
+                 bc->duration < CT_WALKEXP_DURATION_MIN ? "shorter" : "longer",
+                 bc->duration < CT_WALKEXP_DURATION_MIN ? CT_WALKEXP_DURATION_MIN
+                                                        : CT_WALKEXP_DURATION_MAX);
   } else if (duration_clip) {
     def->duration = bc->duration;
   } else if (def->duration > bc->duration + 1e-9) {

@@ -22,6 +22,7 @@
 #include "ct/walk/ct_walkmetrics.h"
 
 // the longest run, s: a number given as $.duration, or a clip's length with "clip"
+#define CT_WALKEXP_DURATION_MIN 1e-3
 #define CT_WALKEXP_DURATION_MAX 3600.0
 
 // The coach sources, (id, name of coach.source): the enum and the names come from this list,
