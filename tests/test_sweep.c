@@ -211,8 +211,10 @@ static void test_validation_isolated(void) {
                       err, (int)sizeof(err)) == CT_OK);
   err[0] = 0;
   CT_CHECK(ct_sweep_validate_isolated(&sw, err, (int)sizeof(err)) == CT_ERR_CONFIG);
-  CT_CHECK(strstr(err, "t.json: checking the config of run 0001-a=2 ended the checker with signal 11") != NULL);
-  if (!strstr(err, "signal 11")) fprintf(stderr, "  got '%s'\n", err);
+  // signal 11; 6 under AddressSanitizer with abort_on_error, which catches the SIGSEGV
+  CT_CHECK(strstr(err, "t.json: checking the config of run 0001-a=2 ended the checker with signal ") != NULL);
+  CT_CHECK(strstr(err, "signal 11 (") || strstr(err, "signal 6 ("));
+  if (!strstr(err, "signal")) fprintf(stderr, "  got '%s'\n", err);
   ct_sweep_free(&sw);
   // the isolated check gives the in-process check's answers: a good sweep, a bad value
   CT_CHECK(parse_text(&sw, "{\"base\": {\"experiment\": \"selftest\"}, \"sweep\": {\"a\": [1, 2]}}",

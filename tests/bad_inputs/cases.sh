@@ -128,6 +128,12 @@ row duration-word     1 "\$.duration: 'clips' is neither a number of s nor \"cli
   'walk_cfg "$C" "\"duration\": \"clips\"" > cfg.json' 'ct run cfg.json -o out'
 row duration-longer   1 'is longer than the BVH clip after coach.bvh_start' \
   'walk_cfg "$C" "\"duration\": 100" > cfg.json' 'ct run cfg.json -o out'
+# too few frames failed the run after it started, naming neither the config nor the key
+row frames-two        1 'cfg.json: $.duration: 0.0015 s at 1000 fps gives 2 frames, fewer than the 3' \
+  'printf "{\"experiment\": \"walk\", \"duration\": 0.0015, \"fps\": 1000}" > cfg.json' 'ct run cfg.json -o out'
+row clip-one-frame    1 'cfg.json: $.duration: "clip": 0.009886 s at 100 fps gives 1 frames' \
+  'walk_cfg "$C" "\"duration\": \"clip\"" | sed "s/\"source\": \"bvh\"/\"source\": \"bvh\", \"bvh_start\": 2.84/" > cfg.json' \
+  'ct run cfg.json -o out'
 row fps-range         1 '$.fps: 10000.5 is out of range [1, 10000]' \
   'walk_cfg "$C" "\"fps\": 10000.5" > cfg.json' 'ct run cfg.json -o out'
 row unknown-key       1 "cfg.json: \$.coach.bhv: unknown key (did you mean 'bvh'?)" \

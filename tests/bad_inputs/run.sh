@@ -34,6 +34,7 @@ TIME_LIMIT=10
 MEM_LIMIT_KB=1048576
 passed=0
 failed=0
+max_mem=0; max_mem_id=""; max_secs=0; max_secs_id=""
 
 # ---------------------------------------------------------------- helpers for the rows
 # the shared clip with its Frame Time line replaced
@@ -95,6 +96,8 @@ row() {
     [ $? -eq 99 ] && why="valgrind: $(grep -m 3 '==[0-9]*==' "$d.vg" | tr '\n' ' ')"
     # valgrind ran the command again: what it wrote is not the row's
   fi
+  if [ "${mem:-0}" -gt "$max_mem" ]; then max_mem=$mem; max_mem_id=$id; fi
+  if awk -v a="${secs:-0}" -v b="$max_secs" 'BEGIN { exit !(a > b) }'; then max_secs=$secs; max_secs_id=$id; fi
   if [ -z "$why" ]; then
     passed=$((passed + 1))
   else
@@ -106,5 +109,6 @@ row() {
 
 . "$(dirname "$0")/cases.sh"
 
+echo "largest peak RSS: $((max_mem / 1024)) MiB ($max_mem_id); longest: $max_secs s ($max_secs_id)"
 echo "bad_inputs: $passed passed, $failed failed"
 [ $failed -eq 0 ]

@@ -335,6 +335,17 @@ static void read_metrics_output(ct_cfg* c, ct_cfg_obj* root, ct_walkexp_def* def
   ct_cfg_finish(c, &output);
 }
 
+// duration x fps: the frames the run makes (2 at least, 3 for the judge in forces), checked
+// here so that the run does not fail on them after it started
+static void check_frames(ct_cfg* c, const ct_walkexp_def* def, int clip) {
+  double n = def->duration * def->fps;
+  int need = def->dyn.enabled ? 3 : 2;
+  if (!c->failed && !(llround(n) >= need))
+    ct_cfg_error(c, "$.duration", "%s%g s at %g fps gives %lld frames, fewer than the %d %s", clip
+                 ? "\"clip\": " : "", def->duration, def->fps, llround(n), need, need == 3 ?
+                 "the judge in forces needs (dynamics.enabled)" : "a run needs");
+}
+
 // $.duration: a number of s, or "clip" (a BVH coach: the whole clip after its start, also when
 // the key is absent); 1 when the clip's
 static int read_duration(ct_cfg* c, ct_cfg_obj* root, ct_walkexp_def* def) {
@@ -371,6 +382,7 @@ int ct_walkexp_read(ct_cfg* c, ct_cfg_obj* root, ct_walkexp_def* def) {
     ct_cfg_error(c, "$.terrain.kind", "a terrain needs the generated walker (model is \"%s\")",
                  def->model);
   read_metrics_output(c, root, def);
+  check_frames(c, def, clip);
   return !c->failed;
 }
 
