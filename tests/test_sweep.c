@@ -216,6 +216,22 @@ static void test_validation_isolated(void) {
   CT_CHECK(strstr(err, "signal 11 (") || strstr(err, "signal 6 ("));
   if (!strstr(err, "signal")) fprintf(stderr, "  got '%s'\n", err);
   ct_sweep_free(&sw);
+  // more runs than one byte counts (a run index's bytes once read as the answer's tag 'R',
+  // 82): a good sweep of 300 runs, and one with a bad value in run 200
+  for (int bad = 0; bad < 2; bad++) {
+    char text[2600];
+    int n = snprintf(text, sizeof(text), "{\"base\": {\"experiment\": \"selftest\"}, \"sweep\": {\"a\": [");
+    for (int i = 0; i < 300; i++)
+      n += snprintf(text + n, sizeof(text) - (size_t)n, bad && i == 200 ? "%s\"x\"" : "%s%d",
+                    i ? ", " : "", i % 7);
+    snprintf(text + n, sizeof(text) - (size_t)n, "]}}");
+    CT_CHECK(parse_text(&sw, text, err, (int)sizeof(err)) == CT_OK);
+    err[0] = 0;
+    CT_CHECK(ct_sweep_validate_isolated(&sw, err, (int)sizeof(err)) == (bad ? CT_ERR_CONFIG : CT_OK));
+    if (bad) CT_CHECK(strstr(err, "t.json: $.sweep.a[200]: expected a number") != NULL);
+    if (bad && !strstr(err, "expected a number")) fprintf(stderr, "  got '%s'\n", err);
+    ct_sweep_free(&sw);
+  }
   // the isolated check gives the in-process check's answers: a good sweep, a bad value
   CT_CHECK(parse_text(&sw, "{\"base\": {\"experiment\": \"selftest\"}, \"sweep\": {\"a\": [1, 2]}}",
                       err, (int)sizeof(err)) == CT_OK);

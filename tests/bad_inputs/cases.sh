@@ -191,6 +191,9 @@ row nolock-mixed      1 'not this sweep'"'"'s result (of another config)' \
 import json; m = json.load(open(\"out/metrics.json\"))
 r = m[\"runs\"][0]
 assert \"another config\" in r.get(\"error\", \"\") and \"metrics\" not in r, r"'
+# the isolated check's answer was misread when a run's index had the byte 'R' (82): every sweep
+# of more than 82 runs failed its check with an empty message
+row sweep-320-runs    0 '0319-verify=goal' ':' 'ct sweep "$ROOT/experiments/step_size.json" -o out --dry-run'
 row sweep-empty-list  1 'non-empty list' \
   'printf "{\"base\": {\"experiment\": \"selftest\"}, \"sweep\": {\"a\": []}}" > sw.json' 'ct sweep sw.json -o out'
 

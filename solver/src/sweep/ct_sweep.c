@@ -373,7 +373,11 @@ static ct_status validate_runs(const ct_sweep* sw, int progress, char* err, int 
   for (int i = 0; i < sw->nruns; i++) {
     ct_status st;
     cJSON* cfg;
-    if (progress >= 0 && write(progress, &i, sizeof(i)) != (ssize_t)sizeof(i)) progress = -1;
+    if (progress >= 0) {  // a record: 'P' and the run's index
+      char rec[1 + sizeof(int)] = {'P'};
+      memcpy(rec + 1, &i, sizeof(int));
+      if (write(progress, rec, sizeof(rec)) != (ssize_t)sizeof(rec)) progress = -1;
+    }
     if (!(cfg = ct_sweep_run_config(sw, i))) {
       snprintf(err, (size_t)err_sz, "%s: out of memory", sw->source);
       return CT_ERR_NOMEM;
@@ -394,8 +398,8 @@ ct_status ct_sweep_validate(const ct_sweep* sw, char* err, int err_sz) {
   return validate_runs(sw, -1, err, err_sz);
 }
 
-// the child's answer on the pipe: run indices (an int each) as it starts them, then 'R', the
-// status (an int) and the message up to the end
+// the child's answer on the pipe: a record 'P' and a run's index (an int) as it starts each
+// run, then 'R', the status (an int) and the message up to the end
 ct_status ct_sweep_validate_isolated(const ct_sweep* sw, char* err, int err_sz) {
   int fd[2], status = 0, last = -1;
   size_t n = 0, cap = 0;
@@ -436,9 +440,9 @@ ct_status ct_sweep_validate_isolated(const ct_sweep* sw, char* err, int err_sz) 
   }
   {  // the indices, then the answer
     size_t k = 0;
-    while (buf && k < n && buf[k] != 'R' && k + sizeof(int) <= n) {
-      memcpy(&last, buf + k, sizeof(int));
-      k += sizeof(int);
+    while (buf && k < n && buf[k] == 'P' && k + 1 + sizeof(int) <= n) {
+      memcpy(&last, buf + k + 1, sizeof(int));
+      k += 1 + sizeof(int);
     }
     if (buf && k < n && buf[k] == 'R' && k + 1 + sizeof(int) <= n && WIFEXITED(status) &&
         WEXITSTATUS(status) == 0) {
