@@ -112,8 +112,8 @@ static void leg(const ct_walker_dims* d, double mass, ct_anthro_body* out) {
 }
 
 // one arm's two bodies (ct_walker.c's wr_arm)
-static void arm(double H, double mass, ct_anthro_body* out) {
-  double ua = CT_WALKER_F_UPPER_ARM * H, fa = CT_WALKER_F_FOREARM * H, ha = CT_WALKER_F_HAND * H;
+static void arm(const ct_walker_dims* d, double mass, ct_anthro_body* out) {
+  double ua = d->upper_arm, fa = d->forearm, ha = d->hand;
   const double sh[3] = {0, 0, 0}, el[3] = {0, 0, -ua};
   const double el0[3] = {0, 0, 0}, wr[3] = {0, 0, -fa}, met[3] = {0, 0, -fa - ha};
   ct_anthro_body forearm = segment(CT_SEG_FOREARM, mass, fa, el0, wr, 2);
@@ -124,7 +124,7 @@ static void arm(double H, double mass, ct_anthro_body* out) {
 
 void ct_anthro_walker(const ct_walker_dims* d, double H, double mass,
                       ct_anthro_body out[CT_AB_COUNT]) {
-  double trunk_L = CT_WALKER_F_TORSO * H, lumbar = CT_WALKER_F_LUMBAR * H;
+  double trunk_L = d->torso, lumbar = d->lumbar;
   double head_L = (CT_WALKER_F_NECK + CT_WALKER_F_HEAD) * H;
   // the trunk: C7 (the shoulder line) to the mid-hip point, in the pelvis frame
   const double c7[3] = {0, 0, trunk_L}, midhip[3] = {0, 0, 0};
@@ -135,8 +135,8 @@ void ct_anthro_walker(const ct_walker_dims* d, double H, double mass,
   split(&trunk, mass * LOWER_TRUNK_PCT / 100.0, pelvis_c, &out[CT_AB_TORSO], &out[CT_AB_PELVIS]);
   moved(&out[CT_AB_TORSO], 0, 0, lumbar);   // into the torso's frame, at the lumbar joint
   out[CT_AB_HEAD] = segment(CT_SEG_HEAD, mass, head_L, vertex, c7h, 2);
-  arm(H, mass, &out[CT_AB_R_UPPER_ARM]);
-  arm(H, mass, &out[CT_AB_L_UPPER_ARM]);
+  arm(d, mass, &out[CT_AB_R_UPPER_ARM]);
+  arm(d, mass, &out[CT_AB_L_UPPER_ARM]);
   leg(d, mass, &out[CT_AB_R_THIGH]);
   leg(d, mass, &out[CT_AB_L_THIGH]);
 }

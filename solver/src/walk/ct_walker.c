@@ -82,10 +82,43 @@ const char* const ct_walker_leg_joint_names[2][CT_LEG_NJOINT] = {
 #undef LEFT_
 
 // ---------------------------------------------------------------- definition
+const char* const ct_walker_body_names[] = {CT_WALKER_BODY_LIST(CT_ENUM_NAME) NULL};
+
 #define WALKER_ROW_(...) CT_OPT_ROW(ct_walker_def, __VA_ARGS__)
-const ct_opt ct_walker_options[] = {CT_WALKER_OPTIONS(WALKER_ROW_)};
+const ct_opt ct_walker_options[] = {
+    CT_WALKER_OPTIONS(WALKER_ROW_)
+    CT_OPT_DOC_ROW("segments", NULL, "m",
+                   "object: the segment lengths used (thigh, shank, heel_back, foot_forward, toes, "
+                   "ankle_height, hip_half_width, torso, shoulder_half_width, upper_arm, forearm); "
+                   "written for body \"clip\", recomputed from the clip when read")};
 const int ct_walker_noptions = CT_OPT_COUNT(ct_walker_options);
 #undef WALKER_ROW_
+
+#define SEGMENT_KEY_(m, key, doc) key,
+const char* const ct_walker_segment_keys[CT_WALKER_NSEGMENTS] = {
+    CT_WALKER_SEGMENT_LIST(SEGMENT_KEY_)};
+#undef SEGMENT_KEY_
+_Static_assert(sizeof(ct_walker_segments) == CT_WALKER_NSEGMENTS * sizeof(double),
+               "ct_walker_segments: CT_WALKER_NSEGMENTS doubles");
+
+double* ct_walker_segment_array(ct_walker_segments* s) { return &s->thigh; }
+const double* ct_walker_segment_carray(const ct_walker_segments* s) { return &s->thigh; }
+
+int ct_walker_segments_given(const ct_walker_segments* s) {
+  const double* a = ct_walker_segment_carray(s);
+  for (int i = 0; i < CT_WALKER_NSEGMENTS; i++)
+    if (a[i] != 0.0) return 1;
+  return 0;
+}
+
+ct_walker_def ct_walker_nominal_def(const ct_walker_def* def) {
+  ct_walker_def nom = ct_default_walker_def();
+  nom.height = def->height;
+  nom.margin = def->margin;
+  nom.body = def->body;
+  nom.segments = def->segments;
+  return nom;
+}
 
 ct_walker_def ct_default_walker_def(void) {
   ct_walker_def d;
@@ -101,14 +134,73 @@ ct_status ct_walker_check(const ct_walker_def* def, char* err, int err_sz) {
     return CT_ERR_ARG;
   }
   // the first option out of its range names the error (the list of ct_walker.h)
-  return ct_opt_check(ct_walker_options, ct_walker_noptions, def, "walker", err, err_sz)
-             ? CT_OK
-             : CT_ERR_RANGE;
+  if (!ct_opt_check(ct_walker_options, ct_walker_noptions, def, "walker", err, err_sz))
+    return CT_ERR_RANGE;
+  for (int i = 0; i < CT_WALKER_NSEGMENTS; i++) {
+    double v = ct_walker_segment_carray(&def->segments)[i];
+    if (!(v >= 0 && v <= CT_WALKER_SEGMENT_MAX)) {
+      if (err && err_sz > 0)
+        snprintf(err, (size_t)err_sz, "walker.segments.%s: %g m is not in [0, %g]",
+                 ct_walker_segment_keys[i], v, CT_WALKER_SEGMENT_MAX);
+      return CT_ERR_RANGE;
+    }
+  }
+  return CT_OK;
+}
+
+// a segment given, or its default
+static double given_or(double v, double dflt) { return v > 0 ? v : dflt; }
+
+// the legs and feet of explicit segments: the caricatures as changes of that body (leg_scale
+// scales thigh and shank; thigh_shank, as a multiple of the nominal ratio, changes their ratio
+// with their sum kept; foot_scale scales the foot's lengths, not its width or heights)
+static void explicit_legs(const ct_walker_def* def, ct_walker_dims* dims) {
+  const ct_walker_segments* s = &def->segments;
+  double H = def->height, fs = def->foot_scale;
+  double t = given_or(s->thigh, CT_WALKER_F_THIGH * H), sh = given_or(s->shank, CT_WALKER_F_SHANK * H);
+  double k = def->thigh_shank / (CT_WALKER_F_THIGH / CT_WALKER_F_SHANK);
+  double fwd = given_or(s->foot_forward, L_FORWARD * CT_WALKER_F_FOOT * H);
+  double toes = given_or(s->toes, L_TOES * CT_WALKER_F_FOOT * H);
+  double heel = given_or(s->heel_back, L_HEEL / (L_FORWARD + L_TOES) * (fwd + toes));
+  if (k == 1.0) {
+    dims->thigh = t * def->leg_scale;
+    dims->shank = sh * def->leg_scale;
+  } else {
+    double r = k * t / sh, leg = (t + sh) * def->leg_scale;
+    dims->thigh = leg * r / (1.0 + r);
+    dims->shank = leg / (1.0 + r);
+  }
+  dims->leg = dims->thigh + dims->shank;
+  dims->heel_back = heel * fs;
+  dims->foot_forward = fwd * fs;
+  dims->toes = toes * fs;
+  dims->foot = dims->heel_back + dims->foot_forward + dims->toes;
+  dims->toe_base_forward = T_BASE * dims->toes;
+  dims->foot_width = L_WIDTH * (heel + fwd + toes);
+  dims->ankle_height = given_or(s->ankle_height, CT_WALKER_F_ANKLE * H);
+  dims->toe_height = A_TOE * dims->ankle_height;
+  dims->hip_half_width = given_or(s->hip_half_width, CT_WALKER_F_HIP_HALF * H);
 }
 
 void ct_walker_dimensions(const ct_walker_def* def, ct_walker_dims* dims) {
   double H = def->height, r = def->thigh_shank;
   double L = CT_WALKER_F_FOOT * H * def->foot_scale;
+  const ct_walker_segments* s = &def->segments;
+
+  // the upper body: explicit or the fractions (the latter's expressions as they always were)
+  dims->torso = given_or(s->torso, CT_WALKER_F_TORSO * H);
+  dims->lumbar = CT_WALKER_F_LUMBAR * H;
+  dims->shoulder_z = s->torso > 0 ? s->torso - dims->lumbar
+                                  : (CT_WALKER_F_TORSO - CT_WALKER_F_LUMBAR) * H;
+  dims->shoulder_half_width = given_or(s->shoulder_half_width, CT_WALKER_F_SHOULDER_HALF * H);
+  dims->upper_arm = given_or(s->upper_arm, CT_WALKER_F_UPPER_ARM * H);
+  dims->forearm = given_or(s->forearm, CT_WALKER_F_FOREARM * H);
+  dims->hand = CT_WALKER_F_HAND * H;
+  if (ct_walker_segments_given(s)) {
+    explicit_legs(def, dims);
+    dims->standing_pelvis_z = dims->leg + dims->ankle_height;
+    return;
+  }
 
   // the legs: the sum thigh + shank scaled by leg_scale, split by the ratio
   dims->leg = CT_WALKER_F_LEG * H * def->leg_scale;
@@ -249,16 +341,16 @@ static void wr_leg(ct_wr_* w, const ct_walker_dims* d, double H, int side,
 }
 
 // one arm from the shoulder down
-static void wr_arm(ct_wr_* w, double H, double shoulder_z, int side,
+static void wr_arm(ct_wr_* w, const ct_walker_dims* d, double H, int side,
                    const ct_anthro_body* ab) {
   const char* p = side == CT_RIGHT ? "r_" : "l_";
   double s = side == CT_RIGHT ? -1.0 : 1.0;
-  double ua = CT_WALKER_F_UPPER_ARM * H, fa = CT_WALKER_F_FOREARM * H, rh = R_HAND * H;
+  double ua = d->upper_arm, fa = d->forearm, rh = R_HAND * H, shoulder_z = d->shoulder_z;
   char name[32];
 
   // shoulder and elbow flexion about -y: the arm / the hand forward
   wr(w, "        <body name=\"%supper_arm\" pos=\"0 " G " " G "\">\n", p,
-     s * CT_WALKER_F_SHOULDER_HALF * H, shoulder_z);
+     s * d->shoulder_half_width, shoulder_z);
   wr_inertial(w, "          ", &ab[0]);
   wr_hinge(w, "          ", p, "shoulder_flex", "0 -1 0", SHOULDER_LO, SHOULDER_HI);
   snprintf(name, sizeof(name), "%supper_arm", p);
@@ -269,7 +361,7 @@ static void wr_arm(ct_wr_* w, double H, double shoulder_z, int side,
   snprintf(name, sizeof(name), "%sforearm", p);
   wr_capsule_z(w, "            ", name, 0, 0, 0, -fa, R_FOREARM * H);
   snprintf(name, sizeof(name), "%shand", p);
-  wr_capsule_z(w, "            ", name, 0, 0, -fa - rh, -fa - CT_WALKER_F_HAND * H + rh, rh);
+  wr_capsule_z(w, "            ", name, 0, 0, -fa - rh, -fa - d->hand + rh, rh);
   wr(w, "          </body>\n");
   wr(w, "        </body>\n");
 }
@@ -289,6 +381,13 @@ static void wr_header(ct_wr_* w, const ct_walker_def* def, const ct_walker_dims*
   wr(w, "     height " G " m, leg_scale " G ", thigh_shank " G ", foot_scale " G
          ", margin " G " m,\n     mass " G " kg.\n",
      def->height, def->leg_scale, def->thigh_shank, def->foot_scale, def->margin, def->mass);
+  if (ct_walker_segments_given(&def->segments)) {
+    wr(w, "     body %s, segments (m):", ct_walker_body_names[def->body]);
+    for (int i = 0; i < CT_WALKER_NSEGMENTS; i++)
+      wr(w, "%s %s " G, i % 4 == 3 ? "\n    " : "", ct_walker_segment_keys[i],
+         ct_walker_segment_carray(&def->segments)[i]);
+    wr(w, ".\n");
+  }
   wr(w, "     standing pelvis (hip joints) height " G " m. docs/walker.md explains the model;\n",
      d->standing_pelvis_z);
   wr(w, "     mujoco_models/walker.xml is regenerated by CT_WRITE_MODELS=1 tests/test_walker. -->\n");
@@ -315,7 +414,7 @@ int ct_walker_mjcf_terrain(const ct_walker_def* def, const ct_terrain* terrain, 
   H = def->height;
   ct_anthro_walker(&d, H, def->mass, ab);
   margin = def->margin;
-  shoulder_z = (CT_WALKER_F_TORSO - CT_WALKER_F_LUMBAR) * H;   // shoulder joints in the torso frame
+  shoulder_z = d.shoulder_z;   // shoulder joints in the torso frame
 
   wr_header(&w, def, &d);
   wr(&w, "<mujoco model=\"ct_walker\">\n");
@@ -381,7 +480,7 @@ int ct_walker_mjcf_terrain(const ct_walker_def* def, const ct_terrain* terrain, 
                R_TORSO * H);
   wr(&w, "        <geom name=\"shoulders\" type=\"capsule\" fromto=\"0 " G " " G " 0 " G " " G
          "\" size=\"" G "\"/>\n",
-     -CT_WALKER_F_SHOULDER_HALF * H, shoulder_z, CT_WALKER_F_SHOULDER_HALF * H, shoulder_z,
+     -d.shoulder_half_width, shoulder_z, d.shoulder_half_width, shoulder_z,
      R_SHOULDERS * H);
   wr(&w, "        <body name=\"head\" pos=\"0 0 " G "\">\n", shoulder_z);
   wr_inertial(&w, "          ", &ab[CT_AB_HEAD]);
@@ -389,8 +488,8 @@ int ct_walker_mjcf_terrain(const ct_walker_def* def, const ct_terrain* terrain, 
   wr(&w, "          <geom name=\"head\" type=\"sphere\" pos=\"0 0 " G "\" size=\"" G "\"/>\n",
      (CT_WALKER_F_NECK + 0.5 * CT_WALKER_F_HEAD) * H, R_HEAD * H);
   wr(&w, "        </body>\n");
-  wr_arm(&w, H, shoulder_z, CT_RIGHT, &ab[CT_AB_R_UPPER_ARM]);
-  wr_arm(&w, H, shoulder_z, CT_LEFT, &ab[CT_AB_L_UPPER_ARM]);
+  wr_arm(&w, &d, H, CT_RIGHT, &ab[CT_AB_R_UPPER_ARM]);
+  wr_arm(&w, &d, H, CT_LEFT, &ab[CT_AB_L_UPPER_ARM]);
   wr(&w, "      </body>\n");
 
   wr_leg(&w, &d, H, CT_RIGHT, &ab[CT_AB_R_THIGH]);

@@ -68,6 +68,44 @@ extern const char* const ct_walker_leg_joint_short[CT_LEG_NJOINT];
 extern const char* const ct_walker_leg_joint_names[2][CT_LEG_NJOINT];
 
 // ---------------------------------------------------------------- definition
+// Where the walker's segments come from (walker.body): "model", the fractions of the height
+// above; "clip", a BVH coach's own bone lengths (set by the experiment from the clip through
+// ct_body.h: docs/walker.md, "The body from the clip").
+#define CT_WALKER_BODY_LIST(X) X(CT_WALKER_BODY_MODEL, "model") X(CT_WALKER_BODY_CLIP, "clip")
+typedef enum ct_walker_body_ { CT_WALKER_BODY_LIST(CT_ENUM_ID) } ct_walker_body;
+extern const char* const ct_walker_body_names[];
+
+// Explicit segment lengths, m, before the caricatures. Each 0 (the default): the model's
+// fraction of the height (CT_WALKER_F_*; the foot's heel from the foot's own fractions).
+// A definition whose segments are all 0 gives the walker of the fractions byte for byte.
+#define CT_WALKER_SEGMENT_LIST(X)                                                             \
+  X(thigh, "thigh", "hip joint to knee joint")                                                \
+  X(shank, "shank", "knee joint to ankle joint")                                              \
+  X(heel_back, "heel_back", "heel behind the ankle joint")                                    \
+  X(foot_forward, "foot_forward", "ankle joint to the toe joint")                             \
+  X(toes, "toes", "toe joint to the toe tip")                                                 \
+  X(ankle_height, "ankle_height", "ankle joint above the sole")                               \
+  X(hip_half_width, "hip_half_width", "half the distance between the hip joints")             \
+  X(torso, "torso", "hip joints' midpoint to the shoulder joints' midpoint")                  \
+  X(shoulder_half_width, "shoulder_half_width", "half the distance between the shoulder joints") \
+  X(upper_arm, "upper_arm", "shoulder joint to elbow joint")                                  \
+  X(forearm, "forearm", "elbow joint to wrist joint")
+typedef struct ct_walker_segments_ {
+#define CT_WALKER_SEGMENT_MEMBER_(m, key, doc) double m;
+  CT_WALKER_SEGMENT_LIST(CT_WALKER_SEGMENT_MEMBER_)
+#undef CT_WALKER_SEGMENT_MEMBER_
+} ct_walker_segments;
+#define CT_WALKER_NSEGMENTS 11
+#define CT_WALKER_SEGMENT_MAX 2.0   // m, the longest segment ct_walker_check accepts
+
+// The segments as an array in the list's order (a view of the struct), and their keys.
+extern const char* const ct_walker_segment_keys[CT_WALKER_NSEGMENTS];
+double* ct_walker_segment_array(ct_walker_segments* s);
+const double* ct_walker_segment_carray(const ct_walker_segments* s);
+
+// 1 when any segment is given (nonzero).
+int ct_walker_segments_given(const ct_walker_segments* s);
+
 typedef struct ct_walker_def_ {
   double height;        // body height H, m; default 1.75; valid [1.0, 2.5]
   double leg_scale;     // caricature: thigh and shank lengths x this; default 1; valid [0.5, 2]
@@ -77,6 +115,10 @@ typedef struct ct_walker_def_ {
   double margin;        // contact margin = gap of the foot geoms, m; default 0.05; valid [0, 0.5]
   double mass;          // body mass, kg, shared by the segments as de Leva 1996's fractions
                         // (ct_anthro.h); default 70; valid [20, 200]
+  ct_walker_body body;  // where the segments come from; default model (a BVH coach: clip,
+                        // set by the experiment)
+  ct_walker_segments segments;  // explicit lengths; default all 0 (the fractions of height);
+                                // the caricatures apply on top of them
 } ct_walker_def;
 
 // The options of the config's "walker" object (ct_opt.h). thigh_shank's default is the nominal
@@ -90,13 +132,20 @@ typedef struct ct_walker_def_ {
   X(margin, NUM, "margin", "0.05", 0, 0.5, NULL, "m",                                          \
     "contact margin (= gap) of the foot geoms, caps Float")                                   \
   X(mass, NUM, "mass", "70", 20, 200, NULL, "kg",                                             \
-    "body mass, shared by the segments as de Leva 1996's fractions")
+    "body mass, shared by the segments as de Leva 1996's fractions")                          \
+  X(body, CHOICE, "body", NULL, 0, 0, ct_walker_body_names, "",                                \
+    "the segments: \"model\" (fractions of height) or \"clip\" (the BVH coach's bone lengths; " \
+    "the default for coach.source \"bvh\", height then the clip's stature)")
 
 extern const ct_opt ct_walker_options[];
 extern const int ct_walker_noptions;
 
 // Default definition: the nominal 1.75 m body.
 ct_walker_def ct_default_walker_def(void);
+
+// The same body without its caricatures: def's height, margin, body and segments, every other
+// member the default's (the nominal body a coach is calibrated on).
+ct_walker_def ct_walker_nominal_def(const ct_walker_def* def);
 
 // CT_OK or CT_ERR_RANGE with a message naming the field into err.
 ct_status ct_walker_check(const ct_walker_def* def, char* err, int err_sz);
@@ -118,6 +167,12 @@ typedef struct ct_walker_dims_ {
   double foot_width;                   // width of the foot and toe boxes
   double toe_height;                   // toe joint above the sole (= half the toe box height)
   double toe_base_forward;             // toe_base site ahead of the toe joint
+  // the upper body (no caricature applies to it)
+  double torso;                        // hip joints to the shoulder joints
+  double lumbar;                       // lumbar joint above the hip joints
+  double shoulder_z;                   // shoulder joints above the lumbar joint
+  double shoulder_half_width;          // half distance between the shoulder joints
+  double upper_arm, forearm, hand;     // shoulder to elbow, elbow to wrist, wrist to knuckles
 } ct_walker_dims;
 
 // Dimensions of a definition.
