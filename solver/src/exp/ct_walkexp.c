@@ -228,6 +228,7 @@ static void read_walker(ct_cfg* c, ct_cfg_obj* root, ct_walker_def* w) {
   ct_cfg_obj walker;
   ct_cfg_object(c, root, "walker", &walker);
   ct_opt_read(c, &walker, ct_walker_options, ct_walker_noptions, w);
+  ct_cfg_accept(&walker, "segments");   // checked by ct_walkexp_read_body
   ct_cfg_finish(c, &walker);
 }
 
@@ -374,7 +375,9 @@ int ct_walkexp_read(ct_cfg* c, ct_cfg_obj* root, ct_walkexp_def* def) {
       cJSON_IsString(cJSON_GetObjectItemCaseSensitive(root->node, "duration")))
     ct_cfg_error(c, "$.duration", "\"clip\" needs coach.source \"bvh\" (source is \"%s\")",
                  ct_coach_source_names[def->source]);
+  ct_walkexp_read_body(c, root, def);
   ct_walkexp_check_bvh(c, def, clip);
+  ct_walkexp_check_body_height(c, root, def);
   check_gaitdata_file(c, def);
   read_correction(c, root, &def->walk, &def->plant);
   read_terrain(c, root, &def->terrain);
@@ -424,11 +427,13 @@ static void correction_json(cJSON* cfg, const ct_walk_def* w, const ct_plant_def
 
 cJSON* ct_walkexp_config_json(const ct_walkexp_def* d) {
   cJSON* cfg = cJSON_CreateObject();
+  cJSON* walker;
   cJSON_AddStringToObject(cfg, "experiment", "walk");
   cJSON_AddNumberToObject(cfg, "duration", d->duration);
   ct_opt_write(cfg, ct_walkexp_options, ct_walkexp_noptions, d);
-  ct_opt_write(cJSON_AddObjectToObject(cfg, "walker"), ct_walker_options, ct_walker_noptions,
-               &d->walker);
+  walker = cJSON_AddObjectToObject(cfg, "walker");
+  ct_opt_write(walker, ct_walker_options, ct_walker_noptions, &d->walker);
+  ct_walkexp_body_json(walker, d);
   coach_json(cfg, d);
   correction_json(cfg, &d->walk, &d->plant);
   ct_opt_write(cJSON_AddObjectToObject(cfg, "terrain"), ct_terrain_options, ct_terrain_noptions,
@@ -442,18 +447,40 @@ cJSON* ct_walkexp_config_json(const ct_walkexp_def* d) {
   return cfg;
 }
 
+// ---------------------------------------------------------------- the calibration's key
+
+char* ct_walkexp_calibration_key(const ct_walkexp_def* def) {
+  cJSON* cfg = ct_walkexp_config_json(def);
+  char* coach = cfg ? cJSON_PrintUnformatted(cJSON_GetObjectItemCaseSensitive(cfg, "coach"))
+                    : NULL;
+  size_t cap = coach ? strlen(coach) + 128 + 32 * CT_WALKER_NSEGMENTS : 0;
+  char* key = coach ? (char*)malloc(cap) : NULL;
+  if (key) {
+    int n = snprintf(key, cap, "height %.17g margin %.17g floor %.17g coach %s",
+                     def->walker.height, def->walker.margin, def->walk.floor_z, coach);
+    // a body of explicit segments (its coach at the clip's own size): the lengths too
+    if (ct_walker_segments_given(&def->walker.segments)) {
+      n += snprintf(key + n, cap - (size_t)n, " body %s", ct_walker_body_names[def->walker.body]);
+      for (int i = 0; i < CT_WALKER_NSEGMENTS && n > 0 && (size_t)n < cap; i++)
+        n += snprintf(key + n, cap - (size_t)n, " %.17g",
+                      ct_walker_segment_carray(&def->walker.segments)[i]);
+    }
+  }
+  cJSON_free(coach);
+  cJSON_Delete(cfg);
+  return key;
+}
+
 // ---------------------------------------------------------------- the model text (provenance)
 
 ct_status ct_walkexp_model_text(const ct_walkexp_def* def, char** text, size_t* len, char* err,
                                 int err_sz) {
-  ct_walker_def nom = ct_default_walker_def();
+  ct_walker_def nom = ct_walker_nominal_def(&def->walker);
   char* structure = NULL;
   size_t n = 0, cap;
   int k;
   *text = NULL;
   *len = 0;
-  nom.height = def->walker.height;
-  nom.margin = def->walker.margin;
   if (def->model[0]) {
     if (!(structure = ct_read_file(def->model, &n, err, err_sz))) return CT_ERR_IO;
   }

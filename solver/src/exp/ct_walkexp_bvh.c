@@ -12,6 +12,7 @@ ct_bvhcoach_def ct_walkexp_bvhcoach_def(const ct_walkexp_def* d) {
   ct_bvhcoach_def bd = ct_default_bvhcoach_def();
   bd.start = d->bvh_start;
   bd.leg_length = CT_WALKER_F_LEG * d->walker.height;
+  bd.own_size = d->walker.body == CT_WALKER_BODY_CLIP;   // the clip's body: the clip's size
   bd.skel = d->bvh_map;
   return bd;
 }
@@ -69,6 +70,8 @@ void ct_walkexp_check_bvh(ct_cfg* c, ct_walkexp_def* def, int duration_clip) {
                  def->bvh_start, def->bvh, ct_bvh_duration(b));
   } else if (ct_bvhcoach_init(bc, b, &bd, err, (int)sizeof(err)) != CT_OK) {
     init_error(c, err);
+  } else if (ct_walkexp_clip_body(c, def, b, &bc->skel), c->failed) {
+    // (the body's error is said)
   } else if (duration_clip && !(bc->duration >= CT_WALKEXP_DURATION_MIN &&
                                  bc->duration <= CT_WALKEXP_DURATION_MAX)) {
     // the clip's length is a duration too: the same bounds as a number given

@@ -13,6 +13,20 @@ void ct_walkexp_read_bvh(ct_cfg* c, ct_cfg_obj* coach, ct_walkexp_def* def);
 // duration to the clip's after its start
 void ct_walkexp_check_bvh(ct_cfg* c, ct_walkexp_def* def, int duration_clip);
 
+// walker.body: its default by the coach ("clip" for a BVH coach on the generated walker), a
+// "clip" only with a BVH coach, walker.segments only with a "clip" body (read after the coach)
+void ct_walkexp_read_body(ct_cfg* c, ct_cfg_obj* root, ct_walkexp_def* def);
+
+// a "clip" body: the walker's segments and height from the clip's skeleton (ct_body.h), at
+// $.walker.body when they cannot be (called by ct_walkexp_check_bvh with the clip loaded)
+void ct_walkexp_clip_body(ct_cfg* c, ct_walkexp_def* def, const ct_bvh* b, const ct_bvhskel* sk);
+
+// a walker.height given beside a "clip" body must be the clip's stature
+void ct_walkexp_check_body_height(ct_cfg* c, ct_cfg_obj* root, const ct_walkexp_def* def);
+
+// walker.segments of the effective config: the lengths used, when explicit
+void ct_walkexp_body_json(cJSON* walker, const ct_walkexp_def* d);
+
 // the BVH keys of the effective coach object
 void ct_walkexp_bvh_json(cJSON* coach, const ct_walkexp_def* d);
 

@@ -215,10 +215,8 @@ static void walkrun_free(walkrun* r) {
 // body of the same height
 static ct_status load_models(walkrun* r, char* err, int err_sz) {
   const ct_walkexp_def* def = r->def;
-  ct_walker_def nom = ct_default_walker_def();
+  ct_walker_def nom = ct_walker_nominal_def(&def->walker);   // the same body, no caricature
   ct_status s;
-  nom.height = def->walker.height;
-  nom.margin = def->walker.margin;
   if ((s = ct_walker_check(&def->walker, err, err_sz)) != CT_OK ||
       (s = ct_terrain_build(&r->terrain, &def->terrain, def->walk.floor_z, err, err_sz)) != CT_OK)
     return s;
@@ -240,26 +238,11 @@ static ct_status load_models(walkrun* r, char* err, int err_sz) {
   return CT_OK;
 }
 
-// what a calibration is computed from (ct_walkcache.h): the coach object of the effective
-// config, the nominal body's height and margin, the floor; NULL when out of memory (malloc'd)
-static char* calibration_key(const ct_walkexp_def* def) {
-  cJSON* cfg = ct_walkexp_config_json(def);
-  char* coach = cfg ? cJSON_PrintUnformatted(cJSON_GetObjectItemCaseSensitive(cfg, "coach"))
-                    : NULL;
-  char* key = coach ? (char*)malloc(strlen(coach) + 128) : NULL;
-  if (key)
-    sprintf(key, "height %.17g margin %.17g floor %.17g coach %s", def->walker.height,
-            def->walker.margin, def->walk.floor_z, coach);
-  cJSON_free(coach);
-  cJSON_Delete(cfg);
-  return key;
-}
-
 // the coach's pelvis height: calibrated on the nominal body, or the calibration of an earlier
 // run of this process on the same inputs (ct_walkcache.h)
 static ct_status calibrate(walkrun* r, char* err, int err_sz) {
   const coach_src* cs = &r->cs;
-  char* key = ct_walkcache_enabled() ? calibration_key(r->def) : NULL;
+  char* key = ct_walkcache_enabled() ? ct_walkexp_calibration_key(r->def) : NULL;
   ct_status s = CT_OK;
   if (!key || !ct_walkcache_calibration(key, &r->pelvis_z)) {
     s = ct_walkcoach_calibrate(r->nominal, cs->pose_nominal, cs->src_nominal, cs->cycle,

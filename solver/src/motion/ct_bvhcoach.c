@@ -169,7 +169,8 @@ ct_status ct_bvhcoach_init(ct_bvhcoach* bc, const ct_bvh* bvh, const ct_bvhcoach
     snprintf(err, (size_t)err_sz, "%s: the legs have zero length", bvh->file);
     return CT_ERR_MODEL;
   }
-  bc->scale = def->leg_length / bc->bvh_leg;
+  bc->scale = def->own_size ? ct_bvhskel_units[bc->skel.unit].metres
+                            : def->leg_length / bc->bvh_leg;
   init_world(bc);
   return ct_bvhcoach_calibrate(bc, err, err_sz);
 }

@@ -24,9 +24,9 @@
 // the fractions of the body height H: CT_WALKER_F_* (ct_walker.h)
 
 // the foot, as fractions of its length L (heel to toe tip): heel | ankle | toe joint | tip
-#define L_HEEL 0.20            // heel behind the ankle
-#define L_FORWARD 0.53         // toe joint (metatarsal heads) ahead of the ankle
-#define L_TOES 0.27            // toe joint to toe tip
+#define L_HEEL CT_WALKER_L_HEEL
+#define L_FORWARD CT_WALKER_L_FORWARD
+#define L_TOES CT_WALKER_L_TOES
 #define L_WIDTH 0.38           // foot width
 #define A_TOE 0.30             // toe joint above the sole, fraction of the ankle height
 #define T_BASE 0.15            // toe_base ahead of the toe joint, fraction of the toe length

@@ -108,6 +108,12 @@ int ct_walkexp_read(ct_cfg* c, ct_cfg_obj* root, ct_walkexp_def* def);
 // The effective config, every parameter included (caller deletes).
 cJSON* ct_walkexp_config_json(const ct_walkexp_def* def);
 
+// What a coach calibration is computed from (ct_walkcache.h): the coach object of the
+// effective config, the nominal body's height and margin, the floor and, for a body of explicit
+// segments (walker.body "clip"), the body and its segments; NULL when out of memory (malloc'd,
+// the caller frees).
+char* ct_walkexp_calibration_key(const ct_walkexp_def* def);
+
 // Called on every output frame after its validation: the model, the coach and the trainee at
 // the frame time (forward kinematics done), and the validated frame. Runs are deterministic,
 // so a consumer (renders, figures) can replay a run from its recorded config.

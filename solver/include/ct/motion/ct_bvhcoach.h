@@ -19,6 +19,9 @@ typedef struct ct_bvhcoach_def_ {
                              // default): the first frame after a reference pose and the frames
                              // where the body settles from it (ct_bvhskel.h, ref_frames)
   double leg_length;         // m, the walker's thigh + shank (0.491 H); default 0.491 x 1.75
+  int own_size;              // 1: the clip at its own size, scale = the metres per unit of the
+                             // file's unit (ct_bvhskel_units[skel.unit]), leg_length unused (the
+                             // walker is the clip's body, ct_body.h); default 0: leg_length
   ct_bvh_interp interp;      // between frames; default CT_BVH_SLERP
   ct_bvhskel_def skel;       // joints named per role (coach.bvh_map); default all found by shape
 } ct_bvhcoach_def;
@@ -31,7 +34,7 @@ typedef struct ct_bvhcoach_ {
   int j_pelvis, j_thigh[2], j_knee[2], j_ankle[2], j_toe[2];  // role joints (j_toe -1: none)
   int c_thigh[2], c_shank[2], c_foot[2];  // the joints whose frames carry thigh, shank, foot
   double bvh_leg;            // file units: hip-to-knee plus knee-to-ankle (ct_bvhskel.leg)
-  double scale;              // m per file unit: leg_length / bvh_leg
+  double scale;              // m per file unit: leg_length / bvh_leg, or the unit's (own_size)
   double heading;            // rad: the clip's mean walking direction about the up axis, in the
                              // file's horizontal plane, rotated onto +x
   double world[9];           // file world -> walker world (row major): rows x forward

@@ -40,6 +40,10 @@
 #define CT_WALKER_F_UPPER_ARM 0.188
 #define CT_WALKER_F_FOREARM 0.152
 #define CT_WALKER_F_HAND 0.108
+// the foot, as fractions of its length L (heel to toe tip): heel | ankle | toe joint | tip
+#define CT_WALKER_L_HEEL 0.20            // heel behind the ankle
+#define CT_WALKER_L_FORWARD 0.53         // toe joint (metatarsal heads) ahead of the ankle
+#define CT_WALKER_L_TOES 0.27            // toe joint to toe tip
 
 // ---------------------------------------------------------------- the leg joints
 // The seven joints of a leg, hip to toe: (index, name without the side prefix "r_" / "l_").
