@@ -39,8 +39,15 @@ void ct_walkexp_clip_body(ct_cfg* c, ct_walkexp_def* def, const ct_bvh* b, const
   char err[512];
   if (c->failed || def->walker.body != CT_WALKER_BODY_CLIP) return;
   if (ct_body_from_bvh(&L, b, sk, err, (int)sizeof(err)) != CT_OK ||
-      ct_body_walker(&L, &def->walker, err, (int)sizeof(err)) != CT_OK)
+      ct_body_walker(&L, &def->walker, err, (int)sizeof(err)) != CT_OK) {
     ct_cfg_error(c, "$.walker.body", "%s: %s", def->bvh, err);
+    return;
+  }
+  // a segment that took the model's (err): not said yet; the effective config's segments
+  // hold the lengths used (HELPER_NOTES: a diagnostics entry is to come)
+  // the other coaches' lengths follow the height, as read_coach set them
+  def->boulic.height = def->walker.height;
+  def->gaitdata.leg_length = CT_WALKER_F_LEG * def->walker.height;
 }
 
 void ct_walkexp_check_body_height(ct_cfg* c, ct_cfg_obj* root, const ct_walkexp_def* def) {

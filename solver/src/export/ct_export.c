@@ -116,11 +116,10 @@ static void scale_path(ct_bvh* out, int from, int to, double k) {
 // and the toe's or the foot's End Site) times the walker's length over the nominal body's of
 // the same height
 static void clip_hierarchy(const ct_bvhcoach* bc, const ct_walker_def* walker, ct_bvh* out) {
-  ct_walker_def nom = ct_default_walker_def();
+  ct_walker_def nom = ct_walker_nominal_def(walker);   // the same body (a clip's), no caricature
   ct_walker_dims d, dn;
   *out = *bc->bvh;
   out->data = NULL;
-  nom.height = walker->height;
   ct_walker_dimensions(walker, &d);
   ct_walker_dimensions(&nom, &dn);
   for (int s = 0; s < 2; s++) {

@@ -62,6 +62,7 @@ ct_status ct_body_walker(const ct_body_lengths* in, ct_walker_def* def, char* er
     fwd = foot * CT_WALKER_L_FORWARD / (CT_WALKER_L_FORWARD + CT_WALKER_L_TOES);
     toes = foot - fwd;
   }
+  if (fwd > 0 && !(toes > 0)) toes = fwd * CT_WALKER_L_TOES / CT_WALKER_L_FORWARD;  // no tip
   s.foot_forward = or_model(fwd, m.foot_forward);
   s.toes = or_model(toes, m.toes);
   s.heel_back = or_model(sides(in->heel_back), CT_WALKER_L_HEEL /
@@ -74,14 +75,20 @@ ct_status ct_body_walker(const ct_body_lengths* in, ct_walker_def* def, char* er
   s.shoulder_half_width = or_model(0.5 * in->shoulder_width, m.shoulder_half_width);
   s.upper_arm = or_model(sides(in->upper_arm), m.upper_arm);
   s.forearm = or_model(sides(in->forearm), m.forearm);
-  for (int i = 0; i < CT_WALKER_NSEGMENTS; i++) {
-    double v = ct_walker_segment_carray(&s)[i], r = v / ct_walker_segment_carray(&m)[i];
-    if (!(r >= CT_BODY_RATIO_MIN && r <= CT_BODY_RATIO_MAX && v <= CT_WALKER_SEGMENT_MAX)) {
-      snprintf(err, (size_t)err_sz,
-               "body: %s %.4g m is %.3g x the model's at the stature %.4g m, outside [%.3g, %g] "
-               "(a role found wrong? coach.bvh_map, or walker.body \"model\")",
-               ct_walker_segment_keys[i], v, r, H, CT_BODY_RATIO_MIN, CT_BODY_RATIO_MAX);
-      return CT_ERR_RANGE;
+  // a length far from the model's (a role found at another joint, a helper bone) takes the
+  // model's, said in err
+  if (err && err_sz > 0) err[0] = '\0';
+  for (int i = 0, n = 0; i < CT_WALKER_NSEGMENTS; i++) {
+    double* v = &ct_walker_segment_array(&s)[i];
+    double mv = ct_walker_segment_carray(&m)[i], r = *v / mv;
+    if (!(r >= CT_BODY_RATIO_MIN && r <= CT_BODY_RATIO_MAX && *v <= CT_WALKER_SEGMENT_MAX)) {
+      if (err && err_sz > n)
+        n += snprintf(err + n, (size_t)(err_sz - n),
+                      "%s%s %.4g m is %.3g x the model's at the stature %.4g m, outside [%.3g, "
+                      "%g]: the model's %.4g m taken", n ? "; " : "body: ",
+                      ct_walker_segment_keys[i], *v, r, H, CT_BODY_RATIO_MIN, CT_BODY_RATIO_MAX, mv);
+      if (n >= err_sz) n = err_sz - 1;
+      *v = mv;
     }
   }
   def->segments = s;

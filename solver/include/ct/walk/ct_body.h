@@ -34,7 +34,8 @@ typedef struct ct_body_lengths_ {
 } ct_body_lengths;
 
 // Each segment of the walker may lie within these multiples of the model's length at the
-// stature found; a length outside is an error naming it (a unit or a role gone wrong).
+// stature found; a length outside (a role found at a clavicle, a helper bone) takes the
+// model's, and err says which (ct_body_walker).
 #define CT_BODY_RATIO_MIN (1.0 / 3.0)
 #define CT_BODY_RATIO_MAX 3.0
 
@@ -43,10 +44,13 @@ typedef struct ct_body_lengths_ {
 // the data does not give (head, neck, hand, lumbar joint, radii) keeps the model's
 // proportion to the legs; what is not given takes the model's fraction: the heel
 // CT_WALKER_L_HEEL of the foot, a toe-less foot split at CT_WALKER_L_FORWARD : CT_WALKER_L_TOES,
+// toes not given (a toe joint whose End Site is at its origin) CT_WALKER_L_TOES /
+// CT_WALKER_L_FORWARD of the foot ahead of the ankle,
 // the ankle CT_WALKER_F_ANKLE / CT_WALKER_F_LEG of the leg, widths, trunk and arms their
 // CT_WALKER_F_* of H. Sets def->segments (every one, explicitly), def->height = H and
-// def->body = CT_WALKER_BODY_CLIP; the caricatures of def are kept. CT_ERR_RANGE naming the
-// length when a stature is outside walker.height's range or a segment outside the ratios.
+// def->body = CT_WALKER_BODY_CLIP; the caricatures of def are kept. A segment outside the
+// ratios takes the model's: CT_OK with a warning naming it in err ("" when none).
+// CT_ERR_RANGE when the stature is outside walker.height's range (or no leg is given).
 ct_status ct_body_walker(const ct_body_lengths* in, ct_walker_def* def, char* err, int err_sz);
 
 // The lengths of a BVH clip's skeleton, m: each segment the sum of the OFFSET norms along the
