@@ -28,7 +28,18 @@ check "walker export: 50 frames at 0.01 s" "grep -q '^Frames: 50' '$tmp/b.bvh' &
 "$ct" export "$tmp/v" -o "$tmp/v.bvh" --structure coach -q
 check "clip export: exit 0" "[ $? -eq 0 ]"
 check "clip export: the clip's hierarchy" "grep -q '^ROOT Hips' '$tmp/v.bvh' && grep -q 'JOINT LeftShoulder' '$tmp/v.bvh'"
-check "clip export: 50 frames" "grep -q '^Frames: 50' '$tmp/v.bvh'"
+# the clip's own rate (131_01: 120 fps): the run's 0.49 s of frames at the file's Frame Time,
+# the file's OFFSETs (legs x1.0)
+clip="../shared/data/mocap/cmu_131_01_start_walk_stop.bvh"   # the default coach.bvh
+check "clip export: 59 frames at the clip's rate" "grep -q '^Frames: 59$' '$tmp/v.bvh'"
+check "clip export: the clip's Frame Time" "[ \"\$(grep '^Frame Time' '$tmp/v.bvh' | awk '{print \$3+0}')\" = \"\$(grep '^Frame Time' '$clip' | awk '{print \$3+0}')\" ]"
+check "clip export: the file's OFFSETs" "diff <(grep -o 'OFFSET.*' '$clip' | awk '{printf \"%.6f %.6f %.6f\\n\", \$2, \$3, \$4}') <(grep -o 'OFFSET.*' '$tmp/v.bvh' | awk '{printf \"%.6f %.6f %.6f\\n\", \$2, \$3, \$4}') >/dev/null"
+"$ct" export "$tmp/v" -o "$tmp/vr.bvh" --rate run -q
+check "clip export --rate run: the run's 50 frames at 0.01 s" "grep -q '^Frames: 50$' '$tmp/vr.bvh' && grep -q '^Frame Time: 0.01$' '$tmp/vr.bvh'"
+"$ct" export "$tmp/v" -o "$tmp/vw.bvh" --skeleton walker -q
+check "clip export --skeleton walker: the walker's skeleton" "grep -q '^ROOT pelvis' '$tmp/vw.bvh' && grep -q '^Frames: 59$' '$tmp/vw.bvh'"
+"$ct" export "$tmp/b" -o "$tmp/bc.bvh" --skeleton clip -q 2>/dev/null
+check "a Boulic run --skeleton clip: exit 1, nothing written" "[ $? -eq 1 ] && [ ! -e '$tmp/bc.bvh' ]"
 
 bad() {  # name, expected fragment, args...
   local name=$1 want=$2; shift 2

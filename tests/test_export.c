@@ -112,8 +112,11 @@ static int make_run(const char* text, const char* name, rec* r, char* rundir, ct
 static int export_load(const char* rundir, ct_export_structure st, const char* file, ct_bvh* b) {
   char path[700], err[2048];
   ct_export_info info;
+  ct_export_def def = ct_default_export_def();
+  def.structure = st;
+  def.run_rate = 1;   // compared frame by frame with the run's
   snprintf(path, sizeof(path), "%s/%s", dir, file);
-  if (ct_export_run(rundir, st, path, &info, err, (int)sizeof(err)) != CT_OK ||
+  if (ct_export_run_def(rundir, &def, path, &info, err, (int)sizeof(err)) != CT_OK ||
       ct_bvh_load(b, path, err, (int)sizeof(err)) != CT_OK) {
     fprintf(stderr, "%s: %s\n", file, err);
     CT_CHECK(0);

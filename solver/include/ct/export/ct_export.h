@@ -3,7 +3,8 @@
 // coach's pelvis height; its trajectory.csv the walker's qpos at every frame (ct_walktraj.h).
 // A run whose coach is a BVH clip is written in the clip's own hierarchy through the inverse
 // of the retargeting (ct_bvhcoach_invert); any other run in the walker's skeleton
-// (ct_walkbvh.h). Frame k is at k / fps, the run's frames.
+// (ct_walkbvh.h). A clip run is written at the clip's own Frame Time (the run's frames
+// resampled), any other at the run's (frame k at k / fps).
 #ifndef CT_EXPORT_H
 #define CT_EXPORT_H
 
@@ -11,6 +12,7 @@
 #include "ct/base/ct_status.h"
 #include "ct/exp/ct_walkexp.h"
 #include "ct/motion/ct_bvhcoach.h"
+#include "ct/walk/ct_walkexport.h"
 
 // The body written: (id, name of --structure).
 #define CT_EXPORT_STRUCTURE_LIST(X) \
@@ -30,6 +32,34 @@ extern const char* const ct_export_structure_names[];
 // The structure called name, or -1.
 int ct_export_structure_find(const char* name);
 
+// The skeleton written: (id, name of --skeleton). auto: a clip run in the clip's hierarchy,
+// any other in the walker's; walker: the walker's skeleton whatever the coach (a clip run's
+// walker pose seen outside the project).
+#define CT_EXPORT_SKELETON_LIST(X) \
+  X(CT_EXPORT_SKEL_AUTO, "auto")     \
+  X(CT_EXPORT_SKEL_WALKER, "walker") \
+  X(CT_EXPORT_SKEL_CLIP, "clip")
+
+typedef enum ct_export_skeleton_ {
+#define CT_EXPORT_SKELETON_ENUM_(id, name) id,
+  CT_EXPORT_SKELETON_LIST(CT_EXPORT_SKELETON_ENUM_)
+#undef CT_EXPORT_SKELETON_ENUM_
+  CT_EXPORT_NSKELETONS
+} ct_export_skeleton;
+
+extern const char* const ct_export_skeleton_names[];
+int ct_export_skeleton_find(const char* name);
+
+// What to write.
+typedef struct ct_export_def_ {
+  ct_export_structure structure;  // default CT_EXPORT_TRAINEE
+  ct_export_skeleton skeleton;    // default CT_EXPORT_SKEL_AUTO
+  int run_rate;                   // 1: the run's frames (k / fps); 0 (default): a clip run at
+                                  // the clip's own Frame Time (ct_export_resample)
+} ct_export_def;
+
+ct_export_def ct_default_export_def(void);
+
 // What an export wrote.
 typedef struct ct_export_info_ {
   int frames;                // rows
@@ -37,23 +67,6 @@ typedef struct ct_export_info_ {
   int clip;                  // 1: the clip's hierarchy, 0: the walker's skeleton
   int joints, channels;      // of the hierarchy
 } ct_export_info;
-
-// ---------------------------------------------------------------- from memory
-
-// The walker's skeleton and nframes qpos rows (nframes x m->nq) as a BVH in out (out->data
-// allocated: free with ct_bvh_free). Errors: ct_walkbvh_init's.
-ct_status ct_export_walker(const mjModel* m, const mjtNum* qpos, int nframes, double fps,
-                           ct_bvh* out, char* err, int err_sz);
-
-// The clip's hierarchy posed by nframes walker qpos rows through the inverse of bc's
-// retargeting: frame k at clip time start + k / fps, the walker's root at pelvis_z above the
-// pose's oscillation (the run's coach_pelvis_z_m); the clip's OFFSETs of the thigh, shank and
-// foot scaled by the walker's lengths over the nominal body's (the caricature: leg_scale,
-// thigh_shank, foot_scale of walker). map: the walker's layout in m.
-ct_status ct_export_clip(const ct_bvhcoach* bc, const ct_walker_def* walker,
-                         const ct_walker_map* map, const mjModel* m, const mjtNum* qpos,
-                         int nframes, double fps, double pelvis_z, ct_bvh* out, char* err,
-                         int err_sz);
 
 // ---------------------------------------------------------------- from a run directory
 
@@ -63,5 +76,9 @@ ct_status ct_export_clip(const ct_bvhcoach* bc, const ct_walker_def* walker,
 // output.trajectory, or by an older ct), a row out of place. info may be NULL.
 ct_status ct_export_run(const char* run_dir, ct_export_structure structure,
                         const char* out_path, ct_export_info* info, char* err, int err_sz);
+
+// The same with every choice of def (ct_export_run: the defaults with that structure).
+ct_status ct_export_run_def(const char* run_dir, const ct_export_def* def,
+                            const char* out_path, ct_export_info* info, char* err, int err_sz);
 
 #endif
