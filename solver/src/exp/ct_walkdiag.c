@@ -22,3 +22,25 @@ cJSON* ct_walkexp_kovar_json(const ct_kovar* kv, const ct_plant_plan* plan) {
     }
   return o;
 }
+
+// the plan's plants and root offset, and the steps that held them (diagnostics)
+cJSON* ct_walkexp_plant_json(const ct_plant_plan* p, const ct_walk_diag* dg) {
+  cJSON* o = cJSON_CreateObject();
+  cJSON* legs = cJSON_AddArrayToObject(o, "legs");
+  for (int s = 0; s < 2; s++) {
+    cJSON* leg = cJSON_CreateObject();
+    cJSON_AddStringToObject(leg, "leg", s == 0 ? "right" : "left");
+    cJSON_AddNumberToObject(leg, "plants", p->n[s]);
+    cJSON_AddNumberToObject(leg, "plants_dropped", p->dropped[s]);
+    cJSON_AddNumberToObject(leg, "planted_fraction", p->planted_fraction[s]);
+    cJSON_AddNumberToObject(leg, "plant_steps", (double)dg->plant_steps[s]);
+    cJSON_AddNumberToObject(leg, "plant_holds", (double)dg->plant_holds[s]);
+    cJSON_AddNumberToObject(leg, "flats", p->nflat[s]);
+    cJSON_AddNumberToObject(leg, "flat_fraction", p->flat_fraction[s]);
+    cJSON_AddNumberToObject(leg, "flat_steps", (double)dg->flat_steps[s]);
+    cJSON_AddItemToArray(legs, leg);
+  }
+  cJSON_AddNumberToObject(o, "pelvis_offset_min_mm", 1e3 * p->offset_min);
+  cJSON_AddNumberToObject(o, "pelvis_offset_max_mm", 1e3 * p->offset_max);
+  return o;
+}

@@ -28,4 +28,8 @@ ct_status ct_walkexp_bvh_open(ct_bvh* b, ct_bvhcoach* bc, const ct_walkexp_def* 
 // largest miss and root adjustment (caller deletes)
 cJSON* ct_walkexp_kovar_json(const ct_kovar* kv, const ct_plant_plan* plan);
 
+// run.json's diagnostics of the planted feet (ct_walkdiag.c): the plan's plants and root
+// offset per leg, and the steps that held them (caller deletes)
+cJSON* ct_walkexp_plant_json(const ct_plant_plan* plan, const ct_walk_diag* dg);
+
 #endif

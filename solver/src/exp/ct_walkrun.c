@@ -15,6 +15,7 @@
 #include "ct/base/ct_clock.h"
 #include "ct/base/ct_io.h"
 #include "ct/exp/ct_walkcache.h"
+#include "ct/exp/ct_walkrig.h"
 #include "ct/exp/ct_walktraj.h"
 #include "ct/kin/ct_kin.h"
 #include "ct/kin/ct_model.h"
@@ -195,10 +196,12 @@ typedef struct walkrun_ {
   char dyn_path[4096];      // dynamics.csv beside trajectory.csv
   double us_kin;            // us, one mj_kinematics of the structure
   double elapsed;           // s, the frame loop's wall time
+  ct_walkrig rig;           // a clip run's trainee frames, for the rig check (ct_walkrig.h)
 } walkrun;
 
 static void walkrun_free(walkrun* r) {
   ct_judge_free(&r->judge);
+  ct_walkrig_free(&r->rig);
   free(r->trace.t);
   free(r->trace.z);
   ct_walktraj_free(&r->traj);
@@ -359,6 +362,10 @@ static ct_status buffers_init(walkrun* r, const char* outdir, char* err, int err
     snprintf(err, (size_t)err_sz, "walk: out of memory");
     return CT_ERR_NOMEM;
   }
+  if (r->cs.bvh && ct_walkrig_init(&r->rig, r->m, r->nframes) != CT_OK) {
+    snprintf(err, (size_t)err_sz, "walk: out of memory for the rig check");
+    return CT_ERR_NOMEM;
+  }
   if (!def->trajectory) return CT_OK;
   if (!outdir) {
     snprintf(err, (size_t)err_sz, "walk: a trajectory needs an output directory");
@@ -427,6 +434,7 @@ static ct_status run_frames(walkrun* r, int quiet, ct_walkexp_frame_fn on_frame,
       return s;
     }
     ct_judge_frame(&r->judge, k, tk, w);
+    ct_walkrig_frame(&r->rig, k, w->trainee_d->qpos);
     if (def->trajectory)
       ct_walktraj_row(&r->traj, w, &r->judge.frames[k],
                       r->plan.nsamples > 0 && def->plant.root == CT_ROOT_FOLLOW
@@ -498,29 +506,6 @@ static cJSON* diag_json(const ct_walk_diag* dg, const ct_walk_trace* trace, doub
   return o;
 }
 
-// the plan's plants and root offset, and the steps that held them (diagnostics)
-static cJSON* plant_json(const walkrun* r) {
-  const ct_plant_plan* p = &r->plan;
-  cJSON* o = cJSON_CreateObject();
-  cJSON* legs = cJSON_AddArrayToObject(o, "legs");
-  for (int s = 0; s < 2; s++) {
-    cJSON* leg = cJSON_CreateObject();
-    cJSON_AddStringToObject(leg, "leg", s == 0 ? "right" : "left");
-    cJSON_AddNumberToObject(leg, "plants", p->n[s]);
-    cJSON_AddNumberToObject(leg, "plants_dropped", p->dropped[s]);
-    cJSON_AddNumberToObject(leg, "planted_fraction", p->planted_fraction[s]);
-    cJSON_AddNumberToObject(leg, "plant_steps", (double)r->w.diag.plant_steps[s]);
-    cJSON_AddNumberToObject(leg, "plant_holds", (double)r->w.diag.plant_holds[s]);
-    cJSON_AddNumberToObject(leg, "flats", p->nflat[s]);
-    cJSON_AddNumberToObject(leg, "flat_fraction", p->flat_fraction[s]);
-    cJSON_AddNumberToObject(leg, "flat_steps", (double)r->w.diag.flat_steps[s]);
-    cJSON_AddItemToArray(legs, leg);
-  }
-  cJSON_AddNumberToObject(o, "pelvis_offset_min_mm", 1e3 * p->offset_min);
-  cJSON_AddNumberToObject(o, "pelvis_offset_max_mm", 1e3 * p->offset_max);
-  return o;
-}
-
 // a BVH coach's skeleton as found (the roles, up axis, unit, reference frames), the start it
 // ran from and the frames its anatomical frames were calibrated on (diagnostics)
 static cJSON* bvh_json(const ct_bvhcoach* bc) {
@@ -539,14 +524,17 @@ static cJSON* bvh_json(const ct_bvhcoach* bc) {
   return o;
 }
 
-// the metrics of the frames and of the step trace, and the diagnostics
-static void results(const walkrun* r, cJSON** metrics_out, cJSON** diag_out) {
+// the metrics of the frames and of the step trace, the rig check of a clip run, and the
+// diagnostics
+static ct_status results(walkrun* r, int quiet, cJSON** metrics_out, cJSON** diag_out,
+                         char* err, int err_sz) {
   const ct_walkexp_def* def = r->def;
   const ct_walk* w = &r->w;
   ct_walk_metrics mt;
   ct_walk_artifacts ar;
   ct_walk_dynamics dm;
   ct_walk_cost cost;
+  ct_status s;
   ct_judge_metrics(&r->judge, &def->metrics, &mt, &dm);
   ct_walk_artifacts_compute(&def->metrics, r->trace.t, r->trace.z, r->trace.n, &ar);
   ct_walk_cost_compute(&w->diag, mt.frames, 1e6 * r->elapsed / r->nframes, r->us_kin, &cost);
@@ -554,10 +542,16 @@ static void results(const walkrun* r, cJSON** metrics_out, cJSON** diag_out) {
   *diag_out = diag_json(&w->diag, &r->trace, r->pelvis_z, r->cs.cycle,
                         mujoco_warnings(w->coach_d) + mujoco_warnings(w->trainee_d) +
                             mujoco_warnings(w->cand_d));
-  if (r->plan.nsamples > 0) cJSON_AddItemToObject(*diag_out, "plant", plant_json(r));
+  if (r->plan.nsamples > 0)
+    cJSON_AddItemToObject(*diag_out, "plant", ct_walkexp_plant_json(&r->plan, &w->diag));
   if (r->cs.bvh) cJSON_AddItemToObject(*diag_out, "bvh_skeleton", bvh_json(&r->cs.bvhcoach));
   if (r->kovar.q)
     cJSON_AddItemToObject(*diag_out, "kovar2002", ct_walkexp_kovar_json(&r->kovar, &r->plan));
+  if (!r->rig.qpos) return CT_OK;
+  if ((s = ct_walkrig_compute(&r->rig, &r->cs.bvhcoach, &def->walker, &w->map, r->m, def->fps,
+                              r->pelvis_z, &mt, quiet, err, err_sz)) == CT_OK)
+    ct_walkrig_json(&r->rig, *metrics_out, *diag_out);
+  return s;
 }
 
 // ---------------------------------------------------------------- the run
@@ -580,8 +574,9 @@ ct_status ct_walkexp_run(const ct_walkexp_def* def, const char* outdir, int quie
   if ((s = load_models(&r, err, err_sz)) == CT_OK && (s = coach_init(&r, err, err_sz)) == CT_OK &&
       (s = buffers_init(&r, outdir, err, err_sz)) == CT_OK &&
       (s = run_frames(&r, quiet, on_frame, user, err, err_sz)) == CT_OK) {
-    results(&r, metrics_out, diag_out);
-    if (def->trajectory && (s = ct_walktraj_write(&r.traj, r.traj_path, err, err_sz)) == CT_OK)
+    s = results(&r, quiet, metrics_out, diag_out, err, err_sz);
+    if (s == CT_OK && def->trajectory &&
+        (s = ct_walktraj_write(&r.traj, r.traj_path, err, err_sz)) == CT_OK)
       s = ct_judge_write_csv(&r.judge, r.dyn_path, err, err_sz);
   }
   if (s != CT_OK) {

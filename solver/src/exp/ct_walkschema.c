@@ -9,6 +9,7 @@
 #include <string.h>
 
 #include "ct/exp/ct_glassexp.h"
+#include "ct/exp/ct_walkrig.h"
 #include "ct/walk/ct_gaitevents.h"
 
 #ifndef CT_SOURCE_DIR
@@ -36,6 +37,20 @@ static cJSON* metrics_json(void) {
   cJSON* list = cJSON_CreateArray();
   for (int i = 0; i < CT_WALK_NMETRICS; i++) {
     const ct_walk_metric_info* mi = &ct_walk_metric_table[i];
+    cJSON* o = cJSON_CreateObject();
+    cJSON_AddStringToObject(o, "key", mi->key);
+    cJSON_AddStringToObject(o, "label", mi->label);
+    cJSON_AddStringToObject(o, "unit", mi->unit);
+    cJSON_AddItemToArray(list, o);
+  }
+  return list;
+}
+
+// the rig check's keys (ct_walkrig.h): in a clip run's "metrics" after the list's
+static cJSON* rig_metrics_json(void) {
+  cJSON* list = cJSON_CreateArray();
+  for (int i = 0; i < CT_RIG_NMETRICS; i++) {
+    const ct_walk_metric_info* mi = &ct_rig_metric_table[i];
     cJSON* o = cJSON_CreateObject();
     cJSON_AddStringToObject(o, "key", mi->key);
     cJSON_AddStringToObject(o, "label", mi->label);
@@ -148,6 +163,7 @@ cJSON* ct_walkexp_schema(void) {
     cJSON_AddItemToArray(modes, cJSON_CreateString(ct_walk_mode_names[i]));
   cJSON_AddItemToObject(schema, "events", events_json());
   cJSON_AddItemToObject(schema, "metrics", metrics_json());
+  cJSON_AddItemToObject(schema, "rig_metrics", rig_metrics_json());   // clip runs only
   cJSON_AddItemToObject(schema, "modes", modes);
   cJSON_AddItemToObject(schema, "readings", readings_json());
   cJSON_AddItemToObject(schema, "config", config_json());
