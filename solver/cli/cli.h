@@ -10,5 +10,6 @@ int ct_cli_render(int argc, char** argv);
 int ct_cli_schema(int argc, char** argv);
 int ct_cli_export(int argc, char** argv);
 int ct_cli_bvhinfo(int argc, char** argv);
+int ct_cli_correct(int argc, char** argv);
 
 #endif

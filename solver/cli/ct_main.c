@@ -18,6 +18,7 @@ static const ct_subcommand subcommands[] = {
   {"sweep",      ct_cli_sweep,      "run a parameter sweep (Cartesian product) on N workers"},
   {"render",     ct_cli_render,     "draw a walk run (coach ghost over trainee): stills, video"},
   {"schema",     ct_cli_schema,     "print the event constants, metric keys and names as JSON"},
+  {"correct",    ct_cli_correct,    "correct a BVH clip with the clip default, back on its own skeleton"},
   {"export",     ct_cli_export,     "write a walk run's trainee or coach as BVH (docs/export.md)"},
   {"bvh-info",   ct_cli_bvhinfo,    "find a BVH clip's skeleton, unit, up axis and reference pose"},
 };

@@ -250,3 +250,9 @@ void ct_walkrig_json(const ct_walkrig* r, cJSON* metrics, cJSON* diag) {
   cJSON_AddNumberToObject(o, "band_m", CT_RIG_BAND_M);
   cJSON_AddItemToObject(o, "warnings", cJSON_Duplicate(r->warnings, 1));
 }
+
+#ifndef CT_SOURCE_DIR
+#define CT_SOURCE_DIR "."
+#endif
+
+const char* ct_rig_clip_default_path(void) { return CT_SOURCE_DIR "/experiments/clip.json"; }

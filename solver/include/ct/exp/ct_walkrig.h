@@ -92,4 +92,8 @@ ct_status ct_walkrig_compute(ct_walkrig* r, const ct_bvhcoach* bc, const ct_walk
 // The rig's entries into metrics, its standing heights and warnings into diag ("rig").
 void ct_walkrig_json(const ct_walkrig* r, cJSON* metrics, cJSON* diag);
 
+// The documented clip default, the one file of its settings (`ct correct` reads it):
+// <source tree>/experiments/clip.json.
+const char* ct_rig_clip_default_path(void);
+
 #endif
