@@ -185,6 +185,7 @@ typedef struct walkrun_ {
   ct_walkcoach wc;
   ct_plant_plan plan;       // planted feet and root offset (planting or root follow)
   ct_plant_root_coach rc;   // the coach with the root offset (root follow)
+  mjData* base_d;           // root follow: the coach as it came, judged as the coach
   ct_kovar kovar;           // mode kovar2002: the cleaned frames
   ct_walk w;
   double pelvis_z;          // m, the coach's calibrated pelvis height
@@ -202,6 +203,7 @@ typedef struct walkrun_ {
 static void walkrun_free(walkrun* r) {
   ct_judge_free(&r->judge);
   ct_walkrig_free(&r->rig);
+  if (r->base_d) mj_deleteData(r->base_d);
   free(r->trace.t);
   free(r->trace.z);
   ct_walktraj_free(&r->traj);
@@ -301,6 +303,7 @@ static ct_status plant_init(walkrun* r, const ct_walk_def* wd, char* err, int er
       if ((s = ct_plant_root_coach_init(&r->rc, coach, &r->plan, r->m, err, err_sz)) != CT_OK)
         return s;
       coach = &r->rc.coach;
+      if (!(r->base_d = mj_makeData(r->m))) return CT_ERR_NOMEM;
     }
   }
   if ((s = ct_walk_init(&r->w, wd, r->m, coach, err, err_sz)) != CT_OK) return s;
@@ -433,7 +436,8 @@ static ct_status run_frames(walkrun* r, int quiet, ct_walkexp_frame_fn on_frame,
       snprintf(err, (size_t)err_sz, "walk: frame %d (t = %.3f s): %s", k, tk, ct_strerror(s));
       return s;
     }
-    ct_judge_frame(&r->judge, k, tk, w);
+    if (r->base_d) ct_plant_root_base(&r->rc, r->m, w->coach_d, tk, r->base_d);
+    ct_judge_frame_coach(&r->judge, k, tk, w, r->base_d ? r->base_d : w->coach_d);
     ct_walkrig_frame(&r->rig, k, w->trainee_d->qpos);
     if (def->trajectory)
       ct_walktraj_row(&r->traj, w, &r->judge.frames[k],

@@ -62,12 +62,16 @@ static void leg_angles(const ct_walk* w, const mjData* d, int body, ct_walk_fram
 }
 
 void ct_judge_frame(ct_judge* j, int k, double t, const ct_walk* w) {
+  ct_judge_frame_coach(j, k, t, w, w->coach_d);
+}
+
+void ct_judge_frame_coach(ct_judge* j, int k, double t, const ct_walk* w, mjData* coach) {
   ct_walk_frame* fr = &j->frames[k];
   fr->t = t;
   ct_walk_validate(j->m, w->trainee_d, &w->map, j->terrain, j->margin, CT_BODY_TRAINEE, fr);
-  ct_walk_validate(j->m, w->coach_d, &w->map, j->terrain, j->margin, CT_BODY_COACH, fr);
+  ct_walk_validate(j->m, coach, &w->map, j->terrain, j->margin, CT_BODY_COACH, fr);
   leg_angles(w, w->trainee_d, CT_BODY_TRAINEE, fr);
-  leg_angles(w, w->coach_d, CT_BODY_COACH, fr);
+  leg_angles(w, coach, CT_BODY_COACH, fr);
   fr->limit_violations = ct_walk_limit_violations(j->m, w->trainee_d);
   for (int side = 0; side < 2; side++) {
     fr->f[side] = w->leg[side].f;
@@ -76,7 +80,7 @@ void ct_judge_frame(ct_judge* j, int k, double t, const ct_walk* w) {
   }
   if (j->def.enabled) {
     ct_invdyn_set_pose(&j->id[CT_BODY_TRAINEE], k, w->trainee_d->qpos);
-    ct_invdyn_set_pose(&j->id[CT_BODY_COACH], k, w->coach_d->qpos);
+    ct_invdyn_set_pose(&j->id[CT_BODY_COACH], k, coach->qpos);
   }
 }
 

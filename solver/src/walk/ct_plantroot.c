@@ -195,3 +195,10 @@ ct_status ct_plant_root_coach_init(ct_plant_root_coach* rc, const ct_coach* base
   rc->coach.ctx = rc;
   return CT_OK;
 }
+
+void ct_plant_root_base(const ct_plant_root_coach* rc, const mjModel* m, const mjData* moved,
+                        double t, mjData* out) {
+  mju_copy(out->qpos, moved->qpos, m->nq);
+  out->qpos[rc->root_z] -= ct_plant_offset(rc->plan, t);
+  ct_kin_forward(m, out);
+}

@@ -71,6 +71,11 @@ ct_status ct_judge_init(ct_judge* j, const mjModel* m, const ct_terrain* terrain
 // Frame k at time t of run w (w at that time): validated into j->frames[k], poses kept.
 void ct_judge_frame(ct_judge* j, int k, double t, const ct_walk* w);
 
+// The same with coach the data judged as the coach (after ct_kin_forward): the coach as it
+// came where the run's coach was moved (root follow: ct_plant_root_base), so that coach_*
+// means the source's own motion.
+void ct_judge_frame_coach(ct_judge* j, int k, double t, const ct_walk* w, mjData* coach);
+
 // The dynamics of both bodies over the frames (nothing when def.enabled is 0).
 ct_status ct_judge_finish(ct_judge* j, char* err, int err_sz);
 

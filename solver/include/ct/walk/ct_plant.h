@@ -234,4 +234,9 @@ ct_status ct_plant_root_coach_init(ct_plant_root_coach* rc, const ct_coach* base
                                    const ct_plant_plan* plan, const mjModel* m, char* err,
                                    int err_sz);
 
+// The base coach at t from the moved one (its qpos at t): out's qpos the moved coach's with
+// the root offset taken off the root's z, then ct_kin_forward (the coach as it came).
+void ct_plant_root_base(const ct_plant_root_coach* rc, const mjModel* m, const mjData* moved,
+                        double t, mjData* out);
+
 #endif
