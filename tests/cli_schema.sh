@@ -38,7 +38,9 @@ errors = []
 def need(cond, msg):
     if not cond:
         errors.append(msg)
-need(list(sch) == ["events", "metrics", "modes", "readings", "config"], "top-level keys %s" % list(sch))
+need(list(sch) == ["events", "metrics", "rig_metrics", "modes", "readings", "config"], "top-level keys %s" % list(sch))
+need(all(m["key"].startswith("rig_") and m["label"] and m["unit"] for m in sch["rig_metrics"]),
+     "rig_metrics: rig_ keys with a label and a unit")
 ev = sch["events"]
 want = {"min_stance_s": 0.05, "min_swing_s": 0.1, "match_s": 0.25, "contact_height_m": 0.005,
         "window_s": 0.05, "band_top_m": 0.03, "band_bottom_m": 0.001, "lag_threshold_m": 0.001,

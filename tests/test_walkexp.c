@@ -12,6 +12,7 @@
 
 #include "ct/exp/ct_walkexp.h"
 #include "ct/walk/ct_gaitevents.h"
+#include "ct/exp/ct_walkrig.h"
 #include "ct_test.h"
 #include "ct_test_walk.h"
 
@@ -274,10 +275,16 @@ static void test_runs(void) {
       fprintf(stderr, "run %d: %s\n", i, err);
       continue;
     }
-    // run.json's metrics: the field list, in its order
-    CT_CHECK(cJSON_GetArraySize(mt) == CT_WALK_NMETRICS);
-    for (const cJSON* m = mt->child; m; m = m->next, k++)
-      CT_CHECK(k < CT_WALK_NMETRICS && !strcmp(m->string, ct_walk_metric_table[k].key));
+    // run.json's metrics: the field list, in its order, then a clip run's rig check
+    {
+      int rig = strstr(sources[i], "\"bvh\"") != NULL ? CT_RIG_NMETRICS : 0;
+      CT_CHECK(cJSON_GetArraySize(mt) == CT_WALK_NMETRICS + rig);
+      for (const cJSON* m = mt->child; m; m = m->next, k++)
+        CT_CHECK(k < CT_WALK_NMETRICS ? !strcmp(m->string, ct_walk_metric_table[k].key)
+                                      : k - CT_WALK_NMETRICS < rig &&
+                                            !strcmp(m->string,
+                                                    ct_rig_metric_table[k - CT_WALK_NMETRICS].key));
+    }
     CT_CHECK(cJSON_GetObjectItem(mt, "frames")->valuedouble == 20);
     CT_CHECK(cJSON_GetObjectItem(dg, "coach_cycle_s")->valuedouble > 0.5);
     CT_CHECK(cJSON_GetObjectItem(dg, "coach_pelvis_z_m")->valuedouble > 0.8);

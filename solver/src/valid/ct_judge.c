@@ -80,7 +80,9 @@ void ct_judge_frame_coach(ct_judge* j, int k, double t, const ct_walk* w, mjData
   }
   if (j->def.enabled) {
     ct_invdyn_set_pose(&j->id[CT_BODY_TRAINEE], k, w->trainee_d->qpos);
-    ct_invdyn_set_pose(&j->id[CT_BODY_COACH], k, coach->qpos);
+    // the forces: of the coach the trainee followed (root follow: a clip as it came floats
+    // and cannot be judged in forces, docs/dynamics.md "The real clip")
+    ct_invdyn_set_pose(&j->id[CT_BODY_COACH], k, w->coach_d->qpos);
   }
 }
 

@@ -72,8 +72,9 @@ ct_status ct_judge_init(ct_judge* j, const mjModel* m, const ct_terrain* terrain
 void ct_judge_frame(ct_judge* j, int k, double t, const ct_walk* w);
 
 // The same with coach the data judged as the coach (after ct_kin_forward): the coach as it
-// came where the run's coach was moved (root follow: ct_plant_root_base), so that coach_*
-// means the source's own motion.
+// came where the run's coach was moved (root follow: ct_plant_root_base), so that the frame
+// metrics' coach_* mean the source's own motion; the forces stay those of w's coach (the
+// coach the trainee followed: a clip as it came floats and cannot be judged in forces).
 void ct_judge_frame_coach(ct_judge* j, int k, double t, const ct_walk* w, mjData* coach);
 
 // The dynamics of both bodies over the frames (nothing when def.enabled is 0).
