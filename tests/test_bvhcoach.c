@@ -9,7 +9,8 @@
 // to the pelvis); a clip turned about the vertical gives the same poses (its heading goes onto
 // +x); the translation is scaled by leg_length over the file's leg, the angles are not; t is
 // clamped to [0, duration]; the calibration's frames are counted; every init error names the
-// file and the role, or the bad start or leg length.
+// file and the role, or the bad start or leg length; a hip flexion past 180 deg stays
+// continuous (no wrap to -180).
 #include <math.h>
 #include <stdio.h>
 #include <string.h>
@@ -423,8 +424,36 @@ static void test_init_errors(void) {
   }
 }
 
+// the right thigh swung forward 200 deg (a kick over the head): its flexion passes 180 deg,
+// where the hip's decomposition wraps to -180; the pose stays continuous (at most the clip's
+// own step between samples 10 ms apart) and ends at 200 deg, not -160
+static void test_wrap(void) {
+  ct_bvhcoach_def def = synth_def();
+  static ct_bvh b;
+  static ct_bvhcoach bc;
+  clip_spec c;
+  ct_gait_pose p;
+  double prev = 0, step = 0;
+  memset(&c, 0, sizeof(c));
+  c.pose[CH(R_HIP, AX)] = -200;
+  if (!setup(&b, &bc, &c, &def)) return;
+  for (int k = 0; 0.01 * k <= bc.duration + 1e-9; k++) {
+    CT_CHECK(ct_bvhcoach_pose(&bc, 0.01 * k, &p) == CT_OK);
+    if (k) step = fmax(step, fabs(p.hip_flex[0] - prev));
+    prev = p.hip_flex[0];
+  }
+  // the smoothstep's steepest 10 ms: 200 deg x 1.5 / 0.45 s x 0.01 s = 6.7 deg
+  CT_CHECK(step < 7.0 * DEG);
+  CT_CHECK_NEAR(p.hip_flex[0], 200 * DEG, 1e-9);
+  CT_CHECK(fabs(p.hip_flex[1]) < 1e-9);
+  printf("wrap: hip flexion 0 to %.1f deg, largest step %.2f deg in 10 ms\n", p.hip_flex[0] / DEG,
+         step / DEG);
+  ct_bvh_free(&b);
+}
+
 int main(void) {
   test_rest_and_scale();
+  test_wrap();
   test_single_joints();
   test_invariance();
   test_start();

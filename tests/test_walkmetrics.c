@@ -7,7 +7,8 @@
 // throughout; the trainee's points 1 mm up (one 4 mm deep) sliding at 0.2 m/s, the coach's
 // right foot 10 mm up sliding at 1 m/s. Fidelity: constant errors of 0.01 rad (right leg,
 // f = 0) and 0.02 rad (left leg, f = 1), one joint ramping at 0.5 rad/s from frame 60.
-// Events: a coach stance [50, 120) and the trainee's three frames later.
+// Events: a coach stance [50, 120) and the trainee's three frames later. A hip flexion that
+// wraps at +-180 deg is no error and no velocity jump.
 #include <math.h>
 #include <stdio.h>
 #include <string.h>
@@ -84,6 +85,20 @@ static void test_contact_and_fidelity(void) {
   CT_CHECK_NEAR(mt.joint_vel_jump_max_deg_s, 0.5 * DEG, 1e-6);
   CT_CHECK_NEAR(mt.direct_fraction, 0.5, 1e-12);
   CT_CHECK(mt.joint_limit_violations == 3);
+  // a wrap: the coach's hip flexion and the trainee's written on the other side of +-180 deg
+  // from frame 40 (-178.8 then 175.2 deg, 6 deg a frame: the clip) is one pose, not
+  // a 354 deg error or a 35,400 deg/s jump
+  contact_frames(100);
+  for (int k = 0; k < 100; k++)
+    for (int b = 0; b < 2; b++) {  // the trainee 0.01 rad off, and wrapped back from frame 70
+      double deg = k < 40 ? -178.8 : 175.2 - 360.0 * (b == 0 && k >= 70);
+      frames[k].q[b][0][CT_LEG_HIP_FLEX] = deg / DEG + (b == 0 ? 0.01 : 0);
+    }
+  ct_walk_metrics_compute(&def, frames, 100, DT, &mt);
+  CT_CHECK_NEAR(mt.joint_max_deg, 0.02 * DEG, 1e-9);
+  CT_CHECK(mt.joint_vel_jump_max_deg_s < 6.01 / DT);  // the 6 deg step, not 354
+  printf("a wrap: joint_max_deg %.3f, joint_vel_jump_max_deg_s %.1f\n", mt.joint_max_deg,
+         mt.joint_vel_jump_max_deg_s);
   // fewer than two frames: nothing but the count
   ct_walk_metrics_compute(&def, frames, 1, DT, &mt);
   CT_CHECK(mt.frames == 1 && mt.penetration_max_mm == 0 && mt.joint_rms_deg == 0);

@@ -2,10 +2,12 @@
 
 #include "ct_bvhcoach_int.h"
 
+#include "ct/base/ct_clock.h"
 #include "ct/math/ct_mat3.h"
 
 #include <math.h>
 #include <stdio.h>
+#include <stdlib.h>
 #include <string.h>
 
 ct_bvhcoach_def ct_default_bvhcoach_def(void) {
@@ -144,6 +146,8 @@ static void init_world(ct_bvhcoach* bc) {
   }
 }
 
+static void angle_refs(ct_bvhcoach* bc);  // below, with the pose
+
 ct_status ct_bvhcoach_init(ct_bvhcoach* bc, const ct_bvh* bvh, const ct_bvhcoach_def* def,
                            char* err, int err_sz) {
   ct_status s;
@@ -171,16 +175,39 @@ ct_status ct_bvhcoach_init(ct_bvhcoach* bc, const ct_bvh* bvh, const ct_bvhcoach
   }
   bc->scale = def->leg_length / bc->bvh_leg;
   init_world(bc);
-  return ct_bvhcoach_calibrate(bc, err, err_sz);
+  if ((s = ct_bvhcoach_calibrate(bc, err, err_sz)) != CT_OK) return s;
+  angle_refs(bc);
+  return CT_OK;
 }
 
 // ---------------------------------------------------------------- the pose
 
-ct_status ct_bvhcoach_pose(const ct_bvhcoach* bc, double t, ct_gait_pose* pose) {
+// the pose's angle fields, as one list (CT_BVHCOACH_NANGLE)
+static int angle_fields(ct_gait_pose* p, double** f) {
+  int n = 0;
+  f[n++] = &p->pelvis_tilt;
+  f[n++] = &p->pelvis_list;
+  f[n++] = &p->pelvis_torsion;
+  f[n++] = &p->trunk_tilt;
+  f[n++] = &p->thorax_torsion;
+  for (int s = 0; s < 2; s++) {
+    f[n++] = &p->hip_flex[s];
+    f[n++] = &p->hip_abd[s];
+    f[n++] = &p->hip_rot[s];
+    f[n++] = &p->knee_flex[s];
+    f[n++] = &p->ankle_flex[s];
+    f[n++] = &p->ankle_inv[s];
+    f[n++] = &p->toe_flex[s];
+    f[n++] = &p->shoulder_flex[s];
+    f[n++] = &p->elbow_flex[s];
+  }
+  return n;
+}
+
+// the pose at t (clamped) with each angle as its decomposition gives it, in (-pi, pi]
+static void raw_pose(const ct_bvhcoach* bc, double t, ct_gait_pose* pose) {
   double R[CT_BVH_MAX_JOINTS][9], p[CT_BVH_MAX_JOINTS][3];
   double Ap[9], A[5][9], rel[9], mid[3], a, b, c;
-  if (!bc || !pose || !bc->bvh) return CT_ERR_ARG;
-  if (!isfinite(t)) return CT_ERR_NUMERIC;
   if (t < 0) t = 0;
   if (t > bc->duration) t = bc->duration;
   ct_bvh_global(bc->bvh, bc->t0 + t, bc->def.interp, R, p);
@@ -232,6 +259,58 @@ ct_status ct_bvhcoach_pose(const ct_bvhcoach* bc, double t, ct_gait_pose* pose) 
     }
   }
   pose->phase = 0;  // a clip has no gait cycle
+}
+
+static int cmp_double(const void* a, const void* b) {
+  double x = *(const double*)a, y = *(const double*)b;
+  return x < y ? -1 : x > y;
+}
+
+// each angle's reference: the middle of the arc its values cover over the clip's frames after
+// t0, the opposite of the middle of the widest gap between them on the circle, so that the
+// cut at reference +- pi lies where the clip never goes (a hip flexed from -178.8 to 175.2 deg
+// is taken at 181.2, not cut); 0 when the clip's frames cannot be held (no memory)
+static void angle_refs(ct_bvhcoach* bc) {
+  const double dt = bc->bvh->frame_time;
+  const int nf = (int)floor(bc->duration / dt + 1e-9) + 1;
+  double* v = malloc(sizeof(double) * CT_BVHCOACH_NANGLE * (size_t)nf);
+  double* f[CT_BVHCOACH_NANGLE];
+  ct_gait_pose p;
+  int n = angle_fields(&p, f);
+  if (!v) return;
+  for (int k = 0; k < nf; k++) {
+    raw_pose(bc, k * dt, &p);
+    for (int i = 0; i < n; i++) v[(size_t)i * (size_t)nf + (size_t)k] = *f[i];
+  }
+  for (int i = 0; i < n; i++) {
+    double* a = v + (size_t)i * (size_t)nf;
+    double gap, cut;
+    qsort(a, (size_t)nf, sizeof(double), cmp_double);
+    gap = a[0] + 2 * CT_PI - a[nf - 1];  // the gap across +-pi
+    cut = a[nf - 1] + 0.5 * gap;
+    for (int k = 1; k < nf; k++)
+      if (a[k] - a[k - 1] > gap) {
+        gap = a[k] - a[k - 1];
+        cut = a[k - 1] + 0.5 * gap;
+      }
+    bc->angle_ref[i] = remainder(cut + CT_PI, 2 * CT_PI);
+  }
+  free(v);
+}
+
+ct_status ct_bvhcoach_pose(const ct_bvhcoach* bc, double t, ct_gait_pose* pose) {
+  double* f[CT_BVHCOACH_NANGLE];
+  int n;
+  if (!bc || !pose || !bc->bvh) return CT_ERR_ARG;
+  if (!isfinite(t)) return CT_ERR_NUMERIC;
+  raw_pose(bc, t, pose);
+  // each angle within pi of its reference: continuous over the clip (an angle whose
+  // decomposition wraps at +-pi is unwrapped), unchanged where it is already within pi
+  n = angle_fields(pose, f);
+  for (int i = 0; i < n; i++) {
+    if (*f[i] - bc->angle_ref[i] > CT_PI) *f[i] -= 2 * CT_PI;
+    else if (*f[i] - bc->angle_ref[i] < -CT_PI) *f[i] += 2 * CT_PI;
+  }
   return CT_OK;
 }
 

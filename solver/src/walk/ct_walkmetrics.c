@@ -356,7 +356,9 @@ static void fidelity(const ct_walk_frame* fr, int n, double dt, ct_walk_metrics*
     for (int side = 0; side < 2; side++) {
       if (fr[k].f[side] <= 0) direct++;
       for (int j = 0; j < CT_LEG_NJOINT; j++) {
-        double e = fr[k].q[0][side][j] - fr[k].q[1][side][j];
+        // differences of angles are taken modulo 2 pi (remainder: exact, and the identity
+        // within pi): two angles 360 deg apart are one pose, a wrap is no motion
+        double e = remainder(fr[k].q[0][side][j] - fr[k].q[1][side][j], 2 * CT_PI);
         s2 += e * e;
         cnt++;
         mx = fmax(mx, fabs(e));
@@ -365,8 +367,8 @@ static void fidelity(const ct_walk_frame* fr, int n, double dt, ct_walk_metrics*
           cntd++;
         }
         if (k >= 2) {
-          double v1 = (fr[k].q[0][side][j] - fr[k - 1].q[0][side][j]) / dt;
-          double v0 = (fr[k - 1].q[0][side][j] - fr[k - 2].q[0][side][j]) / dt;
+          double v1 = remainder(fr[k].q[0][side][j] - fr[k - 1].q[0][side][j], 2 * CT_PI) / dt;
+          double v0 = remainder(fr[k - 1].q[0][side][j] - fr[k - 2].q[0][side][j], 2 * CT_PI) / dt;
           jump = fmax(jump, fabs(v1 - v0));
         }
       }

@@ -23,6 +23,8 @@ typedef struct ct_bvhcoach_def_ {
   ct_bvhskel_def skel;       // joints named per role (coach.bvh_map); default all found by shape
 } ct_bvhcoach_def;
 
+#define CT_BVHCOACH_NANGLE 23  // the pose's angle fields (ct_gait_pose.h), unwrapped one by one
+
 typedef struct ct_bvhcoach_ {
   const ct_bvh* bvh;         // the clip (owned by the caller, must outlive the coach)
   ct_bvhcoach_def def;
@@ -46,6 +48,9 @@ typedef struct ct_bvhcoach_ {
   int n_stance[2];           // frames the foot frames were calibrated on, per side
   int stance_fallback[2];    // 1: no still foot: the foot's slowest frames were used
   int n_knee[2];             // frames the knee axis was calibrated on (0: the pelvis's axis)
+  double angle_ref[CT_BVHCOACH_NANGLE];  // rad: the middle of the arc each pose angle covers
+                             // over the clip; the pose keeps every angle within pi of it
+                             // (continuous: docs/coach-bvh.md, "Angles")
 } ct_bvhcoach;
 
 // Default definition (roles found by shape, automatic start, slerp, leg of the 1.75 m walker).
