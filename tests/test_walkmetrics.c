@@ -5,8 +5,9 @@
 // Frames of 100 fps. Ground contact: the trainee's geometry 2 mm deep in 10 frames, 6 mm in 5
 // (the points above the floor: hidden), 10 mm above it otherwise; the coach's 30 mm deep
 // throughout; the trainee's points 1 mm up (one 4 mm deep) sliding at 0.2 m/s, the coach's
-// right foot 10 mm up sliding at 1 m/s. Fidelity: constant errors of 0.01 rad (right leg,
-// f = 0) and 0.02 rad (left leg, f = 1), one joint ramping at 0.5 rad/s from frame 60.
+// right foot 10 mm up sliding at 1 m/s; then the trainee lifted 49 mm (a floating clip).
+// Fidelity: constant errors of 0.01 rad (right leg, f = 0) and 0.02 rad (left leg, f = 1), one
+// joint ramping at 0.5 rad/s from frame 60.
 // Events: a coach stance [50, 120) and the trainee's three frames later. A hip flexion that
 // wraps at +-180 deg is no error and no velocity jump.
 #include <math.h>
@@ -70,10 +71,12 @@ static void test_contact_and_fidelity(void) {
   CT_CHECK_NEAR(mt.float_mean_mm, 1e3 * 85 * 0.01 / 100, 1e-9);
   CT_CHECK_NEAR(mt.coach_float_mean_mm, 0.0, 1e-12);
   // the trainee's points stay in contact and slide 2 mm a frame, below the skating speed; the
-  // coach's right foot is below skate_height but above the contact height, at 1 m/s
+  // coach's right foot is below skate_height but above the contact height, at 1 m/s: the
+  // coach never comes within 5 mm of the floor, so its skate band starts at its lowest
+  // point (10 mm up) and its right foot's 10 mm a frame is skate (it read a silent 0)
   CT_CHECK_NEAR(mt.skate_mean_mm, 2.0, 1e-9);
   CT_CHECK_NEAR(mt.skating_ratio, 0.0, 1e-12);
-  CT_CHECK_NEAR(mt.coach_skate_mean_mm, 0.0, 1e-12);
+  CT_CHECK_NEAR(mt.coach_skate_mean_mm, 10.0, 1e-9);
   CT_CHECK_NEAR(mt.coach_skating_ratio, 1.0, 1e-12);
   // one stance over the whole run: no lift-off, and no touchdown after the first frame
   CT_CHECK(mt.liftoff_events == 0 && mt.touchdown_events == 0);
@@ -85,6 +88,19 @@ static void test_contact_and_fidelity(void) {
   CT_CHECK_NEAR(mt.joint_vel_jump_max_deg_s, 0.5 * DEG, 1e-6);
   CT_CHECK_NEAR(mt.direct_fraction, 0.5, 1e-12);
   CT_CHECK(mt.joint_limit_violations == 3);
+  // the trainee lifted 49 mm (a floating clip: no point within 5 mm of the floor): its float
+  // is reported, and its skate is the same 2 mm a frame as on the floor, not 0
+  contact_frames(100);
+  for (int k = 0; k < 100; k++)
+    for (int side = 0; side < 2; side++) {
+      frames[k].geo[0][side] += 0.049;
+      for (int p = 0; p < 4; p++) frames[k].pz[0][side][p] = 0.050;  // 1 mm up, lifted
+    }
+  ct_walk_metrics_compute(&def, frames, 100, DT, &mt);
+  CT_CHECK_NEAR(mt.float_mean_mm, 1e3 * (10 * 0.047 + 5 * 0.043 + 85 * 0.050) / 100, 1e-9);
+  CT_CHECK_NEAR(mt.skate_mean_mm, 2.0, 1e-9);
+  printf("floating 49 mm: float_mean_mm %.2f, skate_mean_mm %.3f\n", mt.float_mean_mm,
+         mt.skate_mean_mm);
   // a wrap: the coach's hip flexion and the trainee's written on the other side of +-180 deg
   // from frame 40 (-178.8 then 175.2 deg, 6 deg a frame: the clip) is one pose, not
   // a 354 deg error or a 35,400 deg/s jump

@@ -208,11 +208,18 @@ static void ground_contact(const ct_metrics_def* def, const ct_walk_frame* fr, i
   out->coach_float_mean_mm = 1e3 * fsum[1] / n;
 }
 
-// skate (PhysDiff) and the foot-skating ratio (GMD) of one structure
+// skate (PhysDiff) and the foot-skating ratio (GMD) of one structure. Skate's contact band
+// starts at the structure's lowest point over the run when that is above the floor (a clip
+// that floats 49 mm slides where its feet are lowest; a silent 0 hid it), at the floor
+// otherwise (unchanged for a structure that touches it): docs/metrics.md
 static void skate(const ct_metrics_def* def, const ct_walk_frame* fr, int n, double dt, int b,
                   double* skate_mean_mm, double* skating_ratio) {
-  double skate_sum = 0;
+  double skate_sum = 0, base = INFINITY, h;
   int skate_pairs = 0, skating = 0;
+  for (int k = 0; k < n; k++)
+    for (int side = 0; side < 2; side++)
+      for (int p = 0; p < 4; p++) base = fmin(base, fr[k].pz[b][side][p]);
+  h = base > 0 ? base + def->contact_height : def->contact_height;
   for (int k = 1; k < n; k++) {
     double disp = 0;
     int cnt = 0, sk = 0;
@@ -221,7 +228,7 @@ static void skate(const ct_metrics_def* def, const ct_walk_frame* fr, int n, dou
         double z0 = fr[k - 1].pz[b][side][p], z1 = fr[k].pz[b][side][p];
         double dxy = hypot(fr[k].pxy[b][side][p][0] - fr[k - 1].pxy[b][side][p][0],
                            fr[k].pxy[b][side][p][1] - fr[k - 1].pxy[b][side][p][1]);
-        if (z0 <= def->contact_height && z1 <= def->contact_height) {
+        if (z0 <= h && z1 <= h) {
           disp += dxy;
           cnt++;
         }
