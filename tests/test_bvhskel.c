@@ -21,7 +21,9 @@
 //     humanoid bent over at the waist spine_not_upright alone at its geometry's angle, the
 //     same humanoid upright, every shared clip, every layout and the research fixture none;
 //     a dog whose knees bend both ways is refused by the coach saying so, with the frames
-//     bent each way counted from its pose.
+//     bent each way counted from its pose;
+//   - arms of 83 units whose hands end in an End Site at the fingertips: found, the forearm
+//     the bone before the hand (they were "no pair of arms").
 #include <cjson/cJSON.h>
 #include <math.h>
 #include <stdio.h>
@@ -775,6 +777,43 @@ static void test_fixture(void) {
   ct_bvh_free(&src);
 }
 
+// the stick humanoid with arms of 83 units (the shoulder 18.4 from the chest, upper arm 28,
+// forearm 22) whose hands have no finger joints, their End Sites at the fingertips 14.6 away:
+// the hand is as long as half the upper arm, so it was taken for the forearm, with no joint
+// after it, and the walk had "no pair of arms"; now the forearm is the last such bone that
+// ends at a joint
+static void test_long_hands(void) {
+  static ct_bvh b;
+  static gen_bone bones[ST_N];
+  ct_bvhskel sk;
+  char err[2048] = "";
+  int lean = 0;
+  memcpy(bones, stick_bones, sizeof(bones));
+  for (int s = 0; s < 2; s++) {
+    const double sg = s ? -1 : 1;
+    const int a = s ? ST_RARM : ST_LARM;
+    bones[a].offset[0] = 12 * sg;
+    bones[a].offset[1] = 14;
+    bones[a + 1].offset[1] = -28;
+    bones[a + 2].offset[1] = -22;
+    bones[a + 2].end[1] = -(83 - sqrt(12 * 12 + 14 * 14) - 28 - 22);
+  }
+  CT_CHECK(figure_find(gen_figure_text(bones, ST_N, 120, 60, stick_pose, &lean), "hands.bvh", &b,
+                       &sk, err, (int)sizeof(err)) == CT_OK);
+  if (!b.data) return;
+  CT_CHECK(sk.has_upper);
+  for (int s = 0; s < 2; s++) {
+    const int a = s ? ST_LARM : ST_RARM;  // roles: 0 right, 1 left
+    CT_CHECK(sk.joint[CT_BVHROLE_ARM(s, CT_BVHARM_SHOULDER)] == a);
+    CT_CHECK(sk.joint[CT_BVHROLE_ARM(s, CT_BVHARM_ELBOW)] == a + 1);
+    CT_CHECK(sk.joint[CT_BVHROLE_ARM(s, CT_BVHARM_WRIST)] == a + 2);
+    CT_CHECK(strstr(sk.why[CT_BVHROLE_ARM(s, CT_BVHARM_ELBOW)], "ends at a joint") != NULL);
+  }
+  CT_CHECK(sk.joint[CT_BVHROLE_TRUNK] == ST_SPINE + 1);
+  printf("long hands: %s\n", sk.why[CT_BVHROLE_L_ELBOW]);
+  ct_bvh_free(&b);
+}
+
 int main(void) {
   test_fixture();
   test_shared_clips();
@@ -784,5 +823,6 @@ int main(void) {
   test_quadruped();
   test_knees_both_ways();
   test_leaning();
+  test_long_hands();
   return ct_test_finish("test_bvhskel");
 }

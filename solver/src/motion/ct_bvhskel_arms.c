@@ -1,6 +1,7 @@
 // ct_bvhskel_arms.c: the arms of the skeleton detection (ct_bvhskel_int.h): the longest pair
 // of mirrored chains outside the legs, branching above the pelvis; along each, the forearm is
-// the last bone at least CT_SK_FOREARM of the arm's longest, the upper arm the bone before it.
+// the last bone at least CT_SK_FOREARM of the arm's longest that ends at a joint, the upper arm
+// the bone before it.
 #include <math.h>
 #include <stdio.h>
 #include <string.h>
@@ -50,17 +51,32 @@ ct_status ct_sk_find_arms(ct_sk_det* d) {
   return CT_OK;
 }
 
-// each arm's forearm: the last segment at least CT_SK_FOREARM of the arm's longest, with an
-// upper arm before it that does not start at the trunk, and a joint (the wrist) after it
+// the forearm of chain c: the last segment at least CT_SK_FOREARM of the arm's longest that
+// ends at a joint (the wrist), or -1; *later: 1 when a later segment that long ends at an End
+// Site (a hand whose End Site is at the fingertips, 19 of an upper arm's 31: it was taken for
+// the forearm, with no wrist after it, and the arms were refused)
+static int forearm_of(const ct_sk_geom* g, const ct_sk_chain* c, int* later) {
+  double longest = 0;
+  int f = -1;
+  *later = 0;
+  for (int i = 0; i + 1 < c->nsite; i++) longest = fmax(longest, c->seg[i]);
+  for (int i = 0; i + 1 < c->nsite; i++) {
+    if (!(c->seg[i] >= CT_SK_FOREARM * longest)) continue;
+    if (ct_sk_site_joint(g, c, i + 1) >= 0) {
+      f = i;
+      *later = 0;
+    } else {
+      *later = 1;
+    }
+  }
+  return f;
+}
+
+// each arm's forearm (forearm_of), with an upper arm before it that does not start at the trunk
 int ct_sk_arm_sites(ct_sk_det* d) {
   for (int k = 0; k < 2; k++) {
-    const ct_sk_chain* c = &d->arm[k];
-    double longest = 0;
-    int f = -1;
-    for (int i = 0; i + 1 < c->nsite; i++) longest = fmax(longest, c->seg[i]);
-    for (int i = 0; i + 1 < c->nsite; i++)
-      if (c->seg[i] >= CT_SK_FOREARM * longest) f = i;
-    if (f < 2 || ct_sk_site_joint(&d->g, c, f + 1) < 0) return 0;
+    int later, f = forearm_of(&d->g, &d->arm[k], &later);
+    if (f < 2) return 0;
     d->fore[k] = f;
   }
   return 1;
@@ -70,14 +86,15 @@ void ct_sk_arm_roles(ct_sk_det* d, double share) {
   static const char* const side_name[2] = {"right", "left"};
   for (int k = 0; k < 2; k++) {
     const ct_sk_chain* c = &d->arm[k];
-    int f = d->fore[k];
+    int later, f = d->fore[k];
     double sh = share;
+    forearm_of(&d->g, c, &later);
     ct_sk_set_role(d, CT_BVHROLE_ARM(k, 0), ct_sk_site_joint(&d->g, c, f - 1),
              "start of the upper arm (%.4g units), the bone before the forearm; %s in %.0f %% of "
              "the frames", c->seg[f - 1], side_name[k], 100 * sh);
     ct_sk_set_role(d, CT_BVHROLE_ARM(k, 1), ct_sk_site_joint(&d->g, c, f),
-             "start of the forearm (%.4g units): the last bone of the arm at least half its longest",
-             c->seg[f]);
+             "start of the forearm (%.4g units): the last bone of the arm at least half its longest%s",
+             c->seg[f], later ? " that ends at a joint (the hand's End Site is that long too)" : "");
     ct_sk_set_role(d, CT_BVHROLE_ARM(k, 2), ct_sk_site_joint(&d->g, c, f + 1), "end of the forearm");
   }
   ct_sk_set_role(d, CT_BVHROLE_TRUNK, d->K, "where the two arms branch");
