@@ -69,6 +69,21 @@ w = json.load(open('$tmp/q.json'))['warnings']
 sys.exit(not ([e['code'] for e in w] == ['four_legs', 'spine_not_upright'] and all(e['text'] for e in w)))\""
 out=$("$ct" bvh-info "$m/cmu_02_01_walk_mb.bvh" --map left_knee=LeftLeg)
 check "--map: the role marked named" "echo \"\$out\" | grep -Eq '^  left_knee +LeftLeg +named in coach.bvh_map'"
+# --json: "from_map" says where a role came from, "name_agrees" whether its joint's name says it
+# (they were one field, "named": false beside "the name agrees")
+"$ct" bvh-info "$m/cmu_02_01_walk_mb.bvh" --map left_knee=LeftLeg --json > "$tmp/map.json"
+check "--map --json: from_map and name_agrees" "'$py' -c \"
+import json, sys
+r = json.load(open('$tmp/map.json'))['roles']
+sys.exit(not (r['left_knee']['from_map'] is True and r['left_knee']['name_agrees'] is True and
+              r['right_knee']['from_map'] is False and r['right_knee']['name_agrees'] is True and
+              'the name agrees' in r['right_knee']['why'] and
+              all('named' not in v for v in r.values())))\""
+"$ct" bvh-info tests/data/research_layout.bvh --json > "$tmp/noname.json"
+check "--json: name_agrees follows the why" "'$py' -c \"
+import json, sys
+r = json.load(open('$tmp/noname.json'))['roles']
+sys.exit(not all(v['name_agrees'] == ('the name agrees' in v['why']) for v in r.values()))\""
 
 # a run with no key but coach.bvh: the whole clip after the reference frame, the mapping recorded
 printf '{"experiment": "walk", "coach": {"source": "bvh", "bvh": "%s"}, "correction": {"mode": "coach"}}\n' \

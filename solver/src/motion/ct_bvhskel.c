@@ -405,6 +405,7 @@ static ct_status apply_map(ct_sk_det* d, char* err, int err_sz) {
                    q == CT_BVHROLE_PELVIS ? "pelvis" : "role before it", jname(d, before));
     sk->joint[r] = j;
     sk->named[r] = 1;
+    sk->name_agrees[r] = ct_sk_name_role(d->g.b->joint[j].name, r);
     snprintf(sk->why[r], sizeof(sk->why[r]), "named in coach.bvh_map");
   }
   for (int r = 0; r < CT_BVHROLE_N; r++) {

@@ -232,11 +232,13 @@ void ct_sk_set_role(ct_sk_det* d, int role, int joint, const char* fmt, ...) {
   va_list ap;
   size_t n;
   sk->joint[role] = joint;
+  sk->name_agrees[role] = 0;
   va_start(ap, fmt);
   vsnprintf(sk->why[role], sizeof(sk->why[role]), fmt, ap);
   va_end(ap);
   if (joint < 0) return;
   n = strlen(sk->why[role]);
+  sk->name_agrees[role] = ct_sk_name_role(d->g.b->joint[joint].name, role);
   snprintf(sk->why[role] + n, sizeof(sk->why[role]) - n, "%s",
-           ct_sk_name_role(d->g.b->joint[joint].name, role) ? "; the name agrees" : "");
+           sk->name_agrees[role] ? "; the name agrees" : "");
 }

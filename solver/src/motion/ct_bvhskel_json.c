@@ -30,7 +30,10 @@ static void add_roles(cJSON* roles, const ct_bvhskel* sk, const ct_bvh* b) {
       cJSON_AddNullToObject(o, "joint");
       cJSON_AddNullToObject(o, "carrier");
     }
-    cJSON_AddBoolToObject(o, "named", sk->named[r]);
+    // from_map: the role came from coach.bvh_map (else found by shape); name_agrees: the
+    // joint's name says that role (a name need not, and is never required to)
+    cJSON_AddBoolToObject(o, "from_map", sk->named[r]);
+    cJSON_AddBoolToObject(o, "name_agrees", sk->name_agrees[r]);
     cJSON_AddStringToObject(o, "why", sk->why[r]);
   }
 }

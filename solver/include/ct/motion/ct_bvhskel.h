@@ -105,7 +105,8 @@ typedef struct ct_bvhskel_ {
                                // chain (toe tip: an End Site, or a leaf joint)
   int has_toe[2];              // 1 when the toe role exists
   int has_upper;               // 1 when the trunk and both arms exist
-  int named[CT_BVHROLE_N];     // 1 when the role came from the map
+  int named[CT_BVHROLE_N];     // 1 when the role came from the map (JSON: "from_map")
+  int name_agrees[CT_BVHROLE_N];  // 1 when the joint's name says that role ("; the name agrees")
   char why[CT_BVHROLE_N][CT_BVHSKEL_WHY];  // how each role was found
   int up_axis, up_sign;        // the file's up: axis 0 X, 1 Y, 2 Z, sign +-1
   double up[3];                // the same as a unit vector (file axes)
