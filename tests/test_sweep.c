@@ -7,6 +7,7 @@
 #include <string.h>
 #include <unistd.h>
 
+#include "ct/base/ct_hash.h"
 #include "ct/base/ct_io.h"
 #include "ct/exp/ct_run.h"
 #include "ct/sweep/ct_sweep.h"
@@ -61,6 +62,8 @@ static void test_product(void) {
   // a small id buffer truncates safely
   ct_sweep_run_id(&sw, 3, id, 8);
   CT_CHECK(strlen(id) == 7);
+
+  CT_CHECK(strlen(id) == 7);
   // the full config: base kept, existing and new intermediate objects
   cfg = ct_sweep_run_config(&sw, 11);
   CT_CHECK(cfg != NULL);
@@ -106,6 +109,38 @@ static void test_product(void) {
   CT_CHECK(sw.nruns == 10100 && sw.id_digits == 5);
   ct_sweep_run_id(&sw, 10099, id, (int)sizeof(id));
   CT_CHECK(!strcmp(id, "10099-a=100-b=99"));
+  ct_sweep_free(&sw);
+}
+
+// run ids of paths (docs/experiments.md, "Run ids")
+static void test_path_ids(void) {
+  char err[1024], id[CT_SWEEP_ID_SZ];
+  ct_sweep sw;
+  // a clip's label is its file name without directory and extension; two clip.bvh in
+  // two directories get a hash of their full path each (they were cut to the same 40
+  // characters mid-name, "_work_some_long_directory_name_for_clip"); a long value keeps
+  // its start and a hash, never cut silently
+  CT_CHECK(parse_text(&sw, "{\"base\": {\"experiment\": \"selftest\"}, \"sweep\": {\"coach.bvh\": ["
+                      "\"/work/some/long/directory/name/for/clips/a/clip.bvh\", "
+                      "\"/work/some/long/directory/name/for/clips/b/clip.bvh\", "
+                      "\"../shared/data/mocap/cmu_131_01_start_walk_stop.bvh\"], \"note\": "
+                      "[\"a value much longer than forty characters, cut before\"]}}",
+                      err, (int)sizeof(err)) == CT_OK);
+  {
+    char id1[CT_SWEEP_ID_SZ], id2[CT_SWEEP_ID_SZ], want[CT_SWEEP_ID_SZ];
+    char h[CT_HASH_TEXT_SZ];
+    const char* note = "a_value_much_longer_than_forty_ch~";  // 33 + ~ + 6 = 40
+    ct_sweep_run_id(&sw, 0, id1, (int)sizeof(id1));
+    ct_sweep_run_id(&sw, 1, id2, (int)sizeof(id2));
+    ct_hash_text(ct_hash_str(CT_HASH_INIT, "/work/some/long/directory/name/for/clips/a/clip.bvh"), h);
+    snprintf(want, sizeof(want), "0000-bvh=clip~%.6s-note=", h + 8 + 10);
+    CT_CHECK(!strncmp(id1, want, strlen(want)));
+    CT_CHECK(!strncmp(id2, "0001-bvh=clip~", 14) && strcmp(id1, id2) != 0);
+    CT_CHECK(strstr(id1, note) && strlen(strstr(id1, note)) == strlen(note) + 6);
+    ct_sweep_run_id(&sw, 2, id, (int)sizeof(id));
+    CT_CHECK(!strncmp(id, "0002-bvh=cmu_131_01_start_walk_stop-note=", 41));
+    printf("ids of paths: %s, %s, %s\n", id1, id2, id);
+  }
   ct_sweep_free(&sw);
 }
 
@@ -441,6 +476,7 @@ int main(void) {
   char* dir = mkdtemp(tmpl);
   CT_CHECK(dir != NULL);
   test_product();
+  test_path_ids();
   test_structure_errors();
   test_validation();
   test_validation_isolated();

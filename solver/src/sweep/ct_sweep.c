@@ -13,6 +13,7 @@
 #include <unistd.h>
 
 #include "ct/base/ct_cfg.h"
+#include "ct/base/ct_hash.h"
 #include "ct/exp/ct_run.h"
 
 const ct_opt ct_sweep_options[] = {
@@ -204,6 +205,8 @@ int ct_sweep_value_index(const ct_sweep* sw, int i, int k) {
   return (i / stride) % sw->nvalues[k];
 }
 
+#define CT_SWEEP_VALUE_MAX 40  // characters of a value in a run id
+
 // text of a value for a run id (before sanitising)
 static void value_text(char* out, int out_sz, const cJSON* v, int index) {
   if (cJSON_IsNumber(v))
@@ -220,16 +223,53 @@ static void value_text(char* out, int out_sz, const cJSON* v, int index) {
     snprintf(out, (size_t)out_sz, "item%d", index);  // objects and lists: their position
 }
 
+// a value's label before sanitising: its text, or for a path to a file (a string with a '/'
+// whose last component has an extension: "../shared/data/mocap/clip.bvh") its file name
+// without directory and extension, the way a user names the clip
+static void value_label(char* out, int out_sz, const cJSON* v, int index) {
+  const char *s = cJSON_IsString(v) ? v->valuestring : NULL, *base, *dot;
+  base = s && strchr(s, '/') ? strrchr(s, '/') + 1 : NULL;
+  dot = base ? strrchr(base, '.') : NULL;
+  if (!dot || dot == base || !dot[1]) {
+    value_text(out, out_sz, v, index);
+    return;
+  }
+  snprintf(out, (size_t)out_sz, "%.*s", (int)(dot - base), base);
+}
+
+// the id part of value j of key k: the sanitised label, at most CT_SWEEP_VALUE_MAX characters;
+// when the label is longer (kept to its start) or another value of the key has the same label
+// (two clip.bvh in two directories), "~" and 6 hex digits of the value's full text follow it,
+// so that no value is cut or merged silently
+static void value_part(const ct_sweep* sw, int k, int j, char* out, int out_sz) {
+  char raw[512], safe[512], other[512], full[512];
+  int clash = 0, n = cJSON_GetArraySize(sw->list[k]);
+  const cJSON* v = cJSON_GetArrayItem(sw->list[k], j);
+  value_label(raw, (int)sizeof(raw), v, j);
+  sanitize(safe, (int)sizeof(safe), raw);
+  for (int m = 0; m < n && !clash; m++) {
+    if (m == j) continue;
+    value_label(other, (int)sizeof(other), cJSON_GetArrayItem(sw->list[k], m), m);
+    sanitize(other, (int)sizeof(other), other);
+    clash = !strcmp(other, safe);
+  }
+  if (clash || (int)strlen(safe) > CT_SWEEP_VALUE_MAX) {
+    value_text(full, (int)sizeof(full), v, j);
+    snprintf(out, (size_t)out_sz, "%.*s~%06llx", CT_SWEEP_VALUE_MAX - 7, safe,
+             (unsigned long long)(ct_hash_str(CT_HASH_INIT, full) & 0xffffff));
+  } else {
+    snprintf(out, (size_t)out_sz, "%s", safe);
+  }
+}
+
 void ct_sweep_run_id(const ct_sweep* sw, int i, char* id, int id_sz) {
   int n;
   if (id_sz <= 0) return;
   n = snprintf(id, (size_t)id_sz, "%0*d", sw->id_digits, i);
   for (int k = 0; k < sw->nkeys && n >= 0 && n < id_sz - 1; k++) {
-    int j = ct_sweep_value_index(sw, i, k);
-    char raw[64], safe[41];
-    value_text(raw, (int)sizeof(raw), cJSON_GetArrayItem(sw->list[k], j), j);
-    sanitize(safe, (int)sizeof(safe), raw);
-    n += snprintf(id + n, (size_t)(id_sz - n), "-%s=%s", sw->label[k], safe);
+    char part[CT_SWEEP_VALUE_MAX + 1];
+    value_part(sw, k, ct_sweep_value_index(sw, i, k), part, (int)sizeof(part));
+    n += snprintf(id + n, (size_t)(id_sz - n), "-%s=%s", sw->label[k], part);
   }
 }
 
