@@ -119,7 +119,7 @@ static void test_path_ids(void) {
   // a clip's label is its file name without directory and extension; two clip.bvh in
   // two directories get a hash of their full path each (they were cut to the same 40
   // characters mid-name, "_work_some_long_directory_name_for_clip"); a long value keeps
-  // its start and a hash, never cut silently
+  // its start, "+" and a hash, never cut silently
   CT_CHECK(parse_text(&sw, "{\"base\": {\"experiment\": \"selftest\"}, \"sweep\": {\"coach.bvh\": ["
                       "\"/work/some/long/directory/name/for/clips/a/clip.bvh\", "
                       "\"/work/some/long/directory/name/for/clips/b/clip.bvh\", "
@@ -129,13 +129,13 @@ static void test_path_ids(void) {
   {
     char id1[CT_SWEEP_ID_SZ], id2[CT_SWEEP_ID_SZ], want[CT_SWEEP_ID_SZ];
     char h[CT_HASH_TEXT_SZ];
-    const char* note = "a_value_much_longer_than_forty_ch~";  // 33 + ~ + 6 = 40
+    const char* note = "a_value_much_longer_than_forty_ch+";  // 33 + 1 + 6 = 40
     ct_sweep_run_id(&sw, 0, id1, (int)sizeof(id1));
     ct_sweep_run_id(&sw, 1, id2, (int)sizeof(id2));
     ct_hash_text(ct_hash_str(CT_HASH_INIT, "/work/some/long/directory/name/for/clips/a/clip.bvh"), h);
-    snprintf(want, sizeof(want), "0000-bvh=clip~%.6s-note=", h + 8 + 10);
+    snprintf(want, sizeof(want), "0000-bvh=clip+%.6s-note=", h + 8 + 10);
     CT_CHECK(!strncmp(id1, want, strlen(want)));
-    CT_CHECK(!strncmp(id2, "0001-bvh=clip~", 14) && strcmp(id1, id2) != 0);
+    CT_CHECK(!strncmp(id2, "0001-bvh=clip+", 14) && strcmp(id1, id2) != 0);
     CT_CHECK(strstr(id1, note) && strlen(strstr(id1, note)) == strlen(note) + 6);
     ct_sweep_run_id(&sw, 2, id, (int)sizeof(id));
     CT_CHECK(!strncmp(id, "0002-bvh=cmu_131_01_start_walk_stop-note=", 41));

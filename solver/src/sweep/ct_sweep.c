@@ -239,7 +239,7 @@ static void value_label(char* out, int out_sz, const cJSON* v, int index) {
 
 // the id part of value j of key k: the sanitised label, at most CT_SWEEP_VALUE_MAX characters;
 // when the label is longer (kept to its start) or another value of the key has the same label
-// (two clip.bvh in two directories), "~" and 6 hex digits of the value's full text follow it,
+// (two clip.bvh in two directories), "+" and 6 hex digits of the value's full text follow it,
 // so that no value is cut or merged silently
 static void value_part(const ct_sweep* sw, int k, int j, char* out, int out_sz) {
   char raw[512], safe[512], other[512], full[512];
@@ -255,7 +255,7 @@ static void value_part(const ct_sweep* sw, int k, int j, char* out, int out_sz) 
   }
   if (clash || (int)strlen(safe) > CT_SWEEP_VALUE_MAX) {
     value_text(full, (int)sizeof(full), v, j);
-    snprintf(out, (size_t)out_sz, "%.*s~%06llx", CT_SWEEP_VALUE_MAX - 7, safe,
+    snprintf(out, (size_t)out_sz, "%.*s+%06llx", CT_SWEEP_VALUE_MAX - 7, safe,
              (unsigned long long)(ct_hash_str(CT_HASH_INIT, full) & 0xffffff));
   } else {
     snprintf(out, (size_t)out_sz, "%s", safe);
