@@ -53,8 +53,18 @@ for r in st["runs"]:
     assert r["trainee_frames"] == r["coach_frames"] == r["frames"] == frames[r["id"]], r
 assert st["frames_loaded"] == sum(2 * r["frames"] for r in st["runs"]), st
 assert st["slider_changes_pose"], st
-print("cli_report_html: %d replays, %d frames loaded, the slider moves the pose"
-      % (len(st["runs"]), st["frames_loaded"]))
+assert st["slider_back_same_pose"], st   # a finished clip still moves back
+for r in st["runs"]:
+    # the walker in metres: human height, on the floor, the foot points on its feet (on every
+    # frame: the last one drew the first pose, its points 1.36 m from the body, before)
+    assert 1.4 < r["trainee"]["height_m"] < 2.1 and 1.4 < r["coach"]["height_m"] < 2.1, r
+    assert abs(r["lowest_foot_point_m"]) < 0.03, r
+    assert r["foot_point_off_body_m"] < 0.15, r
+print("cli_report_html: %d replays, %d frames loaded, the slider moves the pose; walker %.3f m "
+      "tall, foot points down to %.4f m, at most %.3f m from a joint"
+      % (len(st["runs"]), st["frames_loaded"], st["runs"][0]["trainee"]["height_m"],
+         min(r["lowest_foot_point_m"] for r in st["runs"]),
+         max(r["foot_point_off_body_m"] for r in st["runs"])))
 PY
 browser --window-size=1300,1000 --screenshot="$T/shot.png" "file://$page#selftest" \
   || fail "chromium --screenshot: $(tail -3 "$T/browser.err")"

@@ -39,7 +39,12 @@
     this.holder = new THREE.Object3D();
     this.holder.skeleton = res.skeleton;
     this.mixer = new THREE.AnimationMixer(this.holder);
-    this.mixer.clipAction(res.clip).play();
+    // played once and held: looping, the mixer wraps the last frame (at the clip's duration)
+    // round to the first; reset at each frame set, as a finished action no longer moves
+    this.action = this.mixer.clipAction(res.clip);
+    this.action.setLoop(THREE.LoopOnce, 1);
+    this.action.clampWhenFinished = true;
+    this.action.play();
     this.frames = res.clip.tracks.length ? res.clip.tracks[0].times.length : 0;
     this.frameTime = this.frames > 1 ? res.clip.duration / (this.frames - 1) : 0.01;
     var mat = new THREE.MeshLambertMaterial({color: color, transparent: opacity < 1,
@@ -58,6 +63,7 @@
     }
   }
   Body.prototype.setFrame = function (k) {
+    this.action.reset();
     this.mixer.setTime(k * this.frameTime);
     this.root.updateMatrixWorld(true);
     var a = new THREE.Vector3(), p = new THREE.Vector3(), up = new THREE.Vector3(0, 1, 0);
@@ -163,7 +169,7 @@
     setFrame(0);
   }
 
-  function setFrame(k) {
+  function setFrame(k, quiet) {
     if (!cur) return;
     frame = Math.max(0, Math.min(cur.rp.frames - 1, Math.round(k)));
     cur.trainee.setFrame(frame);
@@ -183,7 +189,47 @@
     controls.update();
     slider.value = String(frame);
     timeLabel.textContent = (frame / cur.rp.fps).toFixed(3) + " s";
-    renderer.render(scene, camera);
+    if (!quiet) renderer.render(scene, camera);
+  }
+
+  // the loaded replay measured over every frame, in the scene's metres (the floor at y = 0):
+  // each body's height (the median over the frames of its joints' vertical extent) and lowest
+  // joint, the lowest foot point drawn and how far a foot point gets from the trainee's nearest
+  // joint (the points belong on its feet); for tests (window.ctReport)
+  function measure() {
+    var v = new THREE.Vector3(), w = new THREE.Vector3(), out = {}, keep = frame;
+    var bodies = {trainee: cur.trainee, coach: cur.coach}, ext = {trainee: [], coach: []};
+    var low = {trainee: Infinity, coach: Infinity}, pmin = Infinity, poff = 0;
+    for (var k = 0; k < cur.rp.frames; k++) {
+      setFrame(k, true);
+      for (var name in bodies) {
+        var lo = Infinity, hi = -Infinity, bones = bodies[name].bones;
+        for (var i = 0; i < bones.length; i++) {
+          bones[i].getWorldPosition(v);
+          lo = Math.min(lo, v.y);
+          hi = Math.max(hi, v.y);
+        }
+        ext[name].push(hi - lo);
+        low[name] = Math.min(low[name], lo);
+      }
+      cur.points.forEach(function (p) {
+        pmin = Math.min(pmin, p.mesh.position.y);
+        var near = Infinity;
+        cur.trainee.bones.forEach(function (b) {
+          b.getWorldPosition(w);
+          near = Math.min(near, w.distanceTo(p.mesh.position));
+        });
+        poff = Math.max(poff, near);
+      });
+    }
+    for (var n in bodies) {
+      var e = ext[n].slice().sort(function (a, b) { return a - b; });
+      out[n] = {height_m: e[Math.floor(e.length / 2)], lowest_joint_m: low[n]};
+    }
+    out.lowest_foot_point_m = pmin;
+    out.foot_point_off_body_m = poff;
+    setFrame(keep, true);
+    return out;
   }
 
   slider.addEventListener("input", function () { playing = false; setFrame(+slider.value); });
@@ -296,8 +342,15 @@
       var after = cur ? cur.trainee.signature() : 0;
       state.pose_signatures = [before, after];
       state.slider_changes_pose = cur ? Math.abs(after - before) > 1e-6 : false;
-      // every replay loaded once
-      for (var i = 1; i < data.replays.length; i++) load(i);
+      // and back: the last frame, then the middle again gives the middle's pose
+      if (cur) { setFrame(cur.rp.frames - 1); setFrame(Math.floor(cur.rp.frames / 2)); }
+      state.slider_back_same_pose = cur ? Math.abs(cur.trainee.signature() - after) < 1e-6 : false;
+      // every replay loaded once, and measured
+      for (var i = 0; i < data.replays.length; i++) {
+        load(i);
+        var m = measure();
+        state.runs.forEach(function (r) { if (r.id === cur.rp.id) Object.assign(r, m); });
+      }
       if (data.replays.length) load(0);
       if (cur) setFrame(Math.floor(cur.rp.frames / 2));
     }
