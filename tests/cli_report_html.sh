@@ -2,7 +2,9 @@
 # cli_report_html.sh BUILD_DIR: report.html opened in a real browser (Debian's headless
 # Chromium): every replay loaded both skeletons with its run's frame count, no error reported,
 # the slider moves the pose (the page's #selftest), a screenshot shows the trainee drawn; no
-# http(s) source in the page or its scripts; a sweep over other keys gets its plot menus.
+# http(s) source in the page or its scripts; a sweep over other keys gets its plot menus; the
+# walker and the clips of a sweep over clips (CMU units, centimetres, inches) replayed at human
+# size with their feet on the floor.
 set -uo pipefail
 CT="$(cd "$1" && pwd)/ct"
 cd "$(dirname "$0")/.."
@@ -94,6 +96,70 @@ st = json.loads(html.unescape(re.search(r'<pre id="ct-state"[^>]*>(.*?)</pre>',
                                         open(sys.argv[1]).read(), re.S).group(1)))
 assert st["ready"] and st["errors"] == [], st
 assert len(st["runs"]) == 2 and all(r["ground_samples"] > 10 for r in st["runs"]), st["runs"]
+PY
+# a sweep over clips (docs/figures.md, "The HTML report"): every clip replayed, each in its own
+# unit and up axis (ct bvh-info's guesses in run.json), its foot points on its own foot joints
+# (the role map). The rigs: the CMU-unit MotionBuilder walk as shared, the same walk in
+# centimetres (its OFFSETs and position channels times 5.6444, the CMU unit in cm: ct bvh-info
+# guesses centimetres) and in inches (times 2.54: guessed inches), and the CC rig's own
+# centimetres. Each figure stands 1.4 to 2.1 m tall (the median over the frames of its joints'
+# vertical extent) with its lowest foot point within 4 cm of the floor (the clip's floor, y = 0).
+mocap=$(cd ../shared/data/mocap && pwd)
+./scripts/python - "$mocap/cmu_02_01_walk_mb.bvh" "$T" <<'PY' || fail "the scaled clips"
+import sys
+src, d = sys.argv[1], sys.argv[2]
+for name, f in (("cm", 5.6444), ("in", 2.54)):
+    out, pos, nch, motion, head = [], [], 0, False, 0
+    for ln in open(src).read().split("\n"):
+        t = ln.split()
+        if motion and head == 0 and t:   # a frame: the position channels scaled
+            ln = " ".join("%.6f" % (float(v) * f) if i in pos else v for i, v in enumerate(t))
+        elif motion and head:
+            head -= 1
+        elif t and t[0] == "OFFSET":
+            ln = ln[:len(ln) - len(ln.lstrip())] + "OFFSET " + " ".join("%.6f" % (float(v) * f) for v in t[1:4])
+        elif t and t[0] == "CHANNELS":
+            pos += [nch + i for i, c in enumerate(t[2:]) if c.endswith("position")]
+            nch += int(t[1])
+        elif t and t[0] == "MOTION":
+            motion, head = True, 2
+        out.append(ln)
+    open("%s/walk_%s.bvh" % (d, name), "w").write("\n".join(out))
+PY
+for u in cm:centimetres in:inches; do
+  "$CT" bvh-info "$T/walk_${u%%:*}.bvh" --json | grep -Eq "\"guess\":[[:space:]]*\"${u#*:}\"" \
+    || fail "ct bvh-info does not guess ${u#*:} for walk_${u%%:*}.bvh"
+done
+printf '%s\n' '{"name": "clips", "base": {"experiment": "walk", "duration": 1.0, "walker": {"leg_scale": 1.0},' \
+  ' "coach": {"source": "bvh"}, "correction": {"mode": "dissymmetric", "planting": true, "root": "follow"},' \
+  ' "output": {"trajectory": true}},' \
+  " \"sweep\": {\"coach.bvh\": [\"$mocap/cmu_02_01_walk_mb.bvh\", \"$T/walk_cm.bvh\", \"$T/walk_in.bvh\"," \
+  "   \"$mocap/cmu_07_04_slow_walk_ccrig.bvh\"]}}" > "$T/clips.json"
+"$CT" sweep "$T/clips.json" -o "$T/clips" -j 2 -q > /dev/null || fail "clip sweep"
+./scripts/figures "$T/clips" --ct "$CT" --render never --quiet --only artifacts > "$T/fig3.out" 2>&1 \
+  || fail "figures of the clip sweep: $(tail -3 "$T/fig3.out")"
+browser --dump-dom "file://$T/clips/report.html#selftest" > "$T/dom3.html" || fail "chromium (clips)"
+./scripts/python - "$T/dom3.html" <<'PY' || fail "the clip page's state"
+import html, json, re, sys
+st = json.loads(html.unescape(re.search(r'<pre id="ct-state"[^>]*>(.*?)</pre>',
+                                        open(sys.argv[1]).read(), re.S).group(1)))
+assert st["ready"] and st["errors"] == [], st
+runs = {r["clip"]: r for r in st["runs"]}
+want = {"cmu_02_01_walk_mb.bvh": 0.056444, "walk_cm.bvh": 0.01, "walk_in.bvh": 0.0254,
+        "cmu_07_04_slow_walk_ccrig.bvh": 0.01}
+assert sorted(runs) == sorted(want), "one replay per clip: %s" % sorted(runs)
+for clip, r in sorted(runs.items()):
+    assert abs(r["metres_per_unit"] - want[clip]) < 1e-9, r
+    assert r["foot_points"] >= 4, r   # ankle and toe of each foot
+    for b in ("trainee", "coach"):
+        assert 1.4 < r[b]["height_m"] < 2.1, (clip, b, r[b])
+    assert abs(r["lowest_foot_point_m"]) < 0.04, (clip, r)
+    print("cli_report_html: %s (%g m per unit): trainee %.3f m tall, coach %.3f m, lowest foot "
+          "point %.4f m" % (clip, r["metres_per_unit"], r["trainee"]["height_m"],
+                            r["coach"]["height_m"], r["lowest_foot_point_m"]))
+# the same walk in CMU units and in centimetres is the same figure
+a, b = runs["cmu_02_01_walk_mb.bvh"], runs["walk_cm.bvh"]
+assert abs(a["trainee"]["height_m"] - b["trainee"]["height_m"]) < 1e-3, (a, b)
 PY
 # the plots know the sweep's own keys
 grep -qF '"keys": ["walker.leg_scale", "correction.mode"]' "$page" || fail "the plot menus lack the sweep's keys"

@@ -23,6 +23,7 @@ THREE_DIR = "/usr/share/javascript/three"
 ASSETS = [("three.min.js", os.path.join(THREE_DIR, "three.min.js")),
           ("BVHLoader.js", os.path.join(THREE_DIR, "examples/js/loaders/BVHLoader.js")),
           ("OrbitControls.js", os.path.join(THREE_DIR, "examples/js/controls/OrbitControls.js"))]
+UP_AXES = ("+X", "-X", "+Y", "-Y", "+Z", "-Z")  # bvh_skeleton.up (ct_bvhskel.c)
 APP = os.path.join(os.path.dirname(os.path.abspath(__file__)), "report_app.js")
 
 
@@ -64,11 +65,43 @@ def _bvh(sw, run):
     return out, None
 
 
-def _replay(sw, mode):
-    """the replay data of a mode's reference run, or (None, why not)"""
-    run = sw.reference(mode)
-    if run is None:
-        return None, "no reference run"
+def clip_name(run):
+    """the file name of a BVH-sourced run's clip, else None"""
+    if getpath(run, "config.coach.source") != "bvh":
+        return None
+    path = getpath(run, "config.coach.bvh") or getpath(run, "diagnostics.bvh_skeleton.file")
+    return os.path.basename(path) if path else "a BVH clip"
+
+
+def _rig(run):
+    """how the page draws a BVH-sourced run, whose files are in the clip's hierarchy, units and
+    axes (docs/export.md): the clip's metres per unit and up axis (ct bvh-info's guesses, from
+    run.json's diagnostics.bvh_skeleton), where it faces, and each foot's joints through the
+    role map (ankle, toe); (None, None) for a walker-skeleton run, (None, why not) when the
+    run's diagnostics lack them"""
+    if getpath(run, "config.coach.source") != "bvh":
+        return None, None
+    sk = getpath(run, "diagnostics.bvh_skeleton") or {}
+    mpu = getpath(sk, "unit.metres_per_unit")
+    if not isinstance(mpu, (int, float)) or not mpu > 0 or sk.get("up") not in UP_AXES:
+        return None, "its run.json has no diagnostics.bvh_skeleton unit and up axis"
+    roles = sk.get("roles") or {}
+    feet = {}
+    for s, side in (("r", "right"), ("l", "left")):
+        feet[s] = [getpath(roles, "%s_%s.joint" % (side, j)) for j in ("ankle", "toe")]
+        feet[s] = [j for j in feet[s] if j]
+        if not feet[s]:
+            return None, "no %s ankle in its clip's role map" % side
+    return {"clip": clip_name(run), "metres_per_unit": mpu, "up": sk["up"],
+            "facing": sk.get("facing_vector") or [0, 0, 1], "feet": feet}, None
+
+
+def _replay(sw, run):
+    """the replay data of a reference run, or (None, why not)"""
+    mode = sw.mode(run)
+    rig, why = _rig(run)
+    if why:
+        return None, why
     tr = sw.traj(run)
     if tr is None:
         return None, "no trajectory"
@@ -100,6 +133,7 @@ def _replay(sw, mode):
         step = max(1, len(pairs) // 600)
         ground = [list(p) for p in pairs[::step]]
     return {"id": run["id"], "mode": mode, "title": MODE_TITLES.get(mode, mode), "ground": ground,
+            "rig": rig,
             "frames": tr.n, "fps": round(1.0 / tr.dt, 6), "contact_height": h,
             "trainee_bvh": bvh[0], "coach_bvh": bvh[1], "points": points,
             "events": sorted(events, key=lambda e: e["frame"])}, None
@@ -140,12 +174,20 @@ def write_html(sw, head, rows, items, maps):
         return None, why
     replays, skipped = [], []
     modes = [m for m in sw.schema.modes if any(sw.mode(r) == m for r in sw.walk)]
-    for m in modes:
-        rp, why_not = _replay(sw, m)
-        if rp:
-            replays.append(rp)
-        else:
-            skipped.append("%s: %s" % (m, why_not))
+    # a sweep over clips: every clip's reference runs, one replay per clip and mode
+    clips = [{"coach.bvh": b} for b in sw.values.get("coach.bvh", [])] or [{}]
+    for over in clips:
+        for m in modes:
+            run = sw.reference(m, over)
+            label = m + (" on %s" % os.path.basename(str(over["coach.bvh"])) if over else "")
+            if run is None:
+                skipped.append("%s: no reference run" % label)
+                continue
+            rp, why_not = _replay(sw, run)
+            if rp:
+                replays.append(rp)
+            else:
+                skipped.append("%s: %s" % (label, why_not))
     figs = [(t, p, c) for t, p, c in items if p] + [("Sweep map", p, c) for p, c in maps]
     fig_html = "\n".join(
         "<figure><h3>%s</h3><img src='%s' alt='%s'><figcaption>%s</figcaption></figure>"

@@ -29,12 +29,29 @@
   grid.position.y = 0.001;
   scene.add(grid);
 
-  // a body: its skeleton from the BVH text, spheres at the joints, sticks along the bones
-  function Body(text, color, opacity) {
+  // the scene is in metres, Y up. A walker-skeleton file is too (docs/export.md); a clip's
+  // hierarchy is in the clip's units and axes: its skeleton is scaled by the clip's metres per
+  // unit and turned so that the clip's up axis is the scene's (rig: html.py's _rig)
+  var AXES = {"+X": [1, 0, 0], "-X": [-1, 0, 0], "+Y": [0, 1, 0], "-Y": [0, -1, 0],
+              "+Z": [0, 0, 1], "-Z": [0, 0, -1]};
+  function rigFrame(rig) {
+    var q = new THREE.Quaternion();
+    if (rig) q.setFromUnitVectors(new THREE.Vector3().fromArray(AXES[rig.up]), new THREE.Vector3(0, 1, 0));
+    return {scale: rig ? rig.metres_per_unit : 1, quaternion: q};
+  }
+
+  // a body: its skeleton from the BVH text (in the rig's frame), spheres at the joints, sticks
+  // along the bones
+  function Body(text, color, opacity, rig) {
     var res = new THREE.BVHLoader().parse(text);
     this.bones = res.skeleton.bones;
     this.root = this.bones[0];
-    scene.add(this.root);
+    var f = rigFrame(rig);
+    this.frame = new THREE.Group();
+    this.frame.scale.setScalar(f.scale);
+    this.frame.quaternion.copy(f.quaternion);
+    this.frame.add(this.root);
+    scene.add(this.frame);
     // the clip's tracks name ".bones[<name>]": the mixer's root carries the skeleton
     this.holder = new THREE.Object3D();
     this.holder.skeleton = res.skeleton;
@@ -65,7 +82,7 @@
   Body.prototype.setFrame = function (k) {
     this.action.reset();
     this.mixer.setTime(k * this.frameTime);
-    this.root.updateMatrixWorld(true);
+    this.frame.updateMatrixWorld(true);
     var a = new THREE.Vector3(), p = new THREE.Vector3(), up = new THREE.Vector3(0, 1, 0);
     for (var i = 0; i < this.meshes.length; i++) {
       var m = this.meshes[i];
@@ -89,7 +106,7 @@
     return s;
   };
   Body.prototype.dispose = function () {
-    scene.remove(this.root);
+    scene.remove(this.frame);
     for (var i = 0; i < this.meshes.length; i++) {
       scene.remove(this.meshes[i].ball);
       if (this.meshes[i].stick) scene.remove(this.meshes[i].stick);
@@ -113,17 +130,40 @@
       cur.points.forEach(function (p) { scene.remove(p.mesh); });
       if (cur.strip) scene.remove(cur.strip);
     }
-    var trainee = new Body(rp.trainee_bvh, 0x2255cc, 1.0);
-    var coach = new Body(rp.coach_bvh, 0x888888, 0.35);
+    var trainee = new Body(rp.trainee_bvh, 0x2255cc, 1.0, rp.rig);
+    var coach = new Body(rp.coach_bvh, 0x888888, 0.35, rp.rig);
     var points = [];
     ["r", "l"].forEach(function (s) {
-      var foot = trainee.boneNamed(s + "_foot") || trainee.boneNamed(s + "_shank");
-      for (var k = 0; k < rp.points[s].x.length; k++) {
-        var mesh = new THREE.Mesh(new THREE.SphereGeometry(0.018, 8, 6), pointMat.off);
-        scene.add(mesh);
-        points.push({mesh: mesh, x: rp.points[s].x[k], z: rp.points[s].z[k], foot: foot,
-                     ground: rp.points[s].ground});
+      var P = rp.points[s];
+      function point(o) {
+        o.mesh = new THREE.Mesh(new THREE.SphereGeometry(0.018, 8, 6), pointMat.off);
+        o.ground = P.ground;
+        scene.add(o.mesh);
+        points.push(o);
       }
+      if (!rp.rig) {
+        // the walker's four points (trajectory.csv), across at its foot
+        var foot = trainee.boneNamed(s + "_foot") || trainee.boneNamed(s + "_shank");
+        for (var k = 0; k < P.x.length; k++) point({x: P.x[k], z: P.z[k], foot: foot});
+        return;
+      }
+      // a clip: the points are the clip's own foot joints (the role map's ankle and toe, and
+      // the End Site beyond the last when it has a length), coloured by the walker's points
+      // there: the ankle by the heel and foot base, the toe by the toe base and tip
+      var zs = function (ks) {
+        return P.z[0].map(function (_, f) { return Math.min.apply(null, ks.map(function (k) { return P.z[k][f]; })); });
+      };
+      var heel = zs([0, 1]), toe = zs([2, 3]);
+      rp.rig.feet[s].forEach(function (name, i) {
+        var bone = trainee.boneNamed(name);
+        if (!bone) { state.errors.push("no joint " + name + " in " + rp.id + "'s trainee.bvh"); return; }
+        point({bone: bone, contact: i === 0 ? heel : toe});
+        if (i === rp.rig.feet[s].length - 1) {
+          bone.children.forEach(function (c) {
+            if (c.name === "ENDSITE" && c.position.length() > 0) point({bone: c, contact: toe});
+          });
+        }
+      });
     });
     // a terrain: the ground under the feet along the path, a strip 1.2 m wide
     var strip = null;
@@ -160,12 +200,23 @@
     state.runs.forEach(function (r) { if (r.id === rp.id) found = true; });
     if (!found) {
       state.runs.push({id: rp.id, mode: rp.mode, frames: rp.frames, trainee_frames: trainee.frames,
-                       coach_frames: coach.frames, ground_samples: rp.ground.length});
+                       coach_frames: coach.frames, ground_samples: rp.ground.length,
+                       clip: rp.rig ? rp.rig.clip : null, foot_points: points.length,
+                       metres_per_unit: rp.rig ? rp.rig.metres_per_unit : 1});
       state.frames_loaded += trainee.frames + coach.frames;
     }
-    // seen from the walker's right (file axes: X left, Y up, Z forward), a little ahead
+    // seen from the walker's right (file axes: X left, Y up, Z forward), a little ahead; a
+    // clip from the right of where it faces, in the scene's axes
+    var fwd = new THREE.Vector3(0, 0, 1), upY = new THREE.Vector3(0, 1, 0);
+    if (rp.rig) {
+      fwd.fromArray(rp.rig.facing).applyQuaternion(rigFrame(rp.rig).quaternion);
+      fwd.y = 0;
+      if (fwd.length() < 1e-6) fwd.set(0, 0, 1);
+      fwd.normalize();
+    }
+    var right = fwd.clone().cross(upY);
     controls.target.set(0, 0.8, 0);
-    camera.position.set(-3.2, 1.3, 1.2);
+    camera.position.set(0, 1.3, 0).addScaledVector(right, 3.2).addScaledVector(fwd, 1.2);
     setFrame(0);
   }
 
@@ -176,6 +227,11 @@
     cur.coach.setFrame(frame);
     var fp = new THREE.Vector3();
     cur.points.forEach(function (p) {
+      if (p.bone) {   // a clip's foot joint, where the rig puts it
+        p.bone.getWorldPosition(p.mesh.position);
+        p.mesh.material = p.contact[frame] <= cur.rp.contact_height ? pointMat.on : pointMat.off;
+        return;
+      }
       if (p.foot) p.foot.getWorldPosition(fp);
       // file axes: X = the walker's y (from the foot), Y = its z, Z = its x
       p.mesh.position.set(fp.x, p.z[frame] + (p.ground.length ? p.ground[frame] : 0), p.x[frame]);
@@ -255,7 +311,7 @@
   data.replays.forEach(function (rp, i) {
     var o = document.createElement("option");
     o.value = String(i);
-    o.textContent = rp.title + " (" + rp.id + ")";
+    o.textContent = (rp.rig ? rp.rig.clip + ": " : "") + rp.title + " (" + rp.id + ")";
     runSel.appendChild(o);
   });
   runSel.onchange = function () { load(+runSel.value); };
