@@ -13,7 +13,8 @@
 # from `ct schema` (until the ct under test has that subcommand, from the fixture below, passed
 # with --schema); its metric keys are those of run.json, in order; a ct without the subcommand
 # is refused with a message naming it and what to build; a schema without a metric the figures
-# use is refused; the figures' event rule is the schema's. A sweep over two clips gets clips.png, a
+# use is refused; the figures' event rule is the schema's. A sweep over two clips gets clips.png
+# and a report that names its clips and lists none of the paper's figures as not made, a
 # sweep over none says why it has none. The forces figure (dynamics.png, its caption the runs'
 # metrics) and the forces map (sweep_forces.png) are made for the tiny sweep; a sweep with its
 # dynamics off gets the reason instead.
@@ -415,6 +416,25 @@ p="$T/clips/figures/clips.png"
   || fail "clips.png missing or not a PNG"
 grep -qF "](figures/clips.png)" "$T/clips/report.md" || fail "report.md does not embed clips.png"
 grep -qF "2 clips." "$T/clips/report.md" || fail "clips.png's caption does not count the clips"
+# a clip report names its clips, not "coach bvh at 1.4 m/s" (coach.speed is the Boulic coach's),
+# and lists none of the paper's figures (of the Boulic walking study) as not made
+figures "$T/clips" --only clips,fig1,fig2,fig3,fig6,readings,readings_closeups --render never \
+  --quiet > "$T/clips.out" 2>&1 || fail "figures of the clip sweep: $(tail -3 "$T/clips.out")"
+grep -qF "motion-capture clip: \`cmu_02_01_walk_mb.bvh\`, \`cmu_07_04_slow_walk_ccrig.bvh\`" \
+  "$T/clips/report.md" || fail "the clip report does not name its clips"
+grep -E "^## (Fig\. [0-9]|Readings of the paper)" "$T/clips/report.md" \
+  && fail "the clip report lists the paper's figures"
+grep -q "not made" "$T/clips.out" && fail "figures counts paper figures not made: $(cat "$T/clips.out")"
+./scripts/python - "$T/clips/metrics.json" <<'PY' || fail "the clip runs' setting label"
+import json, sys
+sys.path.insert(0, "scripts")
+from ctfigures.sweep import Sweep
+for r in json.load(open(sys.argv[1]))["runs"]:
+    s = Sweep.setting(r)
+    clip = r["config"]["coach"]["bvh"].rsplit("/", 1)[-1]
+    assert s.startswith("clip %s, legs x1.05" % clip) and "m/s" not in s, s
+print("cli_figures: a clip run's setting reads: %s" % s)
+PY
 
 # any metric over any swept key (--plot), and the maps over keys other than speed and zone
 printf '%s\n' '{"name": "legs", "base": {"experiment": "walk", "duration": 1.0},' \

@@ -28,6 +28,9 @@ from .sweep import Sweep, load_results
 
 FIGURES = ["artifacts", "clips", "contact", "dynamics", "fig1", "fig2", "fig3", "fig4", "fig5",
            "fig6", "maps", "methods", "readings", "readings_closeups", "step_size"]
+# the paper's figures (Fig. 1 to 6, its readings): of the Boulic walking study; a sweep of
+# clips that cannot give one leaves it out of the report instead of listing it "not made"
+PAPER = ("fig1", "fig2", "fig3", "fig4", "fig5", "fig6", "readings", "readings_closeups")
 FILES = {  # the files of each figure in RESULTS_DIR/figures/
     "artifacts": ["artifacts.png"], "clips": ["clips.png"], "contact": ["contact.png"],
     "dynamics": ["dynamics.png"], "fig1": ["fig1_correction_loop.png"],
@@ -144,6 +147,8 @@ def main():
     walk = bool(sw.walk)
     errors = []  # figures that failed (a bug or bad data), not those the sweep cannot give
     items = []  # (section title, path or None, caption or reason)
+    of_clips = sw.clip_sweep()
+    left_out = []  # the paper's figures a sweep of clips cannot give (PAPER)
 
     def add(name, title, fn, *a):
         if name not in only:
@@ -156,6 +161,9 @@ def main():
         except Exception as e:  # a figure that cannot be drawn must not lose the others
             path, cap = None, "failed: %s: %s" % (type(e).__name__, e)
             errors.append(title)
+        if not path and name in PAPER and of_clips and title not in errors:
+            left_out.append(title)
+            return
         items.append((title, path, cap))
 
     add("artifacts", "Artifacts: magnetic shoes and mattress", artifacts, sw, figs)
@@ -190,7 +198,8 @@ def main():
             maps, why = [], "failed: %s: %s" % (type(e).__name__, e)
             errors.append("sweep maps")
 
-    rep_path = write_report(sw, md, items, maps, why, only, bool(args.only), render_note)
+    rep_path = write_report(sw, md, items, maps, why, only, bool(args.only), render_note,
+                            left_out)
     html_path, html_why = (None, "the sweep has no walking runs") if not walk else (None, None)
     if walk:
         try:

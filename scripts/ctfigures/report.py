@@ -5,7 +5,7 @@ is checked against the schema's metric list, so a renamed metric stops the scrip
 """
 import os
 
-from .common import fmt, write_text
+from .common import fmt, getpath, write_text
 
 COLUMNS = [  # summary table: (metric key, header)
     ("penetration_max_mm", "pen max mm"),
@@ -119,9 +119,10 @@ def exports(results):
     return rep + [""]
 
 
-def write_report(sw, md, items, maps, why, only, partial, render_note):
+def write_report(sw, md, items, maps, why, only, partial, render_note, left_out=()):
     """report.md and summary.md of the sweep: items are (title, path or None, caption or the
-    reason it was not made), maps [(path, caption)] or why there are none"""
+    reason it was not made), maps [(path, caption)] or why there are none, left_out the titles
+    of the paper's figures a sweep of clips cannot give"""
     results = sw.dir
     rep = ["# %s" % sw.name, ""]
     if sw.description:
@@ -145,7 +146,15 @@ def write_report(sw, md, items, maps, why, only, partial, render_note):
             for rid, (good, bad) in sw.replays.items():
                 if not good:
                     rep += ["- replay of `%s` differs in: %s" % (rid, bad), ""]
-        if "fig6" in only:
+        if sw.clip_sweep():
+            clips = sorted(set(os.path.basename(str(getpath(r, "config.coach.bvh", "?")))
+                               for r in sw.walk))
+            rep += ["The coach of every run is a motion-capture clip: %s." % ", ".join(
+                "`%s`" % c for c in clips), ""]
+            if left_out:
+                rep += ["The paper's figures (Fig. 1 to 6, its readings) are of the Boulic "
+                        "walking study: those a sweep of clips cannot give are not drawn.", ""]
+        if "fig6" in only and not any(t.startswith("Fig. 6") for t in left_out):
             rep += ["Fig. 6: %s." % render_note, ""]
     if partial:
         rep += ["Partial report: only the figures %s (`--only`)." % ", ".join(only), ""]

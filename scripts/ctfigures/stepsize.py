@@ -120,10 +120,9 @@ def step_size(sw, figs):
             if row == 0:
                 ax.legend(fontsize=6, loc="best")
     c = sw.walk[0]["config"]
-    fig.suptitle("The artifacts against the step: coach %s at %s m/s, legs x%s, strict switch "
+    fig.suptitle("The artifacts against the step: %s, legs x%s, strict switch "
                  "%s, verify %s (one step a frame; finer to the right)" % (
-                     getpath(c, "coach.source", "?"),
-                     fnum(getpath(c, "coach.speed", float("nan"))),
+                     sw.coach_label(c),
                      fnum(getpath(c, "walker.leg_scale", float("nan"))),
                      getpath(c, "correction.strict_switch", "coach"),
                      sw.ref.get("correction.verify", getpath(c, "correction.verify",

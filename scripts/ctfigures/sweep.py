@@ -99,12 +99,26 @@ class Sweep:
         return None
 
     @staticmethod
-    def setting(run):
+    def coach_label(config):
+        """the coach of a recorded config: a clip by its file name (its pace is the clip's own;
+        coach.speed is the Boulic coach's and means nothing for it), else the source at
+        coach.speed"""
+        if getpath(config, "coach.source") == "bvh":
+            return "clip %s" % os.path.basename(str(getpath(config, "coach.bvh", "?")))
+        return "coach %s at %s m/s" % (getpath(config, "coach.source", "?"),
+                                       fnum(getpath(config, "coach.speed", float("nan"))))
+
+    def clip_sweep(self):
+        """every walking run's coach is a clip (coach.source bvh)"""
+        return bool(self.walk) and all(getpath(r, "config.coach.source") == "bvh"
+                                       for r in self.walk)
+
+    @classmethod
+    def setting(cls, run):
         """the walking setting of a run, from its recorded config"""
         c = run["config"]
-        return "coach %s at %s m/s, legs x%s, zone %s mm" % (
-            getpath(c, "coach.source", "?"), fnum(getpath(c, "coach.speed", float("nan"))),
-            fnum(getpath(c, "walker.leg_scale", float("nan"))),
+        return "%s, legs x%s, zone %s mm" % (
+            cls.coach_label(c), fnum(getpath(c, "walker.leg_scale", float("nan"))),
             fnum(1e3 * getpath(c, "correction.thickness", float("nan"))))
 
     def ref_label(self):
