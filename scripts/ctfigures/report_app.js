@@ -29,17 +29,39 @@
   grid.position.y = 0.001;
   scene.add(grid);
 
-  // a body: its skeleton from the BVH text, spheres at the joints, sticks along the bones
-  function Body(text, color, opacity) {
+  // the scene is in metres, Y up. A walker-skeleton file is too (docs/export.md); a clip's
+  // hierarchy is in the clip's units and axes: its skeleton is scaled by the clip's metres per
+  // unit and turned so that the clip's up axis is the scene's (rig: html.py's _rig)
+  var AXES = {"+X": [1, 0, 0], "-X": [-1, 0, 0], "+Y": [0, 1, 0], "-Y": [0, -1, 0],
+              "+Z": [0, 0, 1], "-Z": [0, 0, -1]};
+  function rigFrame(rig) {
+    var q = new THREE.Quaternion();
+    if (rig) q.setFromUnitVectors(new THREE.Vector3().fromArray(AXES[rig.up]), new THREE.Vector3(0, 1, 0));
+    return {scale: rig ? rig.metres_per_unit : 1, quaternion: q};
+  }
+
+  // a body: its skeleton from the BVH text (in the rig's frame), spheres at the joints, sticks
+  // along the bones
+  function Body(text, color, opacity, rig) {
     var res = new THREE.BVHLoader().parse(text);
     this.bones = res.skeleton.bones;
     this.root = this.bones[0];
-    scene.add(this.root);
+    var f = rigFrame(rig);
+    this.frame = new THREE.Group();
+    this.frame.scale.setScalar(f.scale);
+    this.frame.quaternion.copy(f.quaternion);
+    this.frame.add(this.root);
+    scene.add(this.frame);
     // the clip's tracks name ".bones[<name>]": the mixer's root carries the skeleton
     this.holder = new THREE.Object3D();
     this.holder.skeleton = res.skeleton;
     this.mixer = new THREE.AnimationMixer(this.holder);
-    this.mixer.clipAction(res.clip).play();
+    // played once and held: looping, the mixer wraps the last frame (at the clip's duration)
+    // round to the first; reset at each frame set, as a finished action no longer moves
+    this.action = this.mixer.clipAction(res.clip);
+    this.action.setLoop(THREE.LoopOnce, 1);
+    this.action.clampWhenFinished = true;
+    this.action.play();
     this.frames = res.clip.tracks.length ? res.clip.tracks[0].times.length : 0;
     this.frameTime = this.frames > 1 ? res.clip.duration / (this.frames - 1) : 0.01;
     var mat = new THREE.MeshLambertMaterial({color: color, transparent: opacity < 1,
@@ -58,8 +80,9 @@
     }
   }
   Body.prototype.setFrame = function (k) {
+    this.action.reset();
     this.mixer.setTime(k * this.frameTime);
-    this.root.updateMatrixWorld(true);
+    this.frame.updateMatrixWorld(true);
     var a = new THREE.Vector3(), p = new THREE.Vector3(), up = new THREE.Vector3(0, 1, 0);
     for (var i = 0; i < this.meshes.length; i++) {
       var m = this.meshes[i];
@@ -83,7 +106,7 @@
     return s;
   };
   Body.prototype.dispose = function () {
-    scene.remove(this.root);
+    scene.remove(this.frame);
     for (var i = 0; i < this.meshes.length; i++) {
       scene.remove(this.meshes[i].ball);
       if (this.meshes[i].stick) scene.remove(this.meshes[i].stick);
@@ -107,17 +130,40 @@
       cur.points.forEach(function (p) { scene.remove(p.mesh); });
       if (cur.strip) scene.remove(cur.strip);
     }
-    var trainee = new Body(rp.trainee_bvh, 0x2255cc, 1.0);
-    var coach = new Body(rp.coach_bvh, 0x888888, 0.35);
+    var trainee = new Body(rp.trainee_bvh, 0x2255cc, 1.0, rp.rig);
+    var coach = new Body(rp.coach_bvh, 0x888888, 0.35, rp.rig);
     var points = [];
     ["r", "l"].forEach(function (s) {
-      var foot = trainee.boneNamed(s + "_foot") || trainee.boneNamed(s + "_shank");
-      for (var k = 0; k < rp.points[s].x.length; k++) {
-        var mesh = new THREE.Mesh(new THREE.SphereGeometry(0.018, 8, 6), pointMat.off);
-        scene.add(mesh);
-        points.push({mesh: mesh, x: rp.points[s].x[k], z: rp.points[s].z[k], foot: foot,
-                     ground: rp.points[s].ground});
+      var P = rp.points[s];
+      function point(o) {
+        o.mesh = new THREE.Mesh(new THREE.SphereGeometry(0.018, 8, 6), pointMat.off);
+        o.ground = P.ground;
+        scene.add(o.mesh);
+        points.push(o);
       }
+      if (!rp.rig) {
+        // the walker's four points (trajectory.csv), across at its foot
+        var foot = trainee.boneNamed(s + "_foot") || trainee.boneNamed(s + "_shank");
+        for (var k = 0; k < P.x.length; k++) point({x: P.x[k], z: P.z[k], foot: foot});
+        return;
+      }
+      // a clip: the points are the clip's own foot joints (the role map's ankle and toe, and
+      // the End Site beyond the last when it has a length), coloured by the walker's points
+      // there: the ankle by the heel and foot base, the toe by the toe base and tip
+      var zs = function (ks) {
+        return P.z[0].map(function (_, f) { return Math.min.apply(null, ks.map(function (k) { return P.z[k][f]; })); });
+      };
+      var heel = zs([0, 1]), toe = zs([2, 3]);
+      rp.rig.feet[s].forEach(function (name, i) {
+        var bone = trainee.boneNamed(name);
+        if (!bone) { state.errors.push("no joint " + name + " in " + rp.id + "'s trainee.bvh"); return; }
+        point({bone: bone, contact: i === 0 ? heel : toe});
+        if (i === rp.rig.feet[s].length - 1) {
+          bone.children.forEach(function (c) {
+            if (c.name === "ENDSITE" && c.position.length() > 0) point({bone: c, contact: toe});
+          });
+        }
+      });
     });
     // a terrain: the ground under the feet along the path, a strip 1.2 m wide
     var strip = null;
@@ -154,22 +200,38 @@
     state.runs.forEach(function (r) { if (r.id === rp.id) found = true; });
     if (!found) {
       state.runs.push({id: rp.id, mode: rp.mode, frames: rp.frames, trainee_frames: trainee.frames,
-                       coach_frames: coach.frames, ground_samples: rp.ground.length});
+                       coach_frames: coach.frames, ground_samples: rp.ground.length,
+                       clip: rp.rig ? rp.rig.clip : null, foot_points: points.length,
+                       metres_per_unit: rp.rig ? rp.rig.metres_per_unit : 1});
       state.frames_loaded += trainee.frames + coach.frames;
     }
-    // seen from the walker's right (file axes: X left, Y up, Z forward), a little ahead
+    // seen from the walker's right (file axes: X left, Y up, Z forward), a little ahead; a
+    // clip from the right of where it faces, in the scene's axes
+    var fwd = new THREE.Vector3(0, 0, 1), upY = new THREE.Vector3(0, 1, 0);
+    if (rp.rig) {
+      fwd.fromArray(rp.rig.facing).applyQuaternion(rigFrame(rp.rig).quaternion);
+      fwd.y = 0;
+      if (fwd.length() < 1e-6) fwd.set(0, 0, 1);
+      fwd.normalize();
+    }
+    var right = fwd.clone().cross(upY);
     controls.target.set(0, 0.8, 0);
-    camera.position.set(-3.2, 1.3, 1.2);
+    camera.position.set(0, 1.3, 0).addScaledVector(right, 3.2).addScaledVector(fwd, 1.2);
     setFrame(0);
   }
 
-  function setFrame(k) {
+  function setFrame(k, quiet) {
     if (!cur) return;
     frame = Math.max(0, Math.min(cur.rp.frames - 1, Math.round(k)));
     cur.trainee.setFrame(frame);
     cur.coach.setFrame(frame);
     var fp = new THREE.Vector3();
     cur.points.forEach(function (p) {
+      if (p.bone) {   // a clip's foot joint, where the rig puts it
+        p.bone.getWorldPosition(p.mesh.position);
+        p.mesh.material = p.contact[frame] <= cur.rp.contact_height ? pointMat.on : pointMat.off;
+        return;
+      }
       if (p.foot) p.foot.getWorldPosition(fp);
       // file axes: X = the walker's y (from the foot), Y = its z, Z = its x
       p.mesh.position.set(fp.x, p.z[frame] + (p.ground.length ? p.ground[frame] : 0), p.x[frame]);
@@ -183,7 +245,47 @@
     controls.update();
     slider.value = String(frame);
     timeLabel.textContent = (frame / cur.rp.fps).toFixed(3) + " s";
-    renderer.render(scene, camera);
+    if (!quiet) renderer.render(scene, camera);
+  }
+
+  // the loaded replay measured over every frame, in the scene's metres (the floor at y = 0):
+  // each body's height (the median over the frames of its joints' vertical extent) and lowest
+  // joint, the lowest foot point drawn and how far a foot point gets from the trainee's nearest
+  // joint (the points belong on its feet); for tests (window.ctReport)
+  function measure() {
+    var v = new THREE.Vector3(), w = new THREE.Vector3(), out = {}, keep = frame;
+    var bodies = {trainee: cur.trainee, coach: cur.coach}, ext = {trainee: [], coach: []};
+    var low = {trainee: Infinity, coach: Infinity}, pmin = Infinity, poff = 0;
+    for (var k = 0; k < cur.rp.frames; k++) {
+      setFrame(k, true);
+      for (var name in bodies) {
+        var lo = Infinity, hi = -Infinity, bones = bodies[name].bones;
+        for (var i = 0; i < bones.length; i++) {
+          bones[i].getWorldPosition(v);
+          lo = Math.min(lo, v.y);
+          hi = Math.max(hi, v.y);
+        }
+        ext[name].push(hi - lo);
+        low[name] = Math.min(low[name], lo);
+      }
+      cur.points.forEach(function (p) {
+        pmin = Math.min(pmin, p.mesh.position.y);
+        var near = Infinity;
+        cur.trainee.bones.forEach(function (b) {
+          b.getWorldPosition(w);
+          near = Math.min(near, w.distanceTo(p.mesh.position));
+        });
+        poff = Math.max(poff, near);
+      });
+    }
+    for (var n in bodies) {
+      var e = ext[n].slice().sort(function (a, b) { return a - b; });
+      out[n] = {height_m: e[Math.floor(e.length / 2)], lowest_joint_m: low[n]};
+    }
+    out.lowest_foot_point_m = pmin;
+    out.foot_point_off_body_m = poff;
+    setFrame(keep, true);
+    return out;
   }
 
   slider.addEventListener("input", function () { playing = false; setFrame(+slider.value); });
@@ -209,7 +311,7 @@
   data.replays.forEach(function (rp, i) {
     var o = document.createElement("option");
     o.value = String(i);
-    o.textContent = rp.title + " (" + rp.id + ")";
+    o.textContent = (rp.rig ? rp.rig.clip + ": " : "") + rp.title + " (" + rp.id + ")";
     runSel.appendChild(o);
   });
   runSel.onchange = function () { load(+runSel.value); };
@@ -296,8 +398,15 @@
       var after = cur ? cur.trainee.signature() : 0;
       state.pose_signatures = [before, after];
       state.slider_changes_pose = cur ? Math.abs(after - before) > 1e-6 : false;
-      // every replay loaded once
-      for (var i = 1; i < data.replays.length; i++) load(i);
+      // and back: the last frame, then the middle again gives the middle's pose
+      if (cur) { setFrame(cur.rp.frames - 1); setFrame(Math.floor(cur.rp.frames / 2)); }
+      state.slider_back_same_pose = cur ? Math.abs(cur.trainee.signature() - after) < 1e-6 : false;
+      // every replay loaded once, and measured
+      for (var i = 0; i < data.replays.length; i++) {
+        load(i);
+        var m = measure();
+        state.runs.forEach(function (r) { if (r.id === cur.rp.id) Object.assign(r, m); });
+      }
       if (data.replays.length) load(0);
       if (cur) setFrame(Math.floor(cur.rp.frames / 2));
     }
