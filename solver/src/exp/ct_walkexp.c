@@ -70,8 +70,12 @@ const ct_opt ct_walkexp_gain_options[] = {
               "Boulic only: step length at the same speed")};
 const int ct_walkexp_gain_noptions = CT_OPT_COUNT(ct_walkexp_gain_options);
 #undef GAIN_ROW_
+const char* const ct_walkexp_bvh_floor_names[] = {"lowest", "stance", NULL};
 const ct_opt ct_walkexp_coach_tail_options[] = {
     EXP_ROW_(gait_csv, STR, "data", NULL, 0, 0, NULL, "", "the gait data source (a CSV file)")
+    EXP_ROW_(bvh_floor, CHOICE, "bvh_floor", "lowest", 0, 0, ct_walkexp_bvh_floor_names, "",
+             "a clip's floor: under its lowest foot point over the clip, or under its stance "
+             "feet on the median flat-foot frame (docs/coach-bvh.md)")
     CT_OPT_DOC_ROW("bvh", NULL, "", "string: a BVH clip of any humanoid layout, its skeleton "
                    "found by shape (ct bvh-info; docs/coach-bvh.md); default the shared CMU clip "
                    "131_01")

@@ -2,10 +2,12 @@
 // start ("auto": after a reference pose), the joints named per role, the check that the clip
 // holds a humanoid and the run, and the run's warnings of one that looks like none
 // (docs/coach-bvh.md).
+#include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 
+#include "ct/walk/ct_walkcoach.h"
 #include "ct_walkexp_int.h"
 
 ct_bvhcoach_def ct_walkexp_bvhcoach_def(const ct_walkexp_def* d) {
@@ -123,4 +125,33 @@ ct_status ct_walkexp_bvh_open(ct_bvh* b, ct_bvhcoach* bc, const ct_walkexp_def* 
     if (bc->skel.warnings & (1u << w))
       fprintf(stderr, "walk: warning: %s: %s: %s\n", b->file, ct_bvhwarn_codes[w], bc->skel.warning[w]);
   return CT_OK;
+}
+
+ct_status ct_walkexp_bvh_calibrate(const mjModel* m, const ct_bvhcoach* bc, int nsamples,
+                                   double floor_z, double* pelvis_z, char* err, int err_sz) {
+  const ct_bvh* b = bc->bvh;
+  int first = (int)ceil(bc->t0 / b->frame_time - 1e-9), n = b->nframe - first, k = 0;
+  unsigned char* flat = (unsigned char*)malloc((size_t)(n > 0 ? n : 1));
+  double* t = (double*)malloc(sizeof(double) * (size_t)(2 * (n > 0 ? n : 1)));
+  int* side = (int*)malloc(sizeof(int) * (size_t)(2 * (n > 0 ? n : 1)));
+  ct_status s;
+  if (!flat || !t || !side) {
+    free(flat), free(t), free(side);
+    return CT_ERR_NOMEM;
+  }
+  for (int sd = 0; sd < 2 && n > 0; sd++) {
+    if (ct_bvhcoach_flat_frames(bc, sd, flat, n) <= 0) continue;
+    for (int f = 0; f < n; f++) {
+      double tc = (first + f) * b->frame_time - bc->t0;
+      if (!flat[f] || tc < 0 || tc > bc->duration) continue;
+      t[k] = tc;
+      side[k++] = sd;
+    }
+  }
+  s = k > 0 ? ct_walkcoach_calibrate_stance(m, ct_bvhcoach_pose_fn, bc, t, side, k, floor_z,
+                                            pelvis_z, err, err_sz)
+            : ct_walkcoach_calibrate(m, ct_bvhcoach_pose_fn, bc, bc->duration, nsamples, floor_z,
+                                     pelvis_z, err, err_sz);
+  free(flat), free(t), free(side);
+  return s;
 }

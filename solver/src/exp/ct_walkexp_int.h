@@ -37,6 +37,12 @@ void ct_walkexp_bvh_json(cJSON* coach, const ct_walkexp_def* d);
 ct_status ct_walkexp_bvh_open(ct_bvh* b, ct_bvhcoach* bc, const ct_walkexp_def* def, int nframes,
                               char* err, int err_sz);
 
+// the pelvis height of a BVH coach on the nominal body m: its stance feet on floor_z on the
+// median of the clip's flat-foot frames (ct_walkcoach_calibrate_stance), or, for a clip
+// without any, its lowest foot point over the clip on it (ct_walkcoach_calibrate)
+ct_status ct_walkexp_bvh_calibrate(const mjModel* m, const ct_bvhcoach* bc, int nsamples,
+                                   double floor_z, double* pelvis_z, char* err, int err_sz);
+
 // run.json's diagnostics of a footskate cleanup (mode kovar2002; ct_walkdiag.c): its plants
 // (foot, interval s, ankle target m), the constrained and missed (frame, foot) pairs, the
 // largest miss and root adjustment (caller deletes)

@@ -250,8 +250,12 @@ static ct_status calibrate(walkrun* r, char* err, int err_sz) {
   char* key = ct_walkcache_enabled() ? ct_walkexp_calibration_key(r->def) : NULL;
   ct_status s = CT_OK;
   if (!key || !ct_walkcache_calibration(key, &r->pelvis_z)) {
-    s = ct_walkcoach_calibrate(r->nominal, cs->pose_nominal, cs->src_nominal, cs->cycle,
-                               cs->nsamples, r->def->walk.floor_z, &r->pelvis_z, err, err_sz);
+    s = cs->bvh && r->def->bvh_floor == CT_BVH_FLOOR_STANCE
+            ? ct_walkexp_bvh_calibrate(r->nominal, &cs->bvhcoach, cs->nsamples,
+                                       r->def->walk.floor_z, &r->pelvis_z, err, err_sz)
+                : ct_walkcoach_calibrate(r->nominal, cs->pose_nominal, cs->src_nominal, cs->cycle,
+                                         cs->nsamples, r->def->walk.floor_z, &r->pelvis_z, err,
+                                         err_sz);
     if (s == CT_OK) ct_walkcache_store_calibration(key, r->pelvis_z);
   }
   free(key);

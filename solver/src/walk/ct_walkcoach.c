@@ -2,6 +2,7 @@
 
 #include <math.h>
 #include <stdio.h>
+#include <stdlib.h>
 
 #include "ct/kin/ct_kin.h"
 
@@ -58,5 +59,47 @@ ct_status ct_walkcoach_calibrate(const mjModel* m, ct_pose_fn pose, const void* 
     return s;
   }
   *pelvis_z = floor_z - lowest;
+  return CT_OK;
+}
+
+static int cmp_double(const void* a, const void* b) {
+  double x = *(const double*)a, y = *(const double*)b;
+  return (x > y) - (x < y);
+}
+
+ct_status ct_walkcoach_calibrate_stance(const mjModel* m, ct_pose_fn pose, const void* src,
+                                        const double* t, const int* side, int n, double floor_z,
+                                        double* pelvis_z, char* err, int err_sz) {
+  ct_walker_map map;
+  ct_gait_pose p;
+  mjData* d;
+  double* low;
+  ct_status s;
+  if (n < 1 || !t || !side) return CT_ERR_ARG;
+  if ((s = ct_walker_map_init(&map, m, err, err_sz)) != CT_OK) return s;
+  if (!(d = mj_makeData(m))) return CT_ERR_NOMEM;
+  if (!(low = (double*)malloc(sizeof(double) * (size_t)n))) {
+    mj_deleteData(d);
+    return CT_ERR_NOMEM;
+  }
+  for (int i = 0; i < n && s == CT_OK; i++) {
+    if ((s = pose(src, t[i], &p)) != CT_OK) break;
+    ct_walker_pose_qpos(&map, m, &p, 0.0, d->qpos);
+    mj_kinematics(m, d);
+    low[i] = INFINITY;
+    for (int k = 0; k < 4; k++) {
+      double z = d->site_xpos[3 * map.site[side[i] ? 1 : 0][k] + 2];
+      if (z < low[i]) low[i] = z;
+    }
+  }
+  mj_deleteData(d);
+  if (s != CT_OK) {
+    free(low);
+    snprintf(err, (size_t)err_sz, "coach calibration: the pose source failed (%s)", ct_strerror(s));
+    return s;
+  }
+  qsort(low, (size_t)n, sizeof(double), cmp_double);
+  *pelvis_z = floor_z - (n % 2 ? low[n / 2] : 0.5 * (low[n / 2 - 1] + low[n / 2]));
+  free(low);
   return CT_OK;
 }

@@ -21,6 +21,12 @@
 #include "ct/valid/ct_judge.h"
 #include "ct/walk/ct_walkmetrics.h"
 
+// coach.bvh_floor: the walker's floor under a clip, under its lowest foot point over the clip
+// (the Boulic coach's rule, the default), or where its stance feet stand on the median
+// flat-foot frame
+enum { CT_BVH_FLOOR_LOWEST = 0, CT_BVH_FLOOR_STANCE = 1 };
+extern const char* const ct_walkexp_bvh_floor_names[];
+
 // the longest run, s: a number given as $.duration, or a clip's length with "clip"
 #define CT_WALKEXP_DURATION_MIN 1e-3
 #define CT_WALKEXP_DURATION_MAX 3600.0
@@ -66,6 +72,8 @@ typedef struct ct_walkexp_def_ {
                              // default): the frames of a reference pose (ct_bvhskel.h)
   ct_bvhskel_def bvh_map;    // joints named per role (coach.bvh_map); default none: all found
                              // by the hierarchy's shape
+  int bvh_floor;             // where a clip's floor is (coach.bvh_floor): CT_BVH_FLOOR_LOWEST
+                             // (default) or CT_BVH_FLOOR_STANCE (ct_walkexp_bvh_floor_names)
   ct_blend_def blend;        // source CT_COACH_BLEND: sources A and B, t0, t1 (heights from
                              // walker; docs/coach-blend.md); default Boulic 1.0 -> 1.8 m/s, 3-5 s
   ct_walk_def walk;          // the correction (walk.terrain is set by the run)

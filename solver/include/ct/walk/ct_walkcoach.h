@@ -32,4 +32,14 @@ ct_status ct_walkcoach_calibrate(const mjModel* m, ct_pose_fn pose, const void* 
                                  double period, int nsamples, double floor_z, double* pelvis_z,
                                  char* err, int err_sz);
 
+// Pelvis height that puts the feet on z = floor_z where they stand: at each of the n instants
+// t[i] (s) the lowest of the four points of foot side[i] (0 right, 1 left) with the pelvis at
+// 0, and the pelvis so that the median of those heights is floor_z. For a source whose stance
+// instants are known (a clip's flat-foot frames, ct_bvhcoach_flat_frames), where the lowest
+// instant of ct_walkcoach_calibrate is one frame of noise or a foot dipped below the others:
+// the stance feet then meet the floor on the median stance frame. CT_ERR_ARG for n < 1.
+ct_status ct_walkcoach_calibrate_stance(const mjModel* m, ct_pose_fn pose, const void* src,
+                                        const double* t, const int* side, int n, double floor_z,
+                                        double* pelvis_z, char* err, int err_sz);
+
 #endif
