@@ -127,7 +127,10 @@ for name, f in (("cm", 5.6444), ("in", 2.54)):
     open("%s/walk_%s.bvh" % (d, name), "w").write("\n".join(out))
 PY
 for u in cm:centimetres in:inches; do
-  "$CT" bvh-info "$T/walk_${u%%:*}.bvh" --json | grep -Eq "\"guess\":[[:space:]]*\"${u#*:}\"" \
+  # to a file first: grep -q stops at the match, and under pipefail the writer's SIGPIPE failed
+  # the pipeline now and then
+  "$CT" bvh-info "$T/walk_${u%%:*}.bvh" --json > "$T/unit.json"
+  grep -Eq "\"guess\":[[:space:]]*\"${u#*:}\"" "$T/unit.json" \
     || fail "ct bvh-info does not guess ${u#*:} for walk_${u%%:*}.bvh"
 done
 printf '%s\n' '{"name": "clips", "base": {"experiment": "walk", "duration": 1.0, "walker": {"leg_scale": 1.0},' \
