@@ -153,10 +153,10 @@ row name-glass        1 'cfg.json: $.name: expected a string' \
 row gaitdata-dir      1 'cfg.json: $.coach.data: /tmp: cannot read: is a directory' \
   'printf "{\"experiment\": \"walk\", \"coach\": {\"source\": \"gaitdata\", \"data\": \"/tmp\"}}" > cfg.json' \
   'ct run cfg.json -o out' --vg
-row gaitdata-missing  1 'cfg.json: $.coach.data: nope.csv: cannot open' \
+row gaitdata-missing  1 '/gaitdata-missing/nope.csv: cannot open' \
   'printf "{\"experiment\": \"walk\", \"coach\": {\"source\": \"gaitdata\", \"data\": \"nope.csv\"}}" > cfg.json' \
   'ct run cfg.json -o out'
-row gaitdata-garbage  1 'cfg.json: $.coach.data: g.csv:1: header lacks the column' \
+row gaitdata-garbage  1 '/gaitdata-garbage/g.csv:1: header lacks the column' \
   'echo "a,b" > g.csv; printf "{\"experiment\": \"walk\", \"coach\": {\"source\": \"gaitdata\", \"data\": \"g.csv\"}}" > cfg.json' \
   'ct run cfg.json -o out'
 row sweep-config-run  1 'is a sweep config' 'sweep_cfg > sw.json' 'ct run sw.json -o out'

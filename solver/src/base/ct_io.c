@@ -1,8 +1,9 @@
 // ct_io.c: the atomic writer, whole-file reads, mkdir -p (ct_io.h).
-#define _POSIX_C_SOURCE 200809L
+#define _XOPEN_SOURCE 700  // POSIX.1-2008 and realpath
 #include "ct/base/ct_io.h"
 
 #include <errno.h>
+#include <limits.h>
 #include <fcntl.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -235,4 +236,30 @@ ct_status ct_outdir_check(const char* dir, size_t reserve, char* err, int err_sz
     }
     n = strlen(tmp);
   }
+}
+
+int ct_path_resolve(char* path, size_t sz, const char* base_file) {
+  char dir[CT_PATH_MAX], real[CT_PATH_MAX], out[CT_PATH_MAX];
+  const char* rel = path;
+  const char* slash;
+  size_t n;
+  if (!path || !path[0] || path[0] == '/') return 1;
+  slash = base_file ? strrchr(base_file, '/') : NULL;
+  if (!slash) {
+    snprintf(dir, sizeof(dir), ".");
+  } else {
+    n = (size_t)(slash - base_file);
+    if (n == 0) n = 1;  // "/x.json": the root
+    if (n >= sizeof(dir)) return 1;
+    memcpy(dir, base_file, n);
+    dir[n] = 0;
+  }
+  if (!realpath(dir, real)) return 1;
+  while (rel[0] == '.' && rel[1] == '/') rel += 2;
+  if (snprintf(out, sizeof(out), "%s%s%s", real, strcmp(real, "/") ? "/" : "", rel) >=
+          (int)sizeof(out) ||
+      strlen(out) >= sz)
+    return 0;
+  memcpy(path, out, strlen(out) + 1);
+  return 1;
 }

@@ -174,6 +174,14 @@ static void read_blend(ct_cfg* c, ct_cfg_obj* coach, int src, const ct_walker_de
   }
 }
 
+// a file named in the config: a relative path is the config file's directory's (c->file), made
+// absolute so that run.json names the file whatever the working directory of a later export
+static void resolve_path(ct_cfg* c, const char* at, char* path, size_t sz) {
+  if (!c->failed && !ct_path_resolve(path, sz, c->file))
+    ct_cfg_error(c, at, "'%s' made absolute against the config's directory is longer than %zu "
+                 "bytes", path, sz - 1);
+}
+
 // $.model: the file must load and carry the walker's names
 static void check_model(ct_cfg* c, const char* model) {
   char err[512];
@@ -244,6 +252,8 @@ static void read_coach(ct_cfg* c, ct_cfg_obj* root, ct_walkexp_def* def) {
   ct_opt_read(c, &coach, ct_walkexp_gain_options, ct_walkexp_gain_noptions, &def->boulic);
   ct_opt_read(c, &coach, ct_walkexp_coach_tail_options, ct_walkexp_coach_tail_noptions, def);
   ct_walkexp_read_bvh(c, &coach, def);
+  resolve_path(c, "$.coach.bvh", def->bvh, sizeof(def->bvh));
+  resolve_path(c, "$.coach.data", def->gait_csv, sizeof(def->gait_csv));
   read_blend(c, &coach, (int)def->source, &def->walker, &def->blend);
   ct_cfg_finish(c, &coach);
   def->gaitdata.speed = def->boulic.speed;
@@ -372,6 +382,7 @@ int ct_walkexp_read(ct_cfg* c, ct_cfg_obj* root, ct_walkexp_def* def) {
   ct_cfg_accept(root, "name");
   clip = read_duration(c, root, def);
   ct_opt_read(c, root, ct_walkexp_options, ct_walkexp_noptions, def);
+  resolve_path(c, "$.model", def->model, sizeof(def->model));
   check_model(c, def->model);
   read_walker(c, root, &def->walker);
   read_coach(c, root, def);

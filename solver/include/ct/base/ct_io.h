@@ -49,6 +49,13 @@ char* ct_read_file_max(const char* path, size_t max_bytes, const char* what, siz
 // will make the rest). Nothing is created. err names dir and what is wrong.
 ct_status ct_outdir_check(const char* dir, size_t reserve, char* err, int err_sz);
 
+// A path given in a file (a config's coach.bvh) made absolute against that file's directory:
+// path (sz bytes, NUL-terminated) is replaced by <the real path of base_file's directory>/path
+// when it is relative; an absolute or empty path, or a base_file whose directory cannot be
+// resolved, leaves it as it is (its own error comes when it is opened). base_file NULL: the
+// working directory. 0 when the result would not fit in sz (path unchanged), else 1.
+int ct_path_resolve(char* path, size_t sz, const char* base_file);
+
 // Create a directory and its parents (like mkdir -p). err names the directory.
 ct_status ct_mkdir_p(const char* path, char* err, int err_sz);
 
