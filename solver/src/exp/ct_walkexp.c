@@ -71,8 +71,12 @@ const ct_opt ct_walkexp_gain_options[] = {
 const int ct_walkexp_gain_noptions = CT_OPT_COUNT(ct_walkexp_gain_options);
 #undef GAIN_ROW_
 const char* const ct_walkexp_bvh_floor_names[] = {"lowest", "stance", NULL};
+const char* const ct_walkexp_bvh_ground_names[] = {"axis", "fit", NULL};
 const ct_opt ct_walkexp_coach_tail_options[] = {
     EXP_ROW_(gait_csv, STR, "data", NULL, 0, 0, NULL, "", "the gait data source (a CSV file)")
+    EXP_ROW_(bvh_ground, CHOICE, "bvh_ground", "axis", 0, 0, ct_walkexp_bvh_ground_names, "",
+             "a clip's ground: level along the file's up axis, or the plane fitted to its stance "
+             "feet (a capture floor tilted in the file; docs/coach-bvh.md)")
     EXP_ROW_(bvh_floor, CHOICE, "bvh_floor", "lowest", 0, 0, ct_walkexp_bvh_floor_names, "",
              "a clip's floor: under its lowest foot point over the clip, or under its stance "
              "feet on the median flat-foot frame (docs/coach-bvh.md)")

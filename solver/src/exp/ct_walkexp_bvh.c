@@ -16,6 +16,7 @@ ct_bvhcoach_def ct_walkexp_bvhcoach_def(const ct_walkexp_def* d) {
   bd.leg_length = CT_WALKER_F_LEG * d->walker.height;
   bd.own_size = d->walker.body == CT_WALKER_BODY_CLIP;   // the clip's body: the clip's size
   bd.skel = d->bvh_map;
+  bd.ground = d->bvh_ground;
   return bd;
 }
 

@@ -120,7 +120,7 @@ static void foot_state(const ct_bvhcoach* bc, const calib* c, int s, int k, doub
   z = k + h >= c->nf ? c->nf - 1 : k + h;
   sub3(d, c->ankle[k][s], c->tip[k][s]);
   len = sqrt(ctu_vec3_dot(d, d));
-  *pitch = len > 0 ? asin(fmax(-1, fmin(1, ctu_vec3_dot(d, bc->skel.up) / len))) * 180 / CT_PI : 0;
+  *pitch = len > 0 ? asin(fmax(-1, fmin(1, ctu_vec3_dot(d, bc->up) / len))) * 180 / CT_PI : 0;
   sub3(v1, c->ankle[z][s], c->ankle[a][s]);
   sub3(v2, c->tip[z][s], c->tip[a][s]);
   *speed = z > a ? fmax(sqrt(ctu_vec3_dot(v1, v1)), sqrt(ctu_vec3_dot(v2, v2))) / ((z - a) * dt * bc->bvh_leg) : 0;
@@ -204,7 +204,7 @@ static int level_frame(double A[9], const double a[3], const double b[3], const 
 
 static void accumulate(const ct_bvhcoach* bc, const calib* c, int k, const double R[][9],
                        sums* m) {
-  const double* up = bc->skel.up;
+  const double* up = bc->up;
   double A[9], L[9], v[3], x[3], n[3], t[3], h[3];
   int flat = c->flat[0][k] || c->flat[1][k];
   if (flat && level_frame(A, c->hip[k][0], c->hip[k][1], up)) {
@@ -359,4 +359,103 @@ int ct_bvhcoach_flat_frames(const ct_bvhcoach* bc, int side, unsigned char* flat
   free(R);
   free(p);
   return count;
+}
+
+// the least-squares solution of A x = y (n x n, n <= 8) by Gaussian elimination with partial
+// pivoting, in y; 0 when singular
+static int solve_small(double* A, double* y, int n) {
+  for (int c = 0; c < n; c++) {
+    int piv = c;
+    for (int r = c + 1; r < n; r++)
+      if (fabs(A[n * r + c]) > fabs(A[n * piv + c])) piv = r;
+    if (!(fabs(A[n * piv + c]) > 1e-12)) return 0;
+    for (int k = 0; k < n; k++) {
+      double t = A[n * c + k];
+      A[n * c + k] = A[n * piv + k], A[n * piv + k] = t;
+    }
+    {
+      double t = y[c];
+      y[c] = y[piv], y[piv] = t;
+    }
+    for (int r = c + 1; r < n; r++) {
+      double f = A[n * r + c] / A[n * c + c];
+      for (int k = c; k < n; k++) A[n * r + k] -= f * A[n * c + k];
+      y[r] -= f * y[c];
+    }
+  }
+  for (int c = n - 1; c >= 0; c--) {
+    for (int k = c + 1; k < n; k++) y[c] -= A[n * c + k] * y[k];
+    y[c] /= A[n * c + c];
+  }
+  return 1;
+}
+
+int ct_bvhcoach_fit_ground(ct_bvhcoach* bc) {
+  const ct_bvh* b = bc->bvh;
+  const double* u = bc->skel.up;
+  double e1[3] = {0, 0, 0}, e2[3], m[2] = {0, 0}, S[3] = {0, 0, 0}, dir[2], A[25] = {0},
+         y[5] = {0}, lo = INFINITY, hi = -INFINITY, n[3], nn;
+  int first = (int)ceil(bc->t0 / b->frame_time - 1e-9), nf = b->nframe - first, np = 0, ok;
+  unsigned char* flat = NULL;
+  double(*R)[9] = malloc(sizeof(double[9]) * (size_t)b->njoint);
+  double(*p)[3] = malloc(sizeof(double[3]) * (size_t)b->njoint);
+  double(*pt)[4] = nf > 0 ? malloc(sizeof(double[4]) * (size_t)(4 * nf)) : NULL;  // a, b, h, kind
+  if (nf < 1 || !R || !p || !pt || !(flat = (unsigned char*)malloc((size_t)nf))) {
+    free(R), free(p), free(pt);
+    return 0;
+  }
+  e1[(bc->skel.up_axis + 1) % 3] = 1;  // the file's horizontal axes
+  ctu_vec3_cross(e2, u, e1);
+  for (int s = 0; s < 2; s++) {
+    if (ct_bvhcoach_flat_frames(bc, s, flat, nf) <= 0) continue;
+    for (int k = 0; k < nf; k++) {
+      double q[2][3];
+      if (!flat[k]) continue;
+      ct_bvh_global(b, (first + k) * b->frame_time, CT_BVH_LINEAR, R, p);
+      memcpy(q[0], p[bc->j_ankle[s]], sizeof(q[0]));
+      if (bc->j_toe[s] >= 0) memcpy(q[1], p[bc->j_toe[s]], sizeof(q[1]));
+      else ct_bvhskel_point(b, bc->skel.tip[s], (const double(*)[9])R, (const double(*)[3])p, q[1]);
+      for (int j = 0; j < 2; j++) {
+        pt[np][0] = ctu_vec3_dot(q[j], e1), pt[np][1] = ctu_vec3_dot(q[j], e2);
+        pt[np][2] = ctu_vec3_dot(q[j], u), pt[np][3] = 2 * s + j;
+        m[0] += pt[np][0], m[1] += pt[np][1];
+        np++;
+      }
+    }
+  }
+  free(R), free(p), free(flat);
+  if (np < 40) {
+    free(pt);
+    return 0;
+  }
+  // the tilt along the stance points' widest direction only: across a straight walk they
+  // spread a few centimetres, too little to tell a tilt from a foot's roll
+  m[0] /= np, m[1] /= np;
+  for (int k = 0; k < np; k++) {
+    double da = pt[k][0] - m[0], db = pt[k][1] - m[1];
+    S[0] += da * da, S[1] += da * db, S[2] += db * db;
+  }
+  {
+    double th = 0.5 * atan2(2 * S[1], S[0] - S[2]);
+    dir[0] = cos(th), dir[1] = sin(th);
+  }
+  for (int k = 0; k < np; k++) {  // h = alpha d + gamma_{side, joint}
+    double row[5] = {dir[0] * pt[k][0] + dir[1] * pt[k][1], 0, 0, 0, 0};
+    row[1 + (int)pt[k][3]] = 1;
+    lo = fmin(lo, row[0]), hi = fmax(hi, row[0]);
+    for (int r = 0; r < 5; r++) {
+      y[r] += row[r] * pt[k][2];
+      for (int c = 0; c < 5; c++) A[5 * r + c] += row[r] * row[c];
+    }
+  }
+  free(pt);
+  // a side without stance frames leaves its heights' rows zero: no fit
+  ok = hi - lo >= bc->bvh_leg && solve_small(A, y, 5);
+  if (!ok) return 0;
+  for (int i = 0; i < 3; i++) n[i] = u[i] - y[0] * (dir[0] * e1[i] + dir[1] * e2[i]);
+  nn = ctu_vec3_norm(n);
+  if (!(nn > 0) || acos(fmin(1, 1 / nn)) * 180 / CT_PI > CT_BVHCOACH_GROUND_MAX_DEG) return 0;
+  for (int i = 0; i < 3; i++) bc->up[i] = n[i] / nn;
+  bc->ground_tilt_deg = acos(fmin(1, ctu_vec3_dot(bc->up, u))) * 180 / CT_PI;
+  return 1;
 }

@@ -109,7 +109,7 @@ static void take_roles(ct_bvhcoach* bc) {
 // to the end of the clip, made horizontal), else where the feet point at t0; y = z x x
 static void init_world(ct_bvhcoach* bc) {
   const ct_bvh* b = bc->bvh;
-  const double* up = bc->skel.up;
+  const double* up = bc->up;
   double R[CT_BVH_MAX_JOINTS][9], p[CT_BVH_MAX_JOINTS][3], end[3], x[3], y[3], k, n;
   ct_bvh_global(b, ct_bvh_duration(b), bc->def.interp, R, p);
   for (int i = 0; i < 3; i++) end[i] = 0.5 * (p[bc->j_thigh[0]][i] + p[bc->j_thigh[1]][i]);
@@ -175,8 +175,14 @@ ct_status ct_bvhcoach_init(ct_bvhcoach* bc, const ct_bvh* bvh, const ct_bvhcoach
   }
   bc->scale = def->own_size ? ct_bvhskel_units[bc->skel.unit].metres
                             : def->leg_length / bc->bvh_leg;
+  memcpy(bc->up, bc->skel.up, sizeof(bc->up));
   init_world(bc);
   if ((s = ct_bvhcoach_calibrate(bc, err, err_sz)) != CT_OK) return s;
+  // a capture floor tilted in the file: the world and the frames again on its plane
+  if (def->ground == CT_BVHCOACH_GROUND_FIT && ct_bvhcoach_fit_ground(bc)) {
+    init_world(bc);
+    if ((s = ct_bvhcoach_calibrate(bc, err, err_sz)) != CT_OK) return s;
+  }
   angle_refs(bc);
   return CT_OK;
 }

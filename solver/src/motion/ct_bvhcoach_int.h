@@ -23,4 +23,13 @@ int ct_bvhcoach_frame_from(double out[9], const double x[3], const double z[3]);
 // frame is degenerate.
 ct_status ct_bvhcoach_calibrate(ct_bvhcoach* bc, char* err, int err_sz);
 
+// The ground under the clip (ct_bvhcalib.c): a plane fitted by least squares to the ankle and
+// toe joints (or the foot's tip) of every flat-foot frame of both sides, with one height per
+// side and joint and one tilt, along the points' widest horizontal direction (the walk's; across
+// it they spread too little to tell a tilt from a roll); bc->up becomes its normal and
+// bc->ground_tilt_deg its angle from the file's up axis. 0 (bc unchanged) when there are fewer
+// than 20 such frames, when they cover less than a leg's length along that direction, or when
+// the plane is steeper than CT_BVHCOACH_GROUND_MAX_DEG; else 1.
+int ct_bvhcoach_fit_ground(ct_bvhcoach* bc);
+
 #endif

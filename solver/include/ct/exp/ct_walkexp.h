@@ -26,6 +26,7 @@
 // flat-foot frame
 enum { CT_BVH_FLOOR_LOWEST = 0, CT_BVH_FLOOR_STANCE = 1 };
 extern const char* const ct_walkexp_bvh_floor_names[];
+extern const char* const ct_walkexp_bvh_ground_names[];  // "axis", "fit" (ct_bvhcoach_def.ground)
 
 // the longest run, s: a number given as $.duration, or a clip's length with "clip"
 #define CT_WALKEXP_DURATION_MIN 1e-3
@@ -72,6 +73,8 @@ typedef struct ct_walkexp_def_ {
                              // default): the frames of a reference pose (ct_bvhskel.h)
   ct_bvhskel_def bvh_map;    // joints named per role (coach.bvh_map); default none: all found
                              // by the hierarchy's shape
+  int bvh_ground;            // a clip's ground plane (coach.bvh_ground): CT_BVHCOACH_GROUND_AXIS
+                             // or CT_BVHCOACH_GROUND_FIT (ct_walkexp_bvh_ground_names)
   int bvh_floor;             // where a clip's floor is (coach.bvh_floor): CT_BVH_FLOOR_LOWEST
                              // (default) or CT_BVH_FLOOR_STANCE (ct_walkexp_bvh_floor_names)
   ct_blend_def blend;        // source CT_COACH_BLEND: sources A and B, t0, t1 (heights from

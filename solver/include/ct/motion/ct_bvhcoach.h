@@ -13,6 +13,8 @@
 #include "ct/motion/ct_gait_pose.h"
 
 #define CT_BVHCOACH_START_AUTO (-1.0)  // ct_bvhcoach_def.start: after the reference pose
+enum { CT_BVHCOACH_GROUND_AXIS = 0, CT_BVHCOACH_GROUND_FIT = 1 };  // ct_bvhcoach_def.ground
+#define CT_BVHCOACH_GROUND_MAX_DEG 10.0  // a fitted plane steeper than this is not a floor
 
 typedef struct ct_bvhcoach_def_ {
   double start;              // s, clip time mapped to t = 0, or CT_BVHCOACH_START_AUTO (the
@@ -24,6 +26,9 @@ typedef struct ct_bvhcoach_def_ {
                              // walker is the clip's body, ct_body.h); default 0: leg_length
   ct_bvh_interp interp;      // between frames; default CT_BVH_SLERP
   ct_bvhskel_def skel;       // joints named per role (coach.bvh_map); default all found by shape
+  int ground;                // CT_BVHCOACH_GROUND_AXIS: the floor is level in the file (its up
+                             // axis); CT_BVHCOACH_GROUND_FIT: the plane fitted to the stance
+                             // feet's joints (a capture floor tilted in the file); default AXIS
 } ct_bvhcoach_def;
 
 #define CT_BVHCOACH_NANGLE 23  // the pose's angle fields (ct_gait_pose.h), unwrapped one by one
@@ -44,6 +49,9 @@ typedef struct ct_bvhcoach_ {
   double origin[3];          // file units: the hip joints' midpoint at t0
   double C_pelvis[9], C_thigh[2][9], C_shank[2][9], C_foot[2][9], C_toe[2][9];
                              // anatomical frame of each segment in its carrier's frame
+  double up[3];              // the ground's up (file axes, unit): the file's up axis, or the
+                             // normal of the plane fitted to the stance feet (def.ground)
+  double ground_tilt_deg;    // its angle from the file's up axis (0: the axis itself)
   double duration;           // s of clip after t0
   int has_upper;             // 1 if the trunk and arms were found (retargeted), else 0
   int j_torso, j_shoulder[2], j_elbow[2], j_wrist[2];  // joint indices (has_upper)
