@@ -506,6 +506,7 @@ static cJSON* bvh_json(const ct_bvhcoach* bc) {
   cJSON_AddNumberToObject(o, "start_s", bc->t0);
   cJSON_AddNumberToObject(o, "scale_m_per_unit", bc->scale);
   cJSON_AddNumberToObject(o, "heading_deg", bc->heading * 180 / CT_PI);
+  cJSON_AddNumberToObject(o, "ground_tilt_deg", bc->ground_tilt_deg);  // coach.bvh_ground
   for (int s = 0; s < 2; s++) {
     cJSON* leg = cJSON_AddObjectToObject(cal, s == 0 ? "right" : "left");
     cJSON_AddNumberToObject(leg, "foot_frames", bc->n_stance[s]);
