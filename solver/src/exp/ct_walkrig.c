@@ -9,6 +9,7 @@
 
 #include "ct/base/ct_clock.h"
 #include "ct/walk/ct_walkexport.h"
+#include "ct/math/ct_sort.h"
 
 const ct_walk_metric_info ct_rig_metric_table[CT_RIG_NMETRICS] = {
 #define CT_RIG_INFO_(field, key, label, unit) {#key, label, unit},
@@ -76,11 +77,6 @@ void ct_walkrig_free(ct_walkrig* r) {
   memset(r, 0, sizeof(*r));
 }
 
-static int cmp_double(const void* a, const void* b) {
-  double x = *(const double*)a, y = *(const double*)b;
-  return x < y ? -1 : x > y;
-}
-
 // each joint's lowest height over n frames
 static void lowest(const double* xyz, int n, double low[CT_RIG_NJOINT]) {
   for (int j = 0; j < CT_RIG_NJOINT; j++) {
@@ -103,7 +99,7 @@ static void standing(const double* xyz, int n, double* tmp, double stand[CT_RIG_
       double z = xyz[((size_t)k * CT_RIG_NJOINT + (size_t)j) * 3 + 2];
       if (z <= low[j] + CT_RIG_BAND_M) tmp[m++] = z;
     }
-    qsort(tmp, (size_t)m, sizeof(double), cmp_double);
+    ctu_sort(tmp, m);
     stand[j] = m % 2 ? tmp[m / 2] : 0.5 * (tmp[m / 2 - 1] + tmp[m / 2]);
   }
 }

@@ -32,29 +32,15 @@ static cJSON* events_json(void) {
   return ev;
 }
 
-// every key of run.json's "metrics", in its order
-static cJSON* metrics_json(void) {
+// the keys of a metric table (key, label, unit), in its order: run.json's "metrics"
+// (ct_walk_metric_table), then a clip run's rig check (ct_rig_metric_table, ct_walkrig.h)
+static cJSON* metrics_json(const ct_walk_metric_info* table, int n) {
   cJSON* list = cJSON_CreateArray();
-  for (int i = 0; i < CT_WALK_NMETRICS; i++) {
-    const ct_walk_metric_info* mi = &ct_walk_metric_table[i];
+  for (int i = 0; i < n; i++) {
     cJSON* o = cJSON_CreateObject();
-    cJSON_AddStringToObject(o, "key", mi->key);
-    cJSON_AddStringToObject(o, "label", mi->label);
-    cJSON_AddStringToObject(o, "unit", mi->unit);
-    cJSON_AddItemToArray(list, o);
-  }
-  return list;
-}
-
-// the rig check's keys (ct_walkrig.h): in a clip run's "metrics" after the list's
-static cJSON* rig_metrics_json(void) {
-  cJSON* list = cJSON_CreateArray();
-  for (int i = 0; i < CT_RIG_NMETRICS; i++) {
-    const ct_walk_metric_info* mi = &ct_rig_metric_table[i];
-    cJSON* o = cJSON_CreateObject();
-    cJSON_AddStringToObject(o, "key", mi->key);
-    cJSON_AddStringToObject(o, "label", mi->label);
-    cJSON_AddStringToObject(o, "unit", mi->unit);
+    cJSON_AddStringToObject(o, "key", table[i].key);
+    cJSON_AddStringToObject(o, "label", table[i].label);
+    cJSON_AddStringToObject(o, "unit", table[i].unit);
     cJSON_AddItemToArray(list, o);
   }
   return list;
@@ -162,8 +148,9 @@ cJSON* ct_walkexp_schema(void) {
   for (int i = 0; ct_walk_mode_names[i]; i++)
     cJSON_AddItemToArray(modes, cJSON_CreateString(ct_walk_mode_names[i]));
   cJSON_AddItemToObject(schema, "events", events_json());
-  cJSON_AddItemToObject(schema, "metrics", metrics_json());
-  cJSON_AddItemToObject(schema, "rig_metrics", rig_metrics_json());   // clip runs only
+  cJSON_AddItemToObject(schema, "metrics", metrics_json(ct_walk_metric_table, CT_WALK_NMETRICS));
+  cJSON_AddItemToObject(schema, "rig_metrics",   // clip runs only
+                        metrics_json(ct_rig_metric_table, CT_RIG_NMETRICS));
   cJSON_AddItemToObject(schema, "modes", modes);
   cJSON_AddItemToObject(schema, "readings", readings_json());
   cJSON_AddItemToObject(schema, "config", config_json());

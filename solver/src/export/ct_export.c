@@ -22,10 +22,15 @@ const char* const ct_export_structure_names[] = {
 #undef CT_EXPORT_STRUCTURE_NAME_
     NULL};
 
-int ct_export_structure_find(const char* name) {
-  for (int i = 0; name && ct_export_structure_names[i]; i++)
-    if (!strcmp(name, ct_export_structure_names[i])) return i;
+// the index of name in a NULL-terminated list of names, or -1
+static int name_index(const char* const* names, const char* name) {
+  for (int i = 0; name && names[i]; i++)
+    if (!strcmp(name, names[i])) return i;
   return -1;
+}
+
+int ct_export_structure_find(const char* name) {
+  return name_index(ct_export_structure_names, name);
 }
 
 const char* const ct_export_skeleton_names[] = {
@@ -35,9 +40,7 @@ const char* const ct_export_skeleton_names[] = {
     NULL};
 
 int ct_export_skeleton_find(const char* name) {
-  for (int i = 0; name && ct_export_skeleton_names[i]; i++)
-    if (!strcmp(name, ct_export_skeleton_names[i])) return i;
-  return -1;
+  return name_index(ct_export_skeleton_names, name);
 }
 
 // ---------------------------------------------------------------- the run directory

@@ -16,6 +16,7 @@
 
 #include "ct/base/ct_clock.h"
 #include "ct/math/ct_mat3.h"
+#include "ct/math/ct_sort.h"
 #include "ct_bvhcoach_int.h"
 
 static void sub3(double o[3], const double a[3], const double b[3]) {
@@ -103,11 +104,6 @@ static void sites(const ct_bvhcoach* bc, calib* c, double R[][9], double p[][3])
   }
 }
 
-static int cmp_double(const void* a, const void* b) {
-  double x = *(const double*)a, y = *(const double*)b;
-  return x < y ? -1 : x > y;
-}
-
 // the pitch of the foot (deg, the ankle above the toe positive) and its speed (leg lengths
 // per s: the faster of ankle and tip over a central window) at frame k
 static void foot_state(const ct_bvhcoach* bc, const calib* c, int s, int k, double* pitch,
@@ -141,13 +137,13 @@ static int flat_frames(ct_bvhcoach* bc, calib* c, int s) {
   if (m < 3) {  // no still foot: the slowest frames
     int want = (int)ceil(CT_BVHCALIB_SLOWEST * c->nf);
     memcpy(tmp, speed, sizeof(double) * (size_t)c->nf);
-    qsort(tmp, (size_t)c->nf, sizeof(double), cmp_double);
+    ctu_sort(tmp, c->nf);
     cut = tmp[(want < 3 ? 3 : want) > c->nf ? c->nf - 1 : (want < 3 ? 3 : want) - 1];
   }
   m = 0;
   for (int k = 0; k < c->nf; k++)
     if (speed[k] <= cut) tmp[m++] = pitch[k];
-  qsort(tmp, (size_t)m, sizeof(double), cmp_double);
+  ctu_sort(tmp, m);
   med = m ? tmp[m / 2] : 0;
   for (int k = 0; k < c->nf; k++) {
     c->flat[s][k] = speed[k] <= cut && fabs(pitch[k] - med) <= CT_BVHCALIB_PITCH;
@@ -361,41 +357,13 @@ int ct_bvhcoach_flat_frames(const ct_bvhcoach* bc, int side, unsigned char* flat
   return count;
 }
 
-// the least-squares solution of A x = y (n x n, n <= 8) by Gaussian elimination with partial
-// pivoting, in y; 0 when singular
-static int solve_small(double* A, double* y, int n) {
-  for (int c = 0; c < n; c++) {
-    int piv = c;
-    for (int r = c + 1; r < n; r++)
-      if (fabs(A[n * r + c]) > fabs(A[n * piv + c])) piv = r;
-    if (!(fabs(A[n * piv + c]) > 1e-12)) return 0;
-    for (int k = 0; k < n; k++) {
-      double t = A[n * c + k];
-      A[n * c + k] = A[n * piv + k], A[n * piv + k] = t;
-    }
-    {
-      double t = y[c];
-      y[c] = y[piv], y[piv] = t;
-    }
-    for (int r = c + 1; r < n; r++) {
-      double f = A[n * r + c] / A[n * c + c];
-      for (int k = c; k < n; k++) A[n * r + k] -= f * A[n * c + k];
-      y[r] -= f * y[c];
-    }
-  }
-  for (int c = n - 1; c >= 0; c--) {
-    for (int k = c + 1; k < n; k++) y[c] -= A[n * c + k] * y[k];
-    y[c] /= A[n * c + c];
-  }
-  return 1;
-}
-
 int ct_bvhcoach_fit_ground(ct_bvhcoach* bc) {
   const ct_bvh* b = bc->bvh;
   const double* u = bc->skel.up;
-  double e1[3] = {0, 0, 0}, e2[3], m[2] = {0, 0}, S[3] = {0, 0, 0}, dir[2], A[25] = {0},
-         y[5] = {0}, lo = INFINITY, hi = -INFINITY, n[3], nn;
-  int first = (int)ceil(bc->t0 / b->frame_time - 1e-9), nf = b->nframe - first, np = 0, ok;
+  double e1[3] = {0, 0, 0}, e2[3], m[2] = {0, 0}, S[3] = {0, 0, 0}, dir[2], md[4] = {0},
+         mh[4] = {0}, sdh = 0, sdd = 0, alpha, lo = INFINITY, hi = -INFINITY, n[3], nn;
+  int first = (int)ceil(bc->t0 / b->frame_time - 1e-9), nf = b->nframe - first, np = 0,
+      cnt[4] = {0};
   unsigned char* flat = NULL;
   double(*R)[9] = malloc(sizeof(double[9]) * (size_t)b->njoint);
   double(*p)[3] = malloc(sizeof(double[3]) * (size_t)b->njoint);
@@ -439,20 +407,30 @@ int ct_bvhcoach_fit_ground(ct_bvhcoach* bc) {
     double th = 0.5 * atan2(2 * S[1], S[0] - S[2]);
     dir[0] = cos(th), dir[1] = sin(th);
   }
-  for (int k = 0; k < np; k++) {  // h = alpha d + gamma_{side, joint}
-    double row[5] = {dir[0] * pt[k][0] + dir[1] * pt[k][1], 0, 0, 0, 0};
-    row[1 + (int)pt[k][3]] = 1;
-    lo = fmin(lo, row[0]), hi = fmax(hi, row[0]);
-    for (int r = 0; r < 5; r++) {
-      y[r] += row[r] * pt[k][2];
-      for (int c = 0; c < 5; c++) A[5 * r + c] += row[r] * row[c];
+  // h = alpha d + gamma_{side, joint}: alpha is the slope pooled within the four groups,
+  // sum (d - mean_g d)(h - mean_g h) / sum (d - mean_g d)^2 (each group's own height removed)
+  for (int k = 0; k < np; k++) {
+    int g = (int)pt[k][3];
+    pt[k][0] = dir[0] * pt[k][0] + dir[1] * pt[k][1];  // a: the position along dir
+    lo = fmin(lo, pt[k][0]), hi = fmax(hi, pt[k][0]);
+    cnt[g]++, md[g] += pt[k][0], mh[g] += pt[k][2];
+  }
+  for (int g = 0; g < 4; g++) {
+    if (cnt[g] == 0) {  // a side without stance frames: no fit
+      free(pt);
+      return 0;
     }
+    md[g] /= cnt[g], mh[g] /= cnt[g];
+  }
+  for (int k = 0; k < np; k++) {
+    int g = (int)pt[k][3];
+    sdh += (pt[k][0] - md[g]) * (pt[k][2] - mh[g]);
+    sdd += (pt[k][0] - md[g]) * (pt[k][0] - md[g]);
   }
   free(pt);
-  // a side without stance frames leaves its heights' rows zero: no fit
-  ok = hi - lo >= bc->bvh_leg && solve_small(A, y, 5);
-  if (!ok) return 0;
-  for (int i = 0; i < 3; i++) n[i] = u[i] - y[0] * (dir[0] * e1[i] + dir[1] * e2[i]);
+  if (!(hi - lo >= bc->bvh_leg) || !(sdd > 0)) return 0;
+  alpha = sdh / sdd;
+  for (int i = 0; i < 3; i++) n[i] = u[i] - alpha * (dir[0] * e1[i] + dir[1] * e2[i]);
   nn = ctu_vec3_norm(n);
   if (!(nn > 0) || acos(fmin(1, 1 / nn)) * 180 / CT_PI > CT_BVHCOACH_GROUND_MAX_DEG) return 0;
   for (int i = 0; i < 3; i++) bc->up[i] = n[i] / nn;

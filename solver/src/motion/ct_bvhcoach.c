@@ -4,6 +4,7 @@
 
 #include "ct/base/ct_clock.h"
 #include "ct/math/ct_mat3.h"
+#include "ct/math/ct_sort.h"
 
 #include <math.h>
 #include <stdio.h>
@@ -268,11 +269,6 @@ static void raw_pose(const ct_bvhcoach* bc, double t, ct_gait_pose* pose) {
   pose->phase = 0;  // a clip has no gait cycle
 }
 
-static int cmp_double(const void* a, const void* b) {
-  double x = *(const double*)a, y = *(const double*)b;
-  return x < y ? -1 : x > y;
-}
-
 // each angle's reference: the middle of the arc its values cover over the clip's frames after
 // t0, the opposite of the middle of the widest gap between them on the circle, so that the
 // cut at reference +- pi lies where the clip never goes (a hip flexed from -178.8 to 175.2 deg
@@ -292,7 +288,7 @@ static void angle_refs(ct_bvhcoach* bc) {
   for (int i = 0; i < n; i++) {
     double* a = v + (size_t)i * (size_t)nf;
     double gap, cut;
-    qsort(a, (size_t)nf, sizeof(double), cmp_double);
+    ctu_sort(a, nf);
     gap = a[0] + 2 * CT_PI - a[nf - 1];  // the gap across +-pi
     cut = a[nf - 1] + 0.5 * gap;
     for (int k = 1; k < nf; k++)

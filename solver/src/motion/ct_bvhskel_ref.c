@@ -10,6 +10,7 @@
 #include "ct/base/ct_clock.h"
 #include "ct/motion/ct_gait_pose.h"
 #include "ct/math/ct_mat3.h"
+#include "ct/math/ct_sort.h"
 #include "ct_bvhskel_int.h"
 
 #define REF_MAX_S 0.5        // s: the longest run of reference frames skipped
@@ -87,11 +88,6 @@ static int tpose(const ct_bvhskel* sk, const ct_bvh* b, int f, double R[][9], do
   return *arm > REF_ARM_DEG && knee < REF_KNEE_DEG;
 }
 
-static int cmp_double(const void* a, const void* c) {
-  double x = *(const double*)a, y = *(const double*)c;
-  return x < y ? -1 : x > y;
-}
-
 ct_status ct_bvhskel_ref_frames(ct_bvhskel* sk, const ct_bvh* b) {
   int js[CT_BVHROLE_N], n = moving_joints(sk, js), np = b->nframe - 1, k = 0, shape;
   // frames in REF_MAX_S, at most the clip's (a frame time of a clip made in memory is not
@@ -119,7 +115,7 @@ ct_status ct_bvhskel_ref_frames(ct_bvhskel* sk, const ct_bvh* b) {
     for (int i = 0; i < m; i++)
       med[i] = speed(sk, b, f0 + (m > 1 ? (int)((long long)i * (np - 1 - f0) / (m - 1)) : 0), js, n, R, p);
   }
-  qsort(med, (size_t)m, sizeof(double), cmp_double);
+  ctu_sort(med, m);
   fast = REF_FAST * med[(int)(0.95 * (m - 1))];
   v0 = speed(sk, b, 0, js, n, R, p);
   shape = tpose(sk, b, 0, R, p, &arm);

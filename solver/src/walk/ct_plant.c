@@ -10,6 +10,7 @@
 #include "ct/base/ct_clock.h"
 #include "ct/kin/ct_kin.h"
 #include "ct/math/ct_transition.h"
+#include "ct/math/ct_sort.h"
 #include "ct_plant_int.h"
 
 const char* const ct_root_mode_names[] = {CT_ROOT_MODE_LIST(CT_ENUM_NAME) NULL};
@@ -173,11 +174,6 @@ static ct_status sample_coach(samples* s, const ct_plant_def* def, const ct_coac
   return CT_OK;
 }
 
-static int cmp_double(const void* a, const void* b) {
-  double x = *(const double*)a, y = *(const double*)b;
-  return (x > y) - (x < y);
-}
-
 // zmin (the level_pct percentile of z), zmax, vmin, vmax over [i - w, i + w] samples (a
 // sliding window, O(n w log w): w is a few hundred samples, once before the run)
 static void local_ground(samples* s, int w, double pct) {
@@ -197,7 +193,7 @@ static void local_ground(samples* s, int w, double pct) {
         double r = pct / 100.0 * (m - 1), u;
         int k = (int)floor(r);
         memcpy(s->scratch, s->z[f] + a, (size_t)m * sizeof(double));
-        qsort(s->scratch, (size_t)m, sizeof(double), cmp_double);
+        ctu_sort(s->scratch, m);
         u = r - k;
         lo = k + 1 < m ? s->scratch[k] + u * (s->scratch[k + 1] - s->scratch[k]) : s->scratch[k];
       }
